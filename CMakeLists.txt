@@ -40,6 +40,7 @@ add_subdirectory(fdi)
 add_subdirectory(gnc)
 add_subdirectory(output)
 add_subdirectory(scenarios)
+add_subdirectory(montecarlo)
 add_subdirectory(apps)
 
 if(ROCKETSIM_BUILD_TESTS)
