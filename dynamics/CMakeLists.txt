@@ -4,6 +4,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/environment.cmake OPTIONAL)
 set(ROCKETSIM_DYNAMICS_CORE_SOURCES
   cvode_integrator.cpp
   vehicle.cpp
+  dispersions.cpp
   rocket_model.cpp
   truth_simulation.cpp)
 if(ROCKETSIM_ENV_SOURCES OR ROCKETSIM_DYNAMICS_CORE_SOURCES)

@@ -1,0 +1,70 @@
+#include "dynamics/dispersions.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace rocketsim::dynamics {
+
+namespace {
+
+void Scale(std::optional<Table2D>* t, double factor) {
+  if (!*t) return;
+  **t = Table2D((*t)->x(), (*t)->y(), (*t)->z() * factor);
+}
+
+double Factor(double relative, const char* name) {
+  if (!(relative > -1.0)) {
+    throw std::invalid_argument(std::string("dispersions.") + name + ": must be > -1 (got " +
+                                std::to_string(relative) + ")");
+  }
+  return 1.0 + relative;
+}
+
+}  // namespace
+
+bool Dispersions::any() const {
+  return thrust_scale != 0.0 || isp_scale != 0.0 || dry_mass_scale != 0.0 ||
+         cg_offset_m != Vec3::Zero() || aero_axial_scale != 0.0 || aero_normal_scale != 0.0 ||
+         aero_moment_scale != 0.0;
+}
+
+VehicleParams ApplyDispersions(const VehicleParams& nominal, const Dispersions& d) {
+  const double kf = Factor(d.thrust_scale, "thrust_scale");
+  const double ki = Factor(d.isp_scale, "isp_scale");
+  const double km = Factor(d.dry_mass_scale, "dry_mass_scale");
+  const double ka = Factor(d.aero_axial_scale, "aero_axial_scale");
+  const double kn = Factor(d.aero_normal_scale, "aero_normal_scale");
+  const double kc = Factor(d.aero_moment_scale, "aero_moment_scale");
+  VehicleParams v = nominal;
+  for (StageParams& s : v.stages) {
+    s.dry.mass_kg *= km;
+    s.dry.inertia_kg_m2 *= km;
+    s.dry.cg_m += d.cg_offset_m;
+    s.propellant_cg_full_m += d.cg_offset_m;
+    s.propellant_cg_empty_m += d.cg_offset_m;
+    if (s.engine) {
+      EngineParams& e = *s.engine;
+      e.thrust_vac_N *= kf;
+      if (e.thrust_vac_table) {
+        std::vector<double> y = e.thrust_vac_table->y();
+        for (double& f : y) f *= kf;
+        e.thrust_vac_table = Table1D(e.thrust_vac_table->x(), std::move(y), "thrust table");
+      }
+      e.isp_vac_s *= ki;
+      e.mass_flow_kg_s *= kf / ki;
+    }
+    if (s.aero) {
+      AeroParams& a = *s.aero;
+      Scale(&a.CA, ka);
+      Scale(&a.CD, ka);
+      Scale(&a.CN, kn);
+      Scale(&a.CY, kn);
+      Scale(&a.Cm, kc);
+      Scale(&a.Cn, kc);
+      Scale(&a.Cl, kc);
+    }
+  }
+  return v;
+}
+
+}  // namespace rocketsim::dynamics
