@@ -1,6 +1,7 @@
 # Flight software: guidance (attitude programmes) and the attitude autopilot.
 add_library(rocketsim_gnc STATIC
   guidance.cpp
-  autopilot.cpp)
+  autopilot.cpp
+  navigation.cpp)
 target_include_directories(rocketsim_gnc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_gnc PUBLIC rocketsim_dynamics)

@@ -1,0 +1,4 @@
+# Tests for the flight software (rocketsim_gnc): strapdown navigation against analytic truth.
+rocketsim_test(test_navigation
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_navigation.cpp
+  LIBS rocketsim_gnc rocketsim_dynamics)
