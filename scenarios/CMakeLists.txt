@@ -6,6 +6,11 @@ set(ROCKETSIM_SHIPPED_SCENARIOS
   paper_accel_step
   paper_gyro_step
   paper_gyro_low_noise
+  analysis_base
+  analysis_gyro_ramp
+  analysis_gyro_step
+  analysis_accel_ramp
+  analysis_accel_step
   nesc_01
   nesc_02
   nesc_06)

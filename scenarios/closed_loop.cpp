@@ -7,7 +7,9 @@ namespace rocketsim::scenarios {
 
 namespace {
 
-// The state source of the flight software: the truth (navigation replaces it later).
+using Feedback = Scenario::Feedback;
+using Source = fdi::ChannelConfig::RegressorSource;
+
 gnc::FlightState FlightStateFromTruth(const dynamics::ModelOutputs& o) {
   gnc::FlightState s;
   s.t_s = o.t_s;
@@ -39,6 +41,29 @@ std::string FaultName(const sensors::FaultTransition& tr) {
          " " + sensors::ToString(tr.type);
 }
 
+gnc::NavState NavStateFromTruth(const dynamics::ModelOutputs& o) {
+  gnc::NavState x;
+  x.t_s = o.t_s;
+  x.p_IB_I = o.p_IB_I;
+  x.v_IB_I = o.v_IB_I;
+  x.q_IB = o.q_IB;
+  return x;
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> PseudoInverse(const sensors::MatN3& H) {
+  return (H.transpose() * H).inverse() * H.transpose();
+}
+
+const Eigen::Vector3d* Regressor(const FdiMonitor& m, const Eigen::Vector3d& truth,
+                                 const Eigen::Vector3d& model) {
+  switch (m.channel().config().regressor) {
+    case Source::Ls: return nullptr;
+    case Source::Truth: return &truth;
+    case Source::Model: return &model;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::uint64_t ImuSeed(std::uint64_t scenario_seed) { return sensors::DeriveSeed(scenario_seed, 0x1AB5); }
@@ -56,27 +81,92 @@ fdi::ChannelConfig MakeChannelConfig(const fdi::ChannelConfig& spec, sensors::Se
   return c;
 }
 
-ClosedLoop::ClosedLoop(const Scenario& s)
+NavError ComputeNavError(const gnc::NavState& nav, const dynamics::ModelOutputs& truth,
+                         const dynamics::Earth& earth) {
+  NavError e;
+  const Eigen::Matrix3d R_EN = dynamics::Earth::R_EN(truth.geodetic.lat_rad, truth.geodetic.lon_rad);
+  const Eigen::Matrix3d R_NI = R_EN.transpose() * earth.R_IE(truth.t_s).transpose();
+  e.position_ned_m = R_NI * (nav.p_IB_I - truth.p_IB_I);
+  e.velocity_ned_m_s = R_NI * (nav.v_IB_I - truth.v_IB_I);
+  const Eigen::AngleAxisd d(truth.q_IB.conjugate() * nav.q_IB);
+  e.attitude_rad = d.angle() * d.axis();
+  return e;
+}
+
+nlohmann::json NavErrorJson(const NavError& e) {
+  auto v = [](const Eigen::Vector3d& x, double k) { return nlohmann::json{x.x() * k, x.y() * k, x.z() * k}; };
+  return {{"position_m", e.position_ned_m.norm()},
+          {"velocity_m_s", e.velocity_ned_m_s.norm()},
+          {"attitude_deg", e.attitude_rad.norm() * dynamics::kRadToDeg},
+          {"position_ned_m", v(e.position_ned_m, 1.0)},
+          {"velocity_ned_m_s", v(e.velocity_ned_m_s, 1.0)},
+          {"attitude_body_deg", v(e.attitude_rad, dynamics::kRadToDeg)}};
+}
+
+ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir)
     : s_(s),
       truth_(s.truth),
       guidance_(s.guidance),
       autopilot_(s.autopilot),
+      nav_gravity_(s.truth.environment.gravity),
       dt_(1.0 / s.tick_rate_hz),
       t0_(s.truth.initial.t0_s),
       n_ticks_(std::lround(s.duration_s * s.tick_rate_hz)) {
-  if (s.imu) imu_ = std::make_unique<sensors::Imu>(*s.imu, ImuSeed(s.seed));
   truth_.Outputs(&out_);
+  if (!s.imu) return;
+  imu_ = std::make_unique<sensors::Imu>(*s.imu, ImuSeed(s.seed));
+  auto make_monitor = [&](sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec) {
+    std::unique_ptr<FdiMonitor> m;
+    if (!spec.enabled) return m;
+    const fdi::ChannelConfig c = MakeChannelConfig(spec.config, kind, *imu_, *s.imu);
+    const std::string path = s.fdi_csv && !fdi_csv_dir.empty()
+                                 ? fdi_csv_dir + "/fdi_" + sensors::ToString(kind) + ".csv"
+                                 : "";
+    m = std::make_unique<FdiMonitor>(kind, c, s.imu->faults, path);
+    return m;
+  };
+  fdi_gyro_ = make_monitor(sensors::SensorKind::Gyro, s.fdi_gyro);
+  fdi_accel_ = make_monitor(sensors::SensorKind::Accel, s.fdi_accel);
+  ls_gyro_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Gyro));
+  ls_accel_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Accel));
+
+  const dynamics::Earth& earth = truth_.model().earth();
+  const gnc::NavState x0 = gnc::PerturbInitialState(NavStateFromTruth(out_), earth, s.alignment);
+  nav_ = std::make_unique<gnc::StrapdownNavigator>(earth, nav_gravity_, x0, s.navigation);
+  nav_nofdi_ = std::make_unique<gnc::StrapdownNavigator>(earth, nav_gravity_, x0, s.navigation);
+  model_ = std::make_unique<gnc::OnboardModel>(s.truth.environment, s.nominal_vehicle,
+                                               s.onboard_model, out_.omega_IB_B);
+  model_->Prime(x0, truth_.discrete());
+  w_hat_ = w_model_ = out_.omega_IB_B;
+  f_hat_ = f_model_ = out_.specific_force_imu_B;
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+gnc::FlightState ClosedLoop::FeedbackState() const {
+  if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(out_);
+  return nav_->ToFlightState(w_hat_);
 }
 
 void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
   if (finished()) return;
+  const double t_k = t0_ + static_cast<double>(k_) * dt_;
   if (s_.guidance.enabled) {
-    const gnc::FlightState fs = FlightStateFromTruth(out_);
+    const gnc::FlightState fs = FeedbackState();
     const gnc::GuidanceCommand gc = guidance_.Update(fs);
-    cmd_ = autopilot_.Update(fs, KnowledgeFromTruth(out_, truth_),
-                             dynamics::RotationFromEuler321(gc.attitude), dt_);
+    const gnc::VehicleKnowledge know = s_.feedback == Feedback::Navigation && model_
+                                           ? model_->knowledge()
+                                           : KnowledgeFromTruth(out_, truth_);
+    cmd_ = autopilot_.Update(fs, know, dynamics::RotationFromEuler321(gc.attitude), dt_);
   }
-  truth_.Advance(t0_ + static_cast<double>(k_ + 1) * dt_, cmd_, events);
+  if (model_) {
+    dynamics::DiscreteState d = truth_.discrete();
+    d.actuators = truth_.model().NextSegment(d.actuators, truth_.t(), cmd_);
+    model_->Predict(nav_->state(), d, dt_);
+    w_model_ = model_->w_pred();
+    f_model_ = model_->f_pred();
+  }
+  truth_.Advance(t_k + dt_, cmd_, events);
   ++k_;
   has_sample_ = false;
   if (!truth_.terminated()) {
@@ -92,8 +182,42 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
       const auto& tr = sample_.transitions[static_cast<std::size_t>(i)];
       events->push_back({sample_.t_s, tr.started ? "fault_start" : "fault_end", FaultName(tr)});
     }
+    // FDI, then the fault-tolerant estimates (all sensors where FDI is off).
+    const Eigen::Vector3d w_all = ls_gyro_ * sample_.z_gyro;
+    const Eigen::Vector3d f_all = ls_accel_ * sample_.z_accel;
+    w_hat_ = w_all;
+    f_hat_ = f_all;
+    if (fdi_gyro_) {
+      fdi_gyro_->Update(sample_.t_s, sample_.z_gyro, Regressor(*fdi_gyro_, w_avg_, w_model_), events);
+      w_hat_ = fdi_gyro_->channel().output().w_ls;
+    }
+    if (fdi_accel_) {
+      fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_), events);
+      f_hat_ = fdi_accel_->channel().output().w_ls;
+    }
+    // Fewer than 3 trusted sensors: navigation coasts on the onboard model, which then
+    // runs without its anchor on that channel.
+    const bool w_sub = !w_hat_.allFinite(), f_sub = !f_hat_.allFinite();
+    if (w_sub) w_hat_ = w_model_;
+    if (f_sub) f_hat_ = f_model_;
+    if (w_sub || f_sub) ++substitutions_;
+    const Eigen::Vector3d lever = s_.imu->position_B_m - model_->knowledge().cg_m;
+    nav_->Update(w_hat_ * dt_, f_hat_ * dt_, dt_, lever);
+    nav_nofdi_->Update(w_all * dt_, f_all * dt_, dt_, lever);
+    const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
+    model_->Correct(w_sub ? nan : w_hat_, f_sub ? nan : f_hat_, dt_);
   }
   truth_.Outputs(&out_);
+}
+
+NavError ClosedLoop::nav_error() const {
+  if (!nav_) return {};
+  return ComputeNavError(nav_->state(), out_, truth_.model().earth());
+}
+
+NavError ClosedLoop::nav_error_without_fdi() const {
+  if (!nav_nofdi_) return {};
+  return ComputeNavError(nav_nofdi_->state(), out_, truth_.model().earth());
 }
 
 }  // namespace rocketsim::scenarios

@@ -1,20 +1,35 @@
-// The closed loop of one flight, without any I/O: the truth world, the flight software
-// (guidance and autopilot) fed by the state source, and the redundant IMU sampled once per
-// tick. The runner adds FDI and outputs on top; tests can step it directly.
+// The closed loop of one flight: the truth world, the redundant IMU, and the flight software
+// (FDI on both sensor types, strapdown navigation from the sensors FDI still trusts, the
+// onboard dynamics model, guidance and autopilot). Tests can step it directly; the runner
+// adds the outputs on top.
 //
-// One Step() is one tick of architecture.md: commands from the state at t_k (held over the
-// tick), truth advanced to t_k+1 (events found on the way), the IMU sampled from the truth's
-// delta-angle and delta-velocity over the tick (interval averages), fault starts and ends
-// reported as events.
+// One Step() is one tick of architecture.md:
+//  1. guidance and autopilot on the state source (the navigation solution and the onboard
+//     model's vehicle knowledge, or with `feedback: truth` the truth) -> commands held over
+//     the tick;
+//  2. the onboard model predicts the tick's interval-average body rate and specific force
+//     (the `model` regressors) from the navigated state and the commands;
+//  3. truth advanced to t_k+1 (events found on the way); the IMU sampled from the truth's
+//     delta-angle and delta-velocity over the tick (interval averages); fault starts and
+//     ends reported as events;
+//  4. FDI on each channel (its regressor: least squares, the onboard model or the truth);
+//     the fault-tolerant least-squares estimates w_hat, f_hat from the trusted sensors
+//     (all sensors when a channel's FDI is off);
+//  5. navigation advanced with w_hat dt, f_hat dt; the onboard model anchored to them; a
+//     second, shadow navigation from all sensors (no FDI) runs alongside for comparison.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dynamics/truth_simulation.h"
 #include "fdi/channel.h"
 #include "gnc/autopilot.h"
 #include "gnc/guidance.h"
+#include "gnc/navigation.h"
+#include "gnc/onboard_model.h"
+#include "scenarios/fdi_monitor.h"
 #include "scenarios/scenario.h"
 #include "sensors/imu.h"
 
@@ -28,9 +43,22 @@ std::uint64_t ImuSeed(std::uint64_t scenario_seed);
 fdi::ChannelConfig MakeChannelConfig(const fdi::ChannelConfig& spec, sensors::SensorKind kind,
                                      const sensors::Imu& imu, const sensors::ImuConfig& config);
 
+// Navigation error: navigated minus true, position and velocity in local NED at the true
+// position, attitude as the rotation vector from the true to the navigated body (body axes).
+struct NavError {
+  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_ned_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();
+};
+NavError ComputeNavError(const gnc::NavState& nav, const dynamics::ModelOutputs& truth,
+                         const dynamics::Earth& earth);
+nlohmann::json NavErrorJson(const NavError& e);
+
 class ClosedLoop {
  public:
-  explicit ClosedLoop(const Scenario& s);
+  // fdi_csv_dir: where the FDI monitors write fdi_<channel>.csv (empty: no CSV).
+  explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "");
+  ~ClosedLoop();
 
   // The truth's outputs at the current tick.
   const dynamics::ModelOutputs& outputs() const { return out_; }
@@ -50,17 +78,48 @@ class ClosedLoop {
 
   const sensors::Imu* imu() const { return imu_.get(); }
   const dynamics::TruthSimulation& truth() const { return truth_; }
+  FdiMonitor* fdi_gyro() { return fdi_gyro_.get(); }
+  FdiMonitor* fdi_accel() { return fdi_accel_.get(); }
+  const FdiMonitor* fdi_gyro() const { return fdi_gyro_.get(); }
+  const FdiMonitor* fdi_accel() const { return fdi_accel_.get(); }
+
+  // Flight software (null / meaningless without an IMU).
+  const gnc::StrapdownNavigator* navigator() const { return nav_.get(); }
+  const gnc::StrapdownNavigator* navigator_without_fdi() const { return nav_nofdi_.get(); }
+  const gnc::OnboardModel* onboard_model() const { return model_.get(); }
+  // The model's predictions for the last tick (before its anchoring) and the fault-tolerant
+  // estimates navigation used.
+  const Eigen::Vector3d& w_model() const { return w_model_; }
+  const Eigen::Vector3d& f_model() const { return f_model_; }
+  const Eigen::Vector3d& w_hat() const { return w_hat_; }
+  const Eigen::Vector3d& f_hat() const { return f_hat_; }
+  // Ticks on which a channel had fewer than 3 trusted sensors and navigation used the
+  // onboard model's prediction instead.
+  long model_substitution_ticks() const { return substitutions_; }
+  // Navigation error against the truth now (zeros without an IMU).
+  NavError nav_error() const;
+  NavError nav_error_without_fdi() const;
 
  private:
+  gnc::FlightState FeedbackState() const;
+
   const Scenario& s_;
   dynamics::TruthSimulation truth_;
   gnc::Guidance guidance_;
   gnc::Autopilot autopilot_;
   std::unique_ptr<sensors::Imu> imu_;
+  std::unique_ptr<FdiMonitor> fdi_gyro_, fdi_accel_;
+  dynamics::Gravity nav_gravity_;
+  std::unique_ptr<gnc::StrapdownNavigator> nav_, nav_nofdi_;
+  std::unique_ptr<gnc::OnboardModel> model_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> ls_gyro_, ls_accel_;  // all-sensor LS pseudo-inverses
   dynamics::ModelOutputs out_;
   dynamics::Command cmd_;
   sensors::ImuSample sample_;
   Eigen::Vector3d w_avg_ = Eigen::Vector3d::Zero(), f_avg_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_model_ = Eigen::Vector3d::Zero(), f_model_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_hat_ = Eigen::Vector3d::Zero(), f_hat_ = Eigen::Vector3d::Zero();
+  long substitutions_ = 0;
   bool has_sample_ = false;
   double dt_, t0_;
   long n_ticks_;

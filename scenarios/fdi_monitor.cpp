@@ -69,10 +69,35 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
   }
 }
 
+void FdiMonitor::Absorption::Push(double t_s, double v) {
+  if (!active || std::isnan(v)) return;
+  if (v > peak) {
+    peak = v;
+    t_peak_s = t_s;
+    t_half_s = -1.0;
+  } else if (t_half_s < 0.0 && v <= 0.5 * peak) {
+    t_half_s = t_s;
+  }
+}
+
+json FdiMonitor::Absorption::Json() const {
+  if (peak < 0.0) return nullptr;
+  return {{"peak", peak}, {"peak_s", t_peak_s},
+          {"half_decay_s", t_half_s < 0.0 ? json(nullptr) : json(t_half_s - t_peak_s)},
+          {"tracked_until", stopped_by.empty() ? "end" : stopped_by}};
+}
+
+void FdiMonitor::AttachToNewDetections(const json& navigation_error) {
+  for (FaultScore& f : scores_) {
+    if (f.new_raw) f.nav_raw = navigation_error;
+    if (f.new_comp) f.nav_comp = navigation_error;
+  }
+}
+
 const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
-                                             const Eigen::Vector3d& truth,
+                                             const Eigen::Vector3d* regressor,
                                              std::vector<dynamics::SimEvent>* events) {
-  const fdi::ChannelOutput& o = channel_.Update(z, &truth);
+  const fdi::ChannelOutput& o = channel_.Update(z, regressor);
   const fdi::ChannelConfig& cfg = channel_.config();
 
   // Scoring, each statistic with the channel's persistence rule on its own. The
@@ -93,15 +118,32 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
       }
     }
   }
+  detected_this_tick_ = false;
   for (FaultScore& f : scores_) {
+    f.new_raw = f.new_comp = false;
     if (t_s < f.spec.onset_s - 1e-9) continue;
     if (f.raw.detected_s < 0.0 && raw_alarm) {
       f.raw.detected_s = t_s;
       f.raw.isolated_sensor = ArgMax(o.fi) + 1;
+      f.new_raw = detected_this_tick_ = true;
     }
     if (f.comp.detected_s < 0.0 && comp_alarm) {
       f.comp.detected_s = t_s;
       f.comp.isolated_sensor = ArgMax(o.fi_star) + 1;
+      f.new_comp = detected_this_tick_ = true;
+    }
+    // This tick's statistics still come from the sensor set at its start.
+    f.abs_raw.Push(t_s, o.fd);
+    if (!comp_settling) f.abs_comp.Push(t_s, o.fd_star);
+    for (Absorption* a : {&f.abs_raw, &f.abs_comp}) {
+      if (!a->active) continue;
+      if (o.reconfigured) {
+        a->active = false;
+        a->stopped_by = "isolation";
+      } else if (t_s >= f.spec.end_s - 1e-9) {
+        a->active = false;
+        a->stopped_by = "fault_end";
+      }
     }
     if (f.isolation_s < 0.0 && o.isolated_sensor >= 0) {
       f.isolation_s = t_s;
@@ -178,7 +220,11 @@ json FdiMonitor::FaultResults() const {
                    {"raw", DetectionJson(f.raw.detected_s, f.raw.isolated_sensor, f.spec.onset_s)},
                    {"compensated", DetectionJson(f.comp.detected_s, f.comp.isolated_sensor, f.spec.onset_s)},
                    {"isolation", f.isolation_s < 0.0 ? json(nullptr)
-                                                     : json({{"t_s", f.isolation_s}, {"sensor", f.isolation_sensor}})}});
+                                                     : json({{"t_s", f.isolation_s}, {"sensor", f.isolation_sensor}})},
+                   {"absorption", {{"raw", f.abs_raw.Json()}, {"compensated", f.abs_comp.Json()}}},
+                   {"navigation_error_at_detection",
+                    {{"raw", f.nav_raw.is_null() ? json(nullptr) : f.nav_raw},
+                     {"compensated", f.nav_comp.is_null() ? json(nullptr) : f.nav_comp}}}});
   }
   return out;
 }

@@ -27,10 +27,14 @@ class FdiMonitor {
   FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& config,
              const std::vector<sensors::FaultSpec>& faults, const std::string& csv_path);
 
-  // One tick: z the sensor outputs, truth the true interval-average rate or specific force
-  // (the regressor when the channel's source is truth).
-  const fdi::ChannelOutput& Update(double t_s, const sensors::VecN& z, const Eigen::Vector3d& truth,
+  // One tick: z the sensor outputs, regressor the external w_hat / f_hat when the channel's
+  // source is truth or model (ignored, may be null, for ls).
+  const fdi::ChannelOutput& Update(double t_s, const sensors::VecN& z, const Eigen::Vector3d* regressor,
                                    std::vector<dynamics::SimEvent>* events);
+  // Faults first detected (by either statistic) on the last Update().
+  bool detected_this_tick() const { return detected_this_tick_; }
+  // Attaches a navigation-error record to the detections of the last Update().
+  void AttachToNewDetections(const nlohmann::json& navigation_error);
   void Flush();
   // {"false_alarms": {...}, "faults": [...], "final": {...}} for summary.json.
   nlohmann::json FalseAlarms() const;
@@ -43,12 +47,26 @@ class FdiMonitor {
     double detected_s = -1.0;
     int isolated_sensor = 0;  // 1-based; 0 none
   };
+  // Absorption of one statistic after a fault's onset: its running peak, and the first
+  // time after the peak at which it has fallen to half of it. Tracked from the onset until
+  // the fault ends or the channel reconfigures (after which the statistic no longer sees
+  // the same sensor set).
+  struct Absorption {
+    double peak = -1.0, t_peak_s = -1.0, t_half_s = -1.0;
+    bool active = true;
+    std::string stopped_by;  // "", "isolation", "fault_end"
+    void Push(double t_s, double v);
+    nlohmann::json Json() const;
+  };
   struct FaultScore {
     int fault_index;          // in the run's fault list
     sensors::FaultSpec spec;
     Detection raw, comp;
     double isolation_s = -1.0;  // the channel's own isolation after onset
     int isolation_sensor = 0;
+    Absorption abs_raw, abs_comp;
+    nlohmann::json nav_raw, nav_comp;  // navigation error at each detection
+    bool new_raw = false, new_comp = false;
   };
   // m-of-N persistence of one statistic (same rule as the channel's decision).
   struct Persistence {
@@ -66,6 +84,7 @@ class FdiMonitor {
   double first_onset_s_;
   long fa_raw_ = 0, fa_comp_ = 0, fa_samples_raw_ = 0, fa_samples_comp_ = 0;
   bool prev_alarm_ = false;
+  bool detected_this_tick_ = false;
   int64_t ticks_since_reset_ = 0;
   fdi::ChannelState prev_state_ = fdi::ChannelState::Nominal;
 };

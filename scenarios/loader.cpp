@@ -693,11 +693,9 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
                  ? fdi::ChannelConfig::Decide::Raw
                  : fdi::ChannelConfig::Decide::Compensated;
   const std::string reg = n.ChoiceOr("regressor", "ls", {"ls", "truth", "model"});
-  if (reg == "model") {
-    n.Child("regressor").Fail("'model' (the onboard dynamics model) is not available yet: use ls or truth");
-  }
-  c.regressor = reg == "ls" ? fdi::ChannelConfig::RegressorSource::Ls
-                            : fdi::ChannelConfig::RegressorSource::Truth;
+  c.regressor = reg == "ls"      ? fdi::ChannelConfig::RegressorSource::Ls
+                : reg == "truth" ? fdi::ChannelConfig::RegressorSource::Truth
+                                 : fdi::ChannelConfig::RegressorSource::Model;
   c.process_noise_a = n.NumberOr("process_noise_a", 0.0, Range::NonNegative());
   c.process_noise_b = n.NumberOr(gyro ? "process_noise_b_rad2_s2" : "process_noise_b_m2_s4", 0.0,
                                  Range::NonNegative());
@@ -721,6 +719,38 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
   }
   n.Finish();
   return spec;
+}
+
+dynamics::Dispersions ReadDispersions(const Node& n) {
+  dynamics::Dispersions d;
+  const Range rel = Range::Open(-1.0, 10.0);
+  d.thrust_scale = n.NumberOr("thrust_scale", 0.0, rel);
+  d.isp_scale = n.NumberOr("isp_scale", 0.0, rel);
+  d.dry_mass_scale = n.NumberOr("dry_mass_scale", 0.0, rel);
+  d.cg_offset_m = n.Vector3Or("cg_offset_m", Vec3::Zero());
+  d.aero_axial_scale = n.NumberOr("aero_axial_scale", 0.0, rel);
+  d.aero_normal_scale = n.NumberOr("aero_normal_scale", 0.0, rel);
+  d.aero_moment_scale = n.NumberOr("aero_moment_scale", 0.0, rel);
+  n.Finish();
+  return d;
+}
+
+void ReadNavigation(const Node& n, Scenario* s) {
+  const std::string fb = n.ChoiceOr("feedback", "navigation", {"navigation", "truth"});
+  s->feedback = fb == "truth" ? Scenario::Feedback::Truth : Scenario::Feedback::Navigation;
+  if (auto a = n.OptionalChild("alignment")) {
+    s->alignment.attitude_rad = a->Vector3Or("attitude_deg", Vec3::Zero()) * dynamics::kDegToRad;
+    s->alignment.position_ned_m = a->Vector3Or("position_ned_m", Vec3::Zero());
+    s->alignment.velocity_ned_m_s = a->Vector3Or("velocity_ned_m_s", Vec3::Zero());
+    if (s->alignment.attitude_rad.norm() > 10.0 * dynamics::kDegToRad) {
+      a->Child("attitude_deg").Fail("alignment errors are small angles: at most 10 deg in all");
+    }
+    a->Finish();
+  }
+  s->navigation.coning_correction = n.BoolOr("coning_correction", true);
+  s->navigation.sculling_correction = n.BoolOr("sculling_correction", true);
+  s->navigation_csv = n.BoolOr("csv", true);
+  n.Finish();
 }
 
 bool DividesEvenly(double rate, double sub_rate) {
@@ -811,11 +841,28 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
     s.imu = ReadImu(*imu, s.tick_rate_hz, &s.imu_csv);
     s.truth.vehicle.imu_position_m = s.imu->position_B_m;
   }
+  s.nominal_vehicle = s.truth.vehicle;
+  if (auto d = root.OptionalChild("dispersions")) {
+    s.dispersions = ReadDispersions(*d);
+    s.truth.vehicle = dynamics::ApplyDispersions(s.nominal_vehicle, s.dispersions);
+  }
+  s.feedback = s.imu ? Scenario::Feedback::Navigation : Scenario::Feedback::Truth;
+  if (auto nav = root.OptionalChild("navigation")) {
+    if (!s.imu) nav->Fail("navigation needs an imu section (without one the flight software flies on truth)");
+    ReadNavigation(*nav, &s);
+  }
+  if (auto m = root.OptionalChild("onboard_model")) {
+    if (!s.imu) m->Fail("the onboard model needs an imu section (it is anchored to the navigation)");
+    s.onboard_model.time_constant_s = m->NumberOr("time_constant_s", 2.0, Range::Closed(0.02, 1e6));
+    m->Finish();
+  }
   if (auto f = root.OptionalChild("fdi")) {
     if (!s.imu) f->Fail("the fdi section needs an imu section");
+    const bool fdi_on = f->BoolOr("enabled", true);
     if (auto g = f->OptionalChild("gyro")) s.fdi_gyro = ReadFdiChannel(*g, *s.imu, true, s.tick_rate_hz);
     if (auto a = f->OptionalChild("accel")) s.fdi_accel = ReadFdiChannel(*a, *s.imu, false, s.tick_rate_hz);
     s.fdi_csv = f->BoolOr("csv", true);
+    if (!fdi_on) s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
     f->Finish();
   }
   if (s.autopilot.enabled && !s.guidance.enabled) {

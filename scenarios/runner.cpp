@@ -85,6 +85,67 @@ void TrajectoryRow(const ModelOutputs& o, std::vector<double>* row) {
   push3(o.wind_ned_m_s);
 }
 
+const std::vector<std::string>& NavigationColumns() {
+  static const std::vector<std::string> cols = {
+      "t_s", "nav_lat_deg", "nav_lon_deg", "nav_alt_m", "nav_v_north_m_s", "nav_v_east_m_s",
+      "nav_v_down_m_s", "nav_yaw_deg", "nav_pitch_deg", "nav_roll_deg",
+      "true_lat_deg", "true_lon_deg", "true_alt_m", "true_v_north_m_s", "true_v_east_m_s",
+      "true_v_down_m_s", "true_yaw_deg", "true_pitch_deg", "true_roll_deg",
+      "err_north_m", "err_east_m", "err_down_m", "err_v_north_m_s", "err_v_east_m_s",
+      "err_v_down_m_s", "err_att_x_deg", "err_att_y_deg", "err_att_z_deg",
+      "err_pos_m", "err_vel_m_s", "err_att_deg",
+      "err_pos_without_fdi_m", "err_vel_without_fdi_m_s", "err_att_without_fdi_deg",
+      "w_hat_x_rad_s", "w_hat_y_rad_s", "w_hat_z_rad_s", "w_model_x_rad_s", "w_model_y_rad_s",
+      "w_model_z_rad_s", "f_hat_x_m_s2", "f_hat_y_m_s2", "f_hat_z_m_s2", "f_model_x_m_s2",
+      "f_model_y_m_s2", "f_model_z_m_s2"};
+  return cols;
+}
+
+// One navigation.csv row at the current tick: the navigated state, the truth, their
+// difference (NavError), the shadow all-sensor navigation's error, and the last tick's
+// fault-tolerant estimates and onboard-model predictions (interval averages).
+void NavigationRow(const ClosedLoop& loop, std::vector<double>* row) {
+  row->clear();
+  const auto push3 = [row](const dynamics::Vec3& v, double k = 1.0) {
+    for (int i = 0; i < 3; ++i) row->push_back(v[i] * k);
+  };
+  const ModelOutputs& o = loop.outputs();
+  const gnc::FlightState n = loop.navigator()->ToFlightState(loop.w_hat());
+  const dynamics::Geodetic g = loop.truth().model().earth().EcefToGeodetic(
+      loop.truth().model().earth().PositionInertialToEcef(n.p_IB_I, n.t_s));
+  const dynamics::Euler321 e = dynamics::Euler321FromRotation(n.R_NB);
+  row->push_back(o.t_s);
+  row->push_back(g.lat_rad * kRadToDeg);
+  row->push_back(g.lon_rad * kRadToDeg);
+  row->push_back(g.alt_m);
+  push3(n.v_ned_m_s);
+  row->push_back(e.yaw_rad * kRadToDeg);
+  row->push_back(e.pitch_rad * kRadToDeg);
+  row->push_back(e.roll_rad * kRadToDeg);
+  row->push_back(o.geodetic.lat_rad * kRadToDeg);
+  row->push_back(o.geodetic.lon_rad * kRadToDeg);
+  row->push_back(o.geodetic.alt_m);
+  push3(o.v_ned_m_s);
+  row->push_back(o.euler.yaw_rad * kRadToDeg);
+  row->push_back(o.euler.pitch_rad * kRadToDeg);
+  row->push_back(o.euler.roll_rad * kRadToDeg);
+  const NavError err = loop.nav_error();
+  const NavError err0 = loop.nav_error_without_fdi();
+  push3(err.position_ned_m);
+  push3(err.velocity_ned_m_s);
+  push3(err.attitude_rad, kRadToDeg);
+  row->push_back(err.position_ned_m.norm());
+  row->push_back(err.velocity_ned_m_s.norm());
+  row->push_back(err.attitude_rad.norm() * kRadToDeg);
+  row->push_back(err0.position_ned_m.norm());
+  row->push_back(err0.velocity_ned_m_s.norm());
+  row->push_back(err0.attitude_rad.norm() * kRadToDeg);
+  push3(loop.w_hat());
+  push3(loop.w_model());
+  push3(loop.f_hat());
+  push3(loop.f_model());
+}
+
 json FinalState(const ModelOutputs& o) {
   return {{"t_s", o.t_s},
           {"lat_deg", o.geodetic.lat_rad * kRadToDeg},
@@ -140,11 +201,10 @@ bool AllFinite(const double* y, std::size_t n) {
 RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
-  ClosedLoop loop(s);
-  const dynamics::TruthSimulation& truth = loop.truth();
-
   output::CreateDirectories(options.out_dir);
   const std::string dir = options.out_dir + "/";
+  ClosedLoop loop(s, options.out_dir);
+  const dynamics::TruthSimulation& truth = loop.truth();
   output::CsvWriter traj(dir + "trajectory.csv", TrajectoryColumns());
   output::EventWriter events_out(dir + "events.csv");
   std::unique_ptr<output::KmlWriter> kml;
@@ -153,19 +213,13 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   std::unique_ptr<output::CsvWriter> imu_csv;
   std::vector<double> imu_row;
   if (imu && s.imu_csv) imu_csv = std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu));
-  // FDI channels on the IMU's axes (body frame) with its noise and error sigmas.
-  std::unique_ptr<FdiMonitor> fdi_gyro, fdi_accel;
-  auto make_monitor = [&](sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec) {
-    std::unique_ptr<FdiMonitor> m;
-    if (!spec.enabled || !imu) return m;
-    const fdi::ChannelConfig c = MakeChannelConfig(spec.config, kind, *imu, *s.imu);
-    const std::string path = s.fdi_csv ? dir + "fdi_" + sensors::ToString(kind) + ".csv" : "";
-    m = std::make_unique<FdiMonitor>(kind, c, s.imu->faults, path);
-    return m;
-  };
-  fdi_gyro = make_monitor(sensors::SensorKind::Gyro, s.fdi_gyro);
-  fdi_accel = make_monitor(sensors::SensorKind::Accel, s.fdi_accel);
-
+  FdiMonitor* fdi_gyro = loop.fdi_gyro();
+  FdiMonitor* fdi_accel = loop.fdi_accel();
+  std::unique_ptr<output::CsvWriter> nav_csv;
+  std::vector<double> nav_row;
+  if (loop.navigator() && s.navigation_csv) {
+    nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns());
+  }
   json summary;
   summary["scenario"] = s.name;
   summary["source"] = s.source;
@@ -198,6 +252,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   auto record = [&](const ModelOutputs& o) {
     TrajectoryRow(o, &row);
     traj.Row(row);
+    if (nav_csv) {
+      NavigationRow(loop, &nav_row);
+      nav_csv->Row(nav_row);
+    }
     if (kml) kml->Point(o.geodetic.lon_rad * kRadToDeg, o.geodetic.lat_rad * kRadToDeg, o.geodetic.alt_m);
   };
   auto track = [&](const ModelOutputs& o) {
@@ -227,8 +285,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       loop.Step(&new_events);
       if (loop.has_sample()) {
         const sensors::ImuSample& sample = loop.sample();
-        if (fdi_gyro) fdi_gyro->Update(sample.t_s, sample.z_gyro, loop.w_avg(), &new_events);
-        if (fdi_accel) fdi_accel->Update(sample.t_s, sample.z_accel, loop.f_avg(), &new_events);
+        for (FdiMonitor* m : {fdi_gyro, fdi_accel}) {
+          if (m && m->detected_this_tick()) m->AttachToNewDetections(NavErrorJson(loop.nav_error()));
+        }
         if (imu_csv) {
           const Eigen::Vector3d& w = loop.w_avg();
           const Eigen::Vector3d& f = loop.f_avg();
@@ -257,6 +316,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   }
   if (options.progress) std::fprintf(stderr, "\r%60s\r", "");
   traj.Flush();
+  if (nav_csv) nav_csv->Flush();
   if (imu_csv) imu_csv->Flush();
   if (fdi_gyro) fdi_gyro->Flush();
   if (fdi_accel) fdi_accel->Flush();
@@ -278,11 +338,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   summary["events"] = events;
   if (fdi_gyro || fdi_accel) {
     json faults = json::array(), fa = json::object(), fin = json::object();
-    for (const FdiMonitor* m : {fdi_gyro.get(), fdi_accel.get()}) {
+    for (const FdiMonitor* m : {fdi_gyro, fdi_accel}) {
       if (m == nullptr) continue;
-      const std::string ch = sensors::ToString(m->channel().config().H.rows() > 0 && m == fdi_gyro.get()
-                                                   ? sensors::SensorKind::Gyro
-                                                   : sensors::SensorKind::Accel);
+      const std::string ch = sensors::ToString(m == fdi_gyro ? sensors::SensorKind::Gyro
+                                                             : sensors::SensorKind::Accel);
       for (const auto& f : m->FaultResults()) faults.push_back(f);
       fa[ch] = m->FalseAlarms();
       fin[ch] = m->FinalState();
@@ -291,6 +350,22 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     summary["false_alarms"] = fa;
     summary["fdi"] = fin;
   }
+  if (loop.navigator()) {
+    summary["navigation"] = {
+        {"feedback", s.feedback == Scenario::Feedback::Truth ? "truth" : "navigation"},
+        {"onboard_model_time_constant_s", s.onboard_model.time_constant_s},
+        {"end_error", NavErrorJson(loop.nav_error())},
+        {"end_error_without_fdi", NavErrorJson(loop.nav_error_without_fdi())},
+        {"model_substitution_ticks", loop.model_substitution_ticks()},
+        {"without_fdi_note", "a shadow navigation from all sensors (plain least squares, no FDI) on the same flight"}};
+  }
+  summary["dispersions"] = {{"thrust_scale", s.dispersions.thrust_scale},
+                            {"isp_scale", s.dispersions.isp_scale},
+                            {"dry_mass_scale", s.dispersions.dry_mass_scale},
+                            {"cg_offset_m", {s.dispersions.cg_offset_m.x(), s.dispersions.cg_offset_m.y(), s.dispersions.cg_offset_m.z()}},
+                            {"aero_axial_scale", s.dispersions.aero_axial_scale},
+                            {"aero_normal_scale", s.dispersions.aero_normal_scale},
+                            {"aero_moment_scale", s.dispersions.aero_moment_scale}};
   summary["final_state"] = FinalState(loop.outputs());
   summary["extremes"] = extremes;
   const auto st = truth.stats();

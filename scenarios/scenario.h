@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/dispersions.h"
 #include "dynamics/truth_simulation.h"
 #include "gnc/autopilot.h"
 #include "gnc/guidance.h"
+#include "gnc/navigation.h"
+#include "gnc/onboard_model.h"
 #include "fdi/channel.h"
 #include "sensors/imu.h"
 
@@ -45,6 +48,21 @@ struct Scenario {
   };
   FdiChannelSpec fdi_gyro, fdi_accel;
   bool fdi_csv = true;   // write fdi_gyro.csv / fdi_accel.csv
+
+  // The flight software's navigation (runs whenever there is an IMU) and what guidance and
+  // the autopilot fly on: the navigation solution and the onboard model's vehicle
+  // knowledge (default with an IMU), or the truth (debug; the only choice without an IMU).
+  enum class Feedback { Truth, Navigation };
+  Feedback feedback = Feedback::Truth;
+  gnc::AlignmentErrors alignment;
+  gnc::NavigationOptions navigation;
+  bool navigation_csv = true;  // write navigation.csv (at the trajectory rate)
+  gnc::OnboardModelParams onboard_model;
+
+  // truth.vehicle = ApplyDispersions(nominal_vehicle, dispersions); the onboard model
+  // believes in nominal_vehicle.
+  dynamics::VehicleParams nominal_vehicle;
+  dynamics::Dispersions dispersions;
 };
 
 // Parses and validates a scenario. `file` names the source in messages; `overrides` are

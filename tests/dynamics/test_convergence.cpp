@@ -63,7 +63,10 @@ Flight Fly(double tighten) {
                 ip.rel_tol / tighten, ip.abs_tol_position_m / tighten,
                 ip.abs_tol_velocity_m_s / tighten, ip.abs_tol_attitude / tighten,
                 ip.abs_tol_rate_rad_s / tighten, ip.abs_tol_mass_kg / tighten);
-  std::vector<std::string> overrides{"output.kml=false"};
+  // On truth feedback: flown on navigation, the IMU's noise enters the control loop and
+  // the flights at different tolerances differ by more than the integration error (the
+  // closed loop amplifies round-off-sized increments differences; this test is about CVODE).
+  std::vector<std::string> overrides{"output.kml=false", "navigation.feedback=truth"};
   std::string all(buf);
   for (std::size_t a = 0, b; a < all.size(); a = b + 1) {
     b = all.find('|', a);

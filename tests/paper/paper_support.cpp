@@ -141,10 +141,12 @@ fdi::VecN TrueB1(const fdi::Channel& ch, const sensors::Imu& imu, sensors::Senso
 }
 
 long FlyWhiteBox(const scenarios::Scenario& s, std::vector<ProbeImu>* probes) {
-  // The flight's own closed loop (the same tick as the runner's), without its IMU: the
-  // probe IMUs sample the same truth with their own configurations.
+  // The flight's own closed loop (the same tick as the runner's), without its IMU and so
+  // flown on truth (the runner's flight on navigation differs by the navigation errors
+  // only): the probe IMUs sample the same truth with their own configurations.
   scenarios::Scenario flight = s;
   flight.imu.reset();
+  flight.feedback = scenarios::Scenario::Feedback::Truth;
   scenarios::ClosedLoop loop(flight);
   for (ProbeImu& p : *probes) {
     p.imu = std::make_unique<sensors::Imu>(p.config, scenarios::ImuSeed(s.seed));

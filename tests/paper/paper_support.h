@@ -73,8 +73,8 @@ struct ProbeImu {
   std::unique_ptr<sensors::Imu> imu;  // built by the flight (same seed as the runner's)
 };
 
-// Flies scenario `s` exactly as RunScenario does (same truth, guidance, autopilot, IMU seed
-// DeriveSeed(s.seed, 0x1AB5)), sampling every probe IMU on the same truth every tick and
+// Flies scenario `s` as RunScenario does (same truth, guidance, autopilot, IMU seed
+// DeriveSeed(s.seed, 0x1AB5)) but on truth feedback, sampling every probe IMU on the same truth every tick and
 // feeding its channels (truth-regressor channels get the true interval average, as the
 // runner's monitors do). Returns the number of IMU ticks.
 long FlyWhiteBox(const scenarios::Scenario& s, std::vector<ProbeImu>* probes);

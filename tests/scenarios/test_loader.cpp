@@ -676,3 +676,62 @@ TEST(ScenarioLoaderFile, ErrorNamesThePath) {
 
 }  // namespace
 }  // namespace rocketsim::scenarios
+
+namespace rocketsim::scenarios {
+namespace {
+
+// Issue 5 keys: navigation, onboard model, dispersions, FDI master switch, the model
+// regressor.
+TEST(ScenarioLoaderClosedLoop, DefaultsAndValues) {
+  const Scenario s = LoadScenario(Nominal(), kFile);
+  EXPECT_EQ(s.feedback, Scenario::Feedback::Navigation);  // an imu section: fly on navigation
+  EXPECT_FALSE(s.dispersions.any());
+  EXPECT_DOUBLE_EQ(s.onboard_model.time_constant_s, 2.0);
+  const Scenario c = LoadScenario(Compact({}), kFile);
+  EXPECT_EQ(c.feedback, Scenario::Feedback::Truth);  // no imu: truth is the only source
+  const Scenario d = LoadScenario(
+      Nominal(), kFile,
+      {"navigation.feedback=truth", "navigation.alignment.attitude_deg=[0.1, -0.2, 0.3]",
+       "dispersions.thrust_scale=0.02", "dispersions.cg_offset_m=[0.1, 0, 0]",
+       "onboard_model.time_constant_s=5"});
+  EXPECT_EQ(d.feedback, Scenario::Feedback::Truth);
+  EXPECT_NEAR(d.alignment.attitude_rad.y(), -0.2 * dynamics::kDegToRad, 1e-15);
+  EXPECT_DOUBLE_EQ(d.onboard_model.time_constant_s, 5.0);
+  // The truth is dispersed, the onboard model's nominal vehicle is not.
+  EXPECT_DOUBLE_EQ(d.truth.vehicle.stages[0].engine->thrust_vac_N,
+                   1.02 * d.nominal_vehicle.stages[0].engine->thrust_vac_N);
+  EXPECT_DOUBLE_EQ(d.truth.vehicle.stages[1].dry.cg_m.x(), d.nominal_vehicle.stages[1].dry.cg_m.x() + 0.1);
+  const Scenario m = LoadScenarioFile("paper_no_fault", {"fdi.gyro.regressor=model"});
+  EXPECT_EQ(m.fdi_gyro.config.regressor, fdi::ChannelConfig::RegressorSource::Model);
+  const Scenario off = LoadScenarioFile("paper_no_fault", {"fdi.enabled=false"});
+  EXPECT_FALSE(off.fdi_gyro.enabled);
+  EXPECT_FALSE(off.fdi_accel.enabled);
+}
+
+TEST(ScenarioLoaderClosedLoop, BadInputNamesKeyAndRule) {
+  struct Case {
+    std::string set, key, rule;
+  };
+  const std::vector<Case> cases = {
+      {"navigation.feedback=estimates", "navigation.feedback", "must be one of"},
+      {"navigation.alignment.attitude_deg=[20, 0, 0]", "navigation.alignment.attitude_deg", "at most 10 deg"},
+      {"navigation.alignment.heading=1", "navigation.alignment.heading", "unknown key"},
+      {"dispersions.thrust_scale=-1", "dispersions.thrust_scale", "must be in (-1, 10)"},
+      {"dispersions.cg_offset_m=[0, 0]", "dispersions.cg_offset_m", ""},
+      {"dispersions.mass_scale=0.1", "dispersions.mass_scale", "unknown key"},
+      {"onboard_model.time_constant_s=0", "onboard_model.time_constant_s", "must be in [0.02, "},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    const InputError e = Reject(Nominal(), {c.set});
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(e.rule().find(c.rule), std::string::npos) << e.rule();
+  }
+  // Without an imu there is nothing to navigate with.
+  const InputError e = Reject(Compact({}), {"navigation.feedback=navigation"});
+  EXPECT_EQ(e.key(), "navigation") << e.what();
+  EXPECT_NE(e.rule().find("needs an imu section"), std::string::npos) << e.rule();
+}
+
+}  // namespace
+}  // namespace rocketsim::scenarios
