@@ -3,6 +3,7 @@
 //   rocketsim check SCENARIO [--set ...]
 //   rocketsim list
 //   rocketsim plot RUN_DIR [--out DIR]
+//   rocketsim compare RUN_DIR... [--out DIR] [--raw] [--tmin T] [--tmax T]
 // Exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure (outputs kept,
 // summary.json marked failed).
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "scenarios/yaml_reader.h"
 
 extern const char* const kPlotScript;  // output/plots/plot_run.py, embedded at build time
+extern const char* const kCompareScript;  // output/plots/compare_runs.py, embedded at build time
 
 namespace {
 
@@ -45,6 +48,57 @@ int Plot(const std::string& run_dir, const std::string& out) {
     return 2;
   }
   std::fputs(kPlotScript, p);
+  const int status = pclose(p);
+  if (status == -1 || !WIFEXITED(status)) return 2;
+  return WEXITSTATUS(status);
+}
+
+// `rocketsim compare`: checks the run directories, then runs the embedded compare script
+// with Debian's /usr/bin/python3 (as Plot does). Returns the exit status.
+int Compare(const std::vector<std::string>& run_dirs, const std::string& out, bool raw,
+            const CLI::Option* tmin_opt, double tmin, const CLI::Option* tmax_opt, double tmax) {
+  namespace fs = std::filesystem;
+  for (const auto& d : run_dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) {
+      std::cerr << "rocketsim compare: run directory not found: " << d << "\n";
+      return 2;
+    }
+    if (!fs::is_regular_file(fs::path(d) / "summary.json", ec)) {
+      std::cerr << "rocketsim compare: no summary.json in " << d
+                << " (not a rocketsim run directory?)\n";
+      return 2;
+    }
+  }
+  const char* python = "/usr/bin/python3";
+  if (access(python, X_OK) != 0) {
+    std::cerr << "rocketsim compare: " << python
+              << " not found: apt-get install python3 python3-matplotlib\n";
+    return 2;
+  }
+  auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  auto number = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::string cmd = std::string(python) + " -";
+  if (!out.empty()) cmd += " --out " + quote(out);
+  if (raw) cmd += " --raw";
+  if (tmin_opt->count() > 0) cmd += " --tmin " + number(tmin);
+  if (tmax_opt->count() > 0) cmd += " --tmax " + number(tmax);
+  cmd += " --";  // run directories may start with '-'
+  for (const auto& d : run_dirs) cmd += " " + quote(d);
+  FILE* p = popen(cmd.c_str(), "w");
+  if (p == nullptr) {
+    std::cerr << "rocketsim compare: cannot start " << python << "\n";
+    return 2;
+  }
+  std::fputs(kCompareScript, p);
   const int status = pclose(p);
   if (status == -1 || !WIFEXITED(status)) return 2;
   return WEXITSTATUS(status);
@@ -96,6 +150,24 @@ int main(int argc, char** argv) {
   plot->add_option("run_dir", plot_dir, "Run directory written by rocketsim run")->required();
   plot->add_option("--out", plot_out, "Where to write the PNGs (default: RUN_DIR/plots)");
 
+  std::vector<std::string> compare_dirs;
+  std::string compare_out;
+  bool compare_raw = false;
+  double compare_tmin = 0.0, compare_tmax = 0.0;
+  auto* compare = app.add_subcommand(
+      "compare", "Overlay FD*(t) of several runs of one fault scenario (e.g. one per FDI "
+                 "regressor) and print their detection delays");
+  compare->add_option("run_dirs", compare_dirs, "Run directories written by rocketsim run")
+      ->required()
+      ->expected(1, -1);
+  compare->add_option("--out", compare_out,
+                      "Where to write compare_<channel>.png (default: FIRST_RUN_DIR/compare)");
+  compare->add_flag("--raw", compare_raw, "Also draw the uncompensated FD(t) of the first run");
+  auto* compare_tmin_opt = compare->add_option("--tmin", compare_tmin, "Time axis start [s]")
+                               ->check(CLI::Range(-1e9, 1e9));
+  auto* compare_tmax_opt = compare->add_option("--tmax", compare_tmax, "Time axis end [s]")
+                               ->check(CLI::Range(-1e9, 1e9));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -105,6 +177,10 @@ int main(int argc, char** argv) {
 
   using rocketsim::scenarios::InputError;
   if (plot->parsed()) return Plot(plot_dir, plot_out);
+  if (compare->parsed()) {
+    return Compare(compare_dirs, compare_out, compare_raw, compare_tmin_opt, compare_tmin,
+                   compare_tmax_opt, compare_tmax);
+  }
   if (list->parsed()) {
     for (const auto& n : rocketsim::scenarios::EmbeddedScenarioNames()) std::cout << n << "\n";
     return 0;
