@@ -1,6 +1,7 @@
 #include "scenarios/closed_loop.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace rocketsim::scenarios {
@@ -143,6 +144,24 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir)
 
 ClosedLoop::~ClosedLoop() = default;
 
+void ClosedLoop::AddMonitors(const std::vector<Scenario::FdiChannelSpec>& gyro,
+                             const std::vector<Scenario::FdiChannelSpec>& accel) {
+  if (!imu_) throw std::invalid_argument("FDI monitors need an IMU");
+  for (std::size_t i = 0; i < gyro.size() || i < accel.size(); ++i) {
+    for (const bool g : {true, false}) {
+      const auto& specs = g ? gyro : accel;
+      auto& out = g ? extra_gyro_ : extra_accel_;
+      const auto kind = g ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel;
+      std::unique_ptr<FdiMonitor> m;
+      if (i < specs.size() && specs[i].enabled) {
+        m = std::make_unique<FdiMonitor>(kind, MakeChannelConfig(specs[i].config, kind, *imu_, *s_.imu),
+                                         s_.imu->faults, "");
+      }
+      out.push_back(std::move(m));
+    }
+  }
+}
+
 gnc::FlightState ClosedLoop::FeedbackState() const {
   if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(out_);
   return nav_->ToFlightState(w_hat_);
@@ -195,6 +214,13 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
       fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_), events);
       f_hat_ = fdi_accel_->channel().output().w_ls;
     }
+    for (auto& m : extra_gyro_) {
+      if (m) m->Update(sample_.t_s, sample_.z_gyro, Regressor(*m, w_avg_, w_model_), &scratch_events_);
+    }
+    for (auto& m : extra_accel_) {
+      if (m) m->Update(sample_.t_s, sample_.z_accel, Regressor(*m, f_avg_, f_model_), &scratch_events_);
+    }
+    scratch_events_.clear();
     // Fewer than 3 trusted sensors: navigation coasts on the onboard model, which then
     // runs without its anchor on that channel.
     const bool w_sub = !w_hat_.allFinite(), f_sub = !f_hat_.allFinite();

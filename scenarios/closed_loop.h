@@ -83,6 +83,15 @@ class ClosedLoop {
   const FdiMonitor* fdi_gyro() const { return fdi_gyro_.get(); }
   const FdiMonitor* fdi_accel() const { return fdi_accel_.get(); }
 
+  // Extra FDI configurations watching the same sensor stream (Monte Carlo comparisons,
+  // paired on the same flight): they never affect the flight. Call before the first Step();
+  // needs an IMU. Their regressors come from the same onboard model and truth.
+  void AddMonitors(const std::vector<Scenario::FdiChannelSpec>& gyro,
+                   const std::vector<Scenario::FdiChannelSpec>& accel);
+  // Monitor i of AddMonitors (null where that channel was disabled).
+  const FdiMonitor* monitor_gyro(std::size_t i) const { return extra_gyro_[i].get(); }
+  const FdiMonitor* monitor_accel(std::size_t i) const { return extra_accel_[i].get(); }
+
   // Flight software (null / meaningless without an IMU).
   const gnc::StrapdownNavigator* navigator() const { return nav_.get(); }
   const gnc::StrapdownNavigator* navigator_without_fdi() const { return nav_nofdi_.get(); }
@@ -109,6 +118,7 @@ class ClosedLoop {
   gnc::Autopilot autopilot_;
   std::unique_ptr<sensors::Imu> imu_;
   std::unique_ptr<FdiMonitor> fdi_gyro_, fdi_accel_;
+  std::vector<std::unique_ptr<FdiMonitor>> extra_gyro_, extra_accel_;
   dynamics::Gravity nav_gravity_;
   std::unique_ptr<gnc::StrapdownNavigator> nav_, nav_nofdi_;
   std::unique_ptr<gnc::OnboardModel> model_;
@@ -120,6 +130,7 @@ class ClosedLoop {
   Eigen::Vector3d w_model_ = Eigen::Vector3d::Zero(), f_model_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_hat_ = Eigen::Vector3d::Zero(), f_hat_ = Eigen::Vector3d::Zero();
   long substitutions_ = 0;
+  std::vector<dynamics::SimEvent> scratch_events_;  // the extra monitors' events (dropped)
   bool has_sample_ = false;
   double dt_, t0_;
   long n_ticks_;

@@ -69,13 +69,26 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
   }
 }
 
-void FdiMonitor::Absorption::Push(double t_s, double v) {
-  if (!active || std::isnan(v)) return;
-  if (v > peak) {
-    peak = v;
+void FdiMonitor::Absorption::Push(double t_s, double v, double threshold) {
+  // On the moving average of the last kWindow samples (a single chi-square sample halves
+  // by chance all the time). Armed when that average first exceeds the threshold after
+  // the onset (a ramp starts inside the noise: its peak is the one it reaches once
+  // visible). Frozen once it has fallen to half its peak: that is this fault's absorption
+  // time; later peaks (the trajectory changing what is left unabsorbed) do not count.
+  if (!active || std::isnan(v) || t_half_s >= 0.0) return;
+  sum += v - ring[static_cast<std::size_t>(count % kWindow)];
+  ring[static_cast<std::size_t>(count % kWindow)] = v;
+  ++count;
+  if (count < kWindow) return;
+  const double m = sum / kWindow;
+  if (!armed) {
+    if (!(m > threshold)) return;
+    armed = true;
+  }
+  if (m > peak) {
+    peak = m;
     t_peak_s = t_s;
-    t_half_s = -1.0;
-  } else if (t_half_s < 0.0 && v <= 0.5 * peak) {
+  } else if (m <= 0.5 * peak) {
     t_half_s = t_s;
   }
 }
@@ -108,6 +121,19 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   if (o.reconfigured && cfg.reset_on_reconfiguration) ticks_since_reset_ = 0;
   const bool raw_alarm = raw_p_.Push(o.alarm_raw, cfg.persistence_m, cfg.persistence_n);
   const bool comp_alarm = comp_p_.Push(o.alarm_comp && !comp_settling, cfg.persistence_m, cfg.persistence_n);
+  {
+    const bool raw = cfg.decide == fdi::ChannelConfig::Decide::Raw;
+    const double stat = raw ? o.fd : o.fd_star;
+    if (!std::isnan(stat) && (raw || !comp_settling) && o.threshold > 0.0) {
+      const double r = stat / o.threshold;
+      if (t_s < first_onset_s_ - 1e-9) {
+        peak_ff_ = std::max(peak_ff_, r);
+      } else if (after_open_ && t_s <= first_onset_s_ + 10.0 + 1e-9) {
+        peak_after_ = std::max(peak_after_, r);
+      }
+    }
+    if (t_s >= first_onset_s_ - 1e-9 && o.reconfigured) after_open_ = false;
+  }
   if (t_s < first_onset_s_ - 1e-9) {
     if (!std::isnan(o.fd)) {
       ++fa_samples_raw_;
@@ -133,8 +159,8 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
       f.new_comp = detected_this_tick_ = true;
     }
     // This tick's statistics still come from the sensor set at its start.
-    f.abs_raw.Push(t_s, o.fd);
-    if (!comp_settling) f.abs_comp.Push(t_s, o.fd_star);
+    f.abs_raw.Push(t_s, o.fd, o.threshold);
+    if (!comp_settling) f.abs_comp.Push(t_s, o.fd_star, o.threshold);
     for (Absorption* a : {&f.abs_raw, &f.abs_comp}) {
       if (!a->active) continue;
       if (o.reconfigured) {
@@ -227,6 +253,21 @@ json FdiMonitor::FaultResults() const {
                      {"compensated", f.nav_comp.is_null() ? json(nullptr) : f.nav_comp}}}});
   }
   return out;
+}
+
+FdiMonitor::CampaignFigures FdiMonitor::Figures() const {
+  CampaignFigures f;
+  const bool raw = channel_.config().decide == fdi::ChannelConfig::Decide::Raw;
+  f.fa_samples = raw ? fa_raw_ : fa_comp_;
+  f.samples = raw ? fa_samples_raw_ : fa_samples_comp_;
+  f.peak_fault_free = peak_ff_;
+  f.peak_after_fault = peak_after_;
+  if (!scores_.empty()) {
+    const FaultScore& s = scores_.front();
+    f.detected_s = raw ? s.raw.detected_s : s.comp.detected_s;
+    f.isolated_sensor = s.isolation_sensor;
+  }
+  return f;
 }
 
 json FdiMonitor::FinalState() const {

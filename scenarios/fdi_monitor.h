@@ -6,6 +6,7 @@
 // the per-sample false alarms of each statistic before the first fault of the channel.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -40,6 +41,19 @@ class FdiMonitor {
   nlohmann::json FalseAlarms() const;
   nlohmann::json FaultResults() const;
   nlohmann::json FinalState() const;
+
+  // Campaign figures of the channel's DECISION statistic (the configured one, persistence
+  // applied for detection). Fault-free part: before the channel's first fault onset (the
+  // whole flight without one), compensated decisions only once settled.
+  struct CampaignFigures {
+    long fa_samples = 0, samples = 0;   // alarm samples, decision samples (fault-free part)
+    double peak_fault_free = 0.0;       // max statistic / threshold, fault-free part
+    double peak_after_fault = -1.0;     // max statistic / threshold in [onset, onset + 10 s]
+                                        // until the channel reconfigures (-1: no fault)
+    double detected_s = -1.0;           // first fault: decision detection time (-1: none)
+    int isolated_sensor = 0;            // first fault: first isolation after onset (1-based)
+  };
+  CampaignFigures Figures() const;
   const fdi::Channel& channel() const { return channel_; }
 
  private:
@@ -47,15 +61,20 @@ class FdiMonitor {
     double detected_s = -1.0;
     int isolated_sensor = 0;  // 1-based; 0 none
   };
-  // Absorption of one statistic after a fault's onset: its running peak, and the first
-  // time after the peak at which it has fallen to half of it. Tracked from the onset until
+  // Absorption of one statistic after a fault's onset, on its 50-sample moving average:
+  // from the first tick that average exceeds the threshold, its running peak, and the
+  // first time after the peak at which it has fallen to half of it (then frozen). Tracked from the onset until
   // the fault ends or the channel reconfigures (after which the statistic no longer sees
   // the same sensor set).
   struct Absorption {
     double peak = -1.0, t_peak_s = -1.0, t_half_s = -1.0;
-    bool active = true;
+    static constexpr long kWindow = 50;  // moving-average length [samples]
+    std::array<double, kWindow> ring{};
+    double sum = 0.0;
+    long count = 0;
+    bool active = true, armed = false;
     std::string stopped_by;  // "", "isolation", "fault_end"
-    void Push(double t_s, double v);
+    void Push(double t_s, double v, double threshold);
     nlohmann::json Json() const;
   };
   struct FaultScore {
@@ -85,6 +104,8 @@ class FdiMonitor {
   long fa_raw_ = 0, fa_comp_ = 0, fa_samples_raw_ = 0, fa_samples_comp_ = 0;
   bool prev_alarm_ = false;
   bool detected_this_tick_ = false;
+  double peak_ff_ = 0.0, peak_after_ = -1.0;
+  bool after_open_ = true;
   int64_t ticks_since_reset_ = 0;
   fdi::ChannelState prev_state_ = fdi::ChannelState::Nominal;
 };

@@ -49,15 +49,26 @@ void BM_AscentNominalFlight(benchmark::State& state) {
 }
 BENCHMARK(BM_AscentNominalFlight)->ArgName("imu")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
-// The paper scenario: truth, IMU at 100 Hz and both FDI channels (raw and compensated GLT,
-// 12-state filters) every tick. state.range(0): 1 = fdi_gyro.csv / fdi_accel.csv written
-// every tick (as shipped), 0 = without the per-tick FDI files.
+// The closed-loop paper scenario: truth, IMU at 100 Hz, both FDI channels (raw and
+// compensated GLT, 12-state filters), strapdown navigation (plus the shadow all-sensor one)
+// and the onboard model every tick, guidance and autopilot on the navigation solution.
+// state.range(0): 1 = fdi_gyro.csv / fdi_accel.csv written every tick (as shipped), 0 =
+// without the per-tick FDI files (navigation.csv at 10 Hz stays).
 void BM_PaperFlight(benchmark::State& state) {
   auto s = LoadScenarioFile("paper_accel_step");
   s.fdi_csv = state.range(0) != 0;
   FlyEachIteration(state, s, "paper");
 }
 BENCHMARK(BM_PaperFlight)->ArgName("fdi_csv")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
+// The same without the per-tick FDI files, flown on truth (feedback: truth; navigation and
+// the onboard model still run): what the flight software on estimates costs on top.
+void BM_PaperFlightOnTruth(benchmark::State& state) {
+  auto s = LoadScenarioFile("paper_accel_step", {"navigation.feedback=truth"});
+  s.fdi_csv = false;
+  FlyEachIteration(state, s, "paper_truth");
+}
+BENCHMARK(BM_PaperFlightOnTruth)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 void BM_RhsEvaluation(benchmark::State& state) {
   const auto s = LoadScenarioFile("ascent_nominal");

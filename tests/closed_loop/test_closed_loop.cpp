@@ -275,3 +275,56 @@ TEST(OnboardModel, DispersedTruthStaysInsideTheDocumentedBound) {
 }
 
 }  // namespace
+
+namespace {
+
+// The regressor comparison of issue 5 on the soft (ramp) faults of the analysis scenarios
+// (dispersed truth, Table 1 errors, seed 1), FDI in the loop with isolation. Measured and
+// checked here (docs/closed_loop.md discusses them):
+//  - ls and the truth oracle detect on the same tick: the least-squares regressor's error
+//    is at the sensor-noise level, so there is nothing for the oracle to gain;
+//  - accelerometer ramp (0.01 mg/s from 40 s): model detects 0.74 s LATER than ls (3.08 s
+//    against 2.34 s after onset): the dispersed truth leaves the model's specific force
+//    0.06 m/s^2 rms off, which the compensation turns into residual that is not fault;
+//  - gyro ramp (0.02 deg/h/s): model detects 0.08 s earlier (2.87 s against 2.95 s).
+//  In every case the first isolation is the faulty sensor 1.
+struct Detection {
+  double delay_s = -1;
+  int isolated = 0;
+};
+Detection FlyRamp(const std::string& scenario, const std::string& channel, const std::string& regressor) {
+  const Scenario s = LoadScenarioFile(scenario, {"fdi." + channel + ".regressor=" + regressor});
+  ClosedLoop loop(s);
+  Fly(&loop);
+  const auto* m = channel == "gyro" ? loop.fdi_gyro() : loop.fdi_accel();
+  const nlohmann::json r = m->FaultResults();
+  Detection d;
+  if (r.size() != 1 || r[0]["compensated"]["delay_s"].is_null()) return d;
+  d.delay_s = r[0]["compensated"]["delay_s"].get<double>();
+  d.isolated = r[0]["isolation"].is_null() ? 0 : r[0]["isolation"]["sensor"].get<int>();
+  return d;
+}
+
+TEST(RegressorComparison, LsModelTruthOnRampFaults) {
+  struct Case {
+    std::string scenario, channel;
+    double model_minus_ls_s;
+  };
+  for (const Case& c : {Case{"analysis_accel_ramp", "accel", 0.74}, Case{"analysis_gyro_ramp", "gyro", -0.08}}) {
+    SCOPED_TRACE(c.scenario);
+    const Detection ls = FlyRamp(c.scenario, c.channel, "ls");
+    const Detection model = FlyRamp(c.scenario, c.channel, "model");
+    const Detection truth = FlyRamp(c.scenario, c.channel, "truth");
+    std::printf("  %s: delay ls %.2f s, model %.2f s, truth %.2f s\n", c.scenario.c_str(), ls.delay_s,
+                model.delay_s, truth.delay_s);
+    ASSERT_GE(ls.delay_s, 0.0);
+    ASSERT_GE(model.delay_s, 0.0);
+    EXPECT_NEAR(ls.delay_s, truth.delay_s, 0.011);
+    EXPECT_NEAR(model.delay_s - ls.delay_s, c.model_minus_ls_s, 0.05);
+    EXPECT_EQ(ls.isolated, 1);
+    EXPECT_EQ(model.isolated, 1);
+    EXPECT_EQ(truth.isolated, 1);
+  }
+}
+
+}  // namespace
