@@ -6,6 +6,7 @@ packages=(
   libsundials-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libboost-dev libgtest-dev libbenchmark-dev
   python3-matplotlib
+  libopenmpi-dev openmpi-bin  # optional (CMake ROCKETSIM_MPI): mpirun support
 )
 missing=()
 for p in "${packages[@]}"; do
