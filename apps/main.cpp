@@ -4,6 +4,8 @@
 //   rocketsim list
 //   rocketsim plot RUN_DIR [--out DIR]
 //   rocketsim compare RUN_DIR... [--out DIR] [--raw] [--tmin T] [--tmax T]
+//   rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]
+//   rocketsim run --campaign CAMPAIGN --index I [--out DIR]
 // Exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure (outputs kept,
 // summary.json marked failed).
 #include <CLI/CLI.hpp>
@@ -20,16 +22,21 @@
 #include "output/writers.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "apps/montecarlo_cmd.h"
+#include "scenarios/campaign.h"
 #include "scenarios/yaml_reader.h"
 
 extern const char* const kPlotScript;  // output/plots/plot_run.py, embedded at build time
 extern const char* const kCompareScript;  // output/plots/compare_runs.py, embedded at build time
+extern const char* const kMonteCarloPlotScript;  // output/plots/plot_montecarlo.py, embedded
 
 namespace {
 
 // Runs the embedded plot script with Debian's own interpreter (the python3 first on PATH may
 // be another one that cannot see Debian's python3-matplotlib).
+// A run directory of `rocketsim montecarlo` (it has runs.csv) gets the campaign plots.
 int Plot(const std::string& run_dir, const std::string& out) {
+  const bool campaign = std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "runs.csv");
   const char* python = "/usr/bin/python3";
   if (access(python, X_OK) != 0) {
     std::cerr << "rocketsim plot: " << python << " not found: apt-get install python3 python3-matplotlib\n";
@@ -47,7 +54,7 @@ int Plot(const std::string& run_dir, const std::string& out) {
     std::cerr << "rocketsim plot: cannot start " << python << "\n";
     return 2;
   }
-  std::fputs(kPlotScript, p);
+  std::fputs(campaign ? kMonteCarloPlotScript : kPlotScript, p);
   const int status = pclose(p);
   if (status == -1 || !WIFEXITED(status)) return 2;
   return WEXITSTATUS(status);
@@ -135,6 +142,11 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  std::string run_campaign;
+  long run_index = -1;
+  auto* campaign_opt = run->add_option("--campaign", run_campaign,
+                                       "Fly run --index of a Monte Carlo campaign alone (its flying configuration)");
+  run->add_option("--index", run_index, "Run index within --campaign")->needs(campaign_opt)->check(CLI::NonNegativeNumber);
 
   std::string check_scenario;
   auto* check = app.add_subcommand("check", "Validate a scenario without running it");
@@ -146,7 +158,7 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "List the shipped scenarios");
 
   std::string plot_dir, plot_out;
-  auto* plot = app.add_subcommand("plot", "Write PNG plots of a run directory (trajectory, FDI)");
+  auto* plot = app.add_subcommand("plot", "Write PNG plots of a run directory (trajectory, FDI) or of a Monte Carlo campaign directory");
   plot->add_option("run_dir", plot_dir, "Run directory written by rocketsim run")->required();
   plot->add_option("--out", plot_out, "Where to write the PNGs (default: RUN_DIR/plots)");
 
@@ -168,6 +180,15 @@ int main(int argc, char** argv) {
   auto* compare_tmax_opt = compare->add_option("--tmax", compare_tmax, "Time axis end [s]")
                                ->check(CLI::Range(-1e9, 1e9));
 
+  rocketsim::apps::MonteCarloOptions mc;
+  auto* montecarlo = app.add_subcommand(
+      "montecarlo", "Run a Monte Carlo campaign: many flights, FDI configurations compared side by side");
+  montecarlo->add_option("campaign", mc.campaign, "Campaign file (YAML)")->required();
+  montecarlo->add_option("--runs", mc.runs, "Number of runs (default: the campaign's)")->check(CLI::PositiveNumber);
+  montecarlo->add_option("--jobs", mc.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  montecarlo->add_option("--out", mc.out_dir, "Output directory (default: runs/<campaign name>/)");
+  montecarlo->add_flag("--resume", mc.resume, "Complete an interrupted campaign in --out");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -177,6 +198,11 @@ int main(int argc, char** argv) {
 
   using rocketsim::scenarios::InputError;
   if (plot->parsed()) return Plot(plot_dir, plot_out);
+  if (montecarlo->parsed()) {
+    mc.argc = &argc;
+    mc.argv = &argv;
+    return rocketsim::apps::RunMonteCarlo(mc);
+  }
   if (compare->parsed()) {
     return Compare(compare_dirs, compare_out, compare_raw, compare_tmin_opt, compare_tmin,
                    compare_tmax_opt, compare_tmax);
@@ -203,7 +229,18 @@ int main(int argc, char** argv) {
   // run
   rocketsim::scenarios::Scenario s;
   try {
-    s = Load(scenario, sets, seed);
+    if (!run_campaign.empty()) {
+      if (run_index < 0) throw InputError(run_campaign, 0, "", "--campaign needs --index");
+      if (!sets.empty() || seed >= 0) throw InputError(run_campaign, 0, "", "--campaign runs take no --set or --seed (the campaign defines the run)");
+      const auto c = rocketsim::scenarios::LoadCampaign(run_campaign);
+      if (run_index >= c.runs) {
+        throw InputError(run_campaign, 0, "runs", "--index " + std::to_string(run_index) + " is beyond the campaign's " +
+                                                      std::to_string(c.runs) + " runs");
+      }
+      s = rocketsim::scenarios::CampaignRunScenario(c, run_index);
+    } else {
+      s = Load(scenario, sets, seed);
+    }
     rocketsim::dynamics::TruthSimulation probe(s.truth);
   } catch (const InputError& e) {
     std::cerr << "rocketsim: error: " << e.what() << "\n";

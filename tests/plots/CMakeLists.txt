@@ -6,3 +6,7 @@ add_test(NAME PlotRun COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_
 # ROCKETSIM_BINARY is set, as here).
 add_test(NAME CompareRuns COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_runs.py)
 set_tests_properties(CompareRuns PROPERTIES ENVIRONMENT "ROCKETSIM_BINARY=$<TARGET_FILE:rocketsim>")
+
+# output/plots/plot_montecarlo.py: synthetic Monte Carlo runs.csv with known rates -> PNGs
+# and the per-configuration table.
+add_test(NAME PlotMonteCarlo COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_montecarlo.py)

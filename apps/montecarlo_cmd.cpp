@@ -1,0 +1,180 @@
+#include "apps/montecarlo_cmd.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <mutex>
+#include <set>
+#include <vector>
+
+#include "montecarlo/executor.h"
+#include "montecarlo/mpi_runner.h"
+#include "montecarlo/runs_file.h"
+#include "output/writers.h"
+#include "scenarios/campaign.h"
+#include "scenarios/yaml_reader.h"
+
+namespace rocketsim::apps {
+
+namespace {
+
+std::string Duration(double s) {
+  char b[32];
+  if (!(s >= 0.0) || s > 1e7) return "?";
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600) std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+  else if (t >= 60) std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(b, sizeof b, "%lds", t);
+  return b;
+}
+
+// Progress on stderr: a bar redrawn in place on a terminal, plain lines (every 5 %) when not.
+class Progress {
+ public:
+  Progress(long total, long already) : total_(total), done_(already), start_done_(already),
+                                       tty_(isatty(fileno(stderr)) != 0),
+                                       t0_(std::chrono::steady_clock::now()) {}
+  void Tick() {
+    ++done_;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double rate = el > 0 ? static_cast<double>(done_ - start_done_) / el : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1.0;
+    if (tty_) {
+      const int w = 30, fill = static_cast<int>(w * done_ / std::max(1L, total_));
+      std::fprintf(stderr, "\r  [%.*s%*s] %ld/%ld runs  %.2f runs/s  ETA %s   ", fill,
+                   "##############################", w - fill, "", done_, total_, rate, Duration(eta).c_str());
+      if (done_ == total_) std::fprintf(stderr, "\n");
+    } else {
+      const long step = std::max(1L, total_ / 20);
+      if (done_ % step == 0 || done_ == total_) {
+        std::fprintf(stderr, "  %ld/%ld runs, %.2f runs/s, ETA %s\n", done_, total_, rate, Duration(eta).c_str());
+      }
+    }
+  }
+
+ private:
+  long total_, done_, start_done_;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace
+
+namespace {
+
+// The whole command on one rank; MPI (when launched under mpirun) splits the runs and rank 0
+// alone reads and writes files and prints.
+int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
+  namespace fs = std::filesystem;
+  const bool root = mpi.IsRoot();
+  scenarios::Campaign c;
+  std::string error;
+  try {
+    c = scenarios::LoadCampaign(o.campaign, o.runs);
+  } catch (const scenarios::InputError& e) {
+    error = e.what();
+  } catch (const std::invalid_argument& e) {
+    error = o.campaign + ": " + e.what();
+  }
+  if (montecarlo::BroadcastInt(mpi, error.empty() ? 0 : 2) != 0) {
+    if (root) std::cerr << "rocketsim: error: " << error << "\n";
+    return 2;
+  }
+  const std::string dir = o.out_dir.empty() ? "runs/" + c.name : o.out_dir;
+  const fs::path runs_csv = fs::path(dir) / "runs.csv";
+  // Rank 0 prepares the output (resume: the runs already done) and tells the others what to do.
+  int status = 0;
+  std::string todo_text;
+  long already = 0;
+  if (root) {
+    std::error_code ec;
+    std::set<long> done;
+    if (!o.resume && fs::exists(runs_csv, ec)) {
+      error = runs_csv.string() + " exists: finish it with --resume, or choose another --out (nothing was changed)";
+      status = 2;
+    } else {
+      try {
+        output::CreateDirectories(dir);
+        done = montecarlo::PrepareRunsFile(runs_csv, scenarios::CampaignRunsHeader(), static_cast<int>(c.configs.size()));
+      } catch (const std::exception& e) {
+        error = e.what();
+        status = o.resume ? 2 : 3;
+      }
+    }
+    for (long i = 0; i < c.runs; ++i) {
+      if (done.count(i)) ++already;
+      else todo_text += std::to_string(i) + " ";
+    }
+  }
+  status = montecarlo::BroadcastInt(mpi, status);
+  if (status != 0) {
+    if (root) std::cerr << "rocketsim: error: " << error << "\n";
+    return status;
+  }
+  todo_text = montecarlo::BroadcastString(mpi, todo_text);
+  std::vector<long> todo;
+  {
+    std::istringstream in(todo_text);
+    for (long i; in >> i;) todo.push_back(i);
+  }
+  std::ofstream out;
+  std::unique_ptr<Progress> progress;
+  if (root) {
+    std::fprintf(stderr, "%s: %ld runs x %zu configurations (%ld already done), %d rank(s), %s\n", c.name.c_str(),
+                 c.runs, c.configs.size(), already, mpi.size, dir.c_str());
+    out.open(runs_csv, std::ios::app | std::ios::binary);
+    if (!out) error = "cannot append to " + runs_csv.string();
+    progress = std::make_unique<Progress>(c.runs, already);
+  }
+  if (montecarlo::BroadcastInt(mpi, error.empty() ? 0 : 3) != 0) {
+    if (root) std::cerr << "rocketsim: error: " << error << "\n";
+    return 3;
+  }
+  try {
+    montecarlo::RunIndicesDistributed(
+        mpi, todo, o.jobs, [&](long i) { return scenarios::FlyCampaignRun(c, i); },
+        [&](long, const std::string& rows) {
+          out << rows;
+          out.flush();
+          if (!out) throw std::runtime_error("cannot write " + runs_csv.string());
+          progress->Tick();
+        });
+  } catch (const std::exception& e) {
+    if (root) {
+      out.close();
+      std::cerr << "rocketsim: campaign failed: " << e.what() << " (finished runs kept in " << runs_csv.string()
+                << "; --resume continues)\n";
+    }
+    return 3;
+  }
+  if (!root) return 0;
+  out.close();
+  try {
+    const nlohmann::json summary = scenarios::SummarizeCampaign(c, runs_csv.string());
+    output::WriteJsonFile((fs::path(dir) / "summary.json").string(), summary);
+    std::cout << scenarios::CampaignTable(summary);
+    std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "rocketsim: error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunMonteCarlo(const MonteCarloOptions& o) {
+  const montecarlo::MpiContext mpi = montecarlo::MpiInit(o.argc, o.argv);
+  const int status = RunOnRanks(o, mpi);
+  montecarlo::MpiFinalize(mpi);
+  return status;
+}
+
+}  // namespace rocketsim::apps

@@ -1,0 +1,533 @@
+#include "scenarios/campaign.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "montecarlo/stats.h"
+#include "scenarios/closed_loop.h"
+#include "scenarios/yaml_reader.h"
+#include "sensors/random.h"
+
+namespace rocketsim::scenarios {
+
+namespace {
+
+using nlohmann::json;
+
+std::vector<std::string> Strings(const Node& parent, const std::string& key,
+                                 const std::vector<std::string>& allowed) {
+  const Node n = parent.Child(key);
+  if (!n.IsSequence() || n.size() == 0) n.Fail("must be a non-empty list");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const Node e = n.Element(i);
+    if (!e.IsScalar()) e.Fail("must be a string");
+    const std::string v = e.raw().Scalar();
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string a;
+      for (const auto& x : allowed) a += (a.empty() ? "" : ", ") + x;
+      e.Fail("must be one of " + a + ", found '" + v + "'");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+UniformRange ReadRange(const Node& n, const std::string& key, Range r) {
+  const std::vector<double> v = n.Numbers(key, 2, false, r);
+  if (v.size() != 2 || v[1] < v[0]) n.Child(key).Fail("must be [low, high] with low <= high");
+  return {v[0], v[1]};
+}
+
+std::string Emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+// A configuration's overrides: its keys apply to both channels' fdi sections, those under
+// `gyro:` / `accel:` to one.
+std::vector<std::string> ConfigOverrides(const Node& n) {
+  std::vector<std::string> out;
+  for (const auto& kv : n.raw()) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "name") continue;
+    if (key == "gyro" || key == "accel") {
+      if (!kv.second.IsMap()) n.Child(key).Fail("must be a map of FDI channel keys");
+      for (const auto& c : kv.second) {
+        out.push_back("fdi." + key + "." + c.first.as<std::string>() + "=" + Emit(c.second));
+      }
+      continue;
+    }
+    for (const char* ch : {"gyro", "accel"}) out.push_back(std::string("fdi.") + ch + "." + key + "=" + Emit(kv.second));
+  }
+  return out;
+}
+
+std::string Number(double v) {
+  if (std::isnan(v)) return "";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string ResolveScenario(const std::string& campaign_file, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(campaign_file).parent_path() / name;
+  if (std::filesystem::is_regular_file(p)) return p.string();
+  return name;
+}
+
+}  // namespace
+
+Campaign LoadCampaign(const std::string& path, long runs) {
+  std::string text;
+  std::string file = path;
+  if (std::filesystem::is_regular_file(path)) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  } else {
+    // A shipped campaign by name (scenarios/campaigns/<name>.yaml, embedded).
+    std::string name = std::filesystem::path(path).filename().string();
+    if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
+    text = EmbeddedScenarioText("campaigns/" + name);
+    if (text.empty() || path.find('/') != std::string::npos) {
+      throw InputError(path, 0, "", "no such campaign file, and no shipped campaign of that name (shipped: fdi_rates, noise_ratio_sweep)");
+    }
+    file = "embedded:campaigns/" + name + ".yaml";
+  }
+  const Node root = Node::Parse(text, file);
+  Campaign c;
+  c.file = file;
+  c.name = root.String("name");
+  c.description = root.StringOr("description", "");
+  c.scenario = root.String("scenario");
+  if (root.Has("set")) c.scenario_set = Strings(root, "set", {});
+  c.runs = root.Integer("runs", Range::Closed(1, 10000000));
+  if (runs > 0) c.runs = runs;
+  c.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, Range::Closed(0, 2e9)));
+
+  if (auto f = root.OptionalChild("faults")) {
+    CampaignFaults& cf = c.faults;
+    cf.probability = f->NumberOr("probability", 0.5, Range::Closed(0.0, 1.0));
+    for (const auto& s : Strings(*f, "channels", {"gyro", "accel"})) {
+      cf.channels.push_back(s == "gyro" ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
+    }
+    const std::vector<double> sn = f->Numbers("sensors", 2, false, Range::Closed(1, 12));
+    if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) || sn[1] != std::floor(sn[1])) {
+      f->Child("sensors").Fail("must be [first, last], whole sensor numbers, first <= last");
+    }
+    cf.sensor_lo = static_cast<int>(sn[0]);
+    cf.sensor_hi = static_cast<int>(sn[1]);
+    for (const auto& s : Strings(*f, "types", {"step", "ramp"})) {
+      cf.types.push_back(s == "step" ? sensors::FaultType::Step : sensors::FaultType::Ramp);
+    }
+    cf.onset_s = ReadRange(*f, "onset_s", Range::NonNegative());
+    const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
+    const bool a = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
+    auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr, UniformRange* ar) {
+      const bool used = std::count(cf.types.begin(), cf.types.end(),
+                                   std::string(type) == "step" ? sensors::FaultType::Step
+                                                               : sensors::FaultType::Ramp) > 0;
+      if (!used) return;
+      const Node s = f->Child(type);
+      if (g) *gr = ReadRange(s, gkey, Range::NonNegative());
+      if (a) *ar = ReadRange(s, akey, Range::NonNegative());
+      s.Finish();
+    };
+    sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
+    sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s, &cf.ramp_accel_mg_per_s);
+    f->Finish();
+  }
+  if (auto d = root.OptionalChild("dispersions")) {
+    dynamics::Dispersions& s = c.dispersion_sigma;
+    const Range r = Range::Closed(0.0, 0.5);
+    s.thrust_scale = d->NumberOr("thrust_scale", 0.0, r);
+    s.isp_scale = d->NumberOr("isp_scale", 0.0, r);
+    s.dry_mass_scale = d->NumberOr("dry_mass_scale", 0.0, r);
+    s.cg_offset_m = d->Vector3Or("cg_offset_m", Eigen::Vector3d::Zero(), Range::Closed(0.0, 1.0));
+    s.aero_axial_scale = d->NumberOr("aero_axial_scale", 0.0, r);
+    s.aero_normal_scale = d->NumberOr("aero_normal_scale", 0.0, r);
+    s.aero_moment_scale = d->NumberOr("aero_moment_scale", 0.0, r);
+    d->Finish();
+  }
+
+  if (auto sw = root.OptionalChild("sweep")) {
+    c.sweep.name = sw->String("name");
+    c.sweep.keys = Strings(*sw, "keys", {});
+    c.sweep.base = sw->Numbers("base", 1);
+    c.sweep.values = sw->Numbers("values", 1, true, Range::Positive());
+    if (c.sweep.base.size() != c.sweep.keys.size()) sw->Child("base").Fail("needs one base value per key");
+    sw->Finish();
+  }
+
+  const Node cfgs = root.Child("configurations");
+  if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
+  std::vector<std::string> base_set = c.scenario_set;
+  base_set.push_back("output.kml=false");
+  const std::string scenario_path = ResolveScenario(path, c.scenario);
+  for (std::size_t i = 0; i < cfgs.size(); ++i) {
+    const Node n = cfgs.Element(i);
+    if (!n.IsMap()) n.Fail("must be a map with a name and FDI channel keys");
+    CampaignConfig cc;
+    cc.name = n.String("name");
+    if (cc.name.empty() || cc.name.find_first_of(",\"\n ") != std::string::npos) {
+      n.Child("name").Fail("must be a non-empty name without spaces, commas or quotes");
+    }
+    for (const auto& o : c.configs) {
+      if (o.name == cc.name) n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
+    }
+    cc.overrides = ConfigOverrides(n);
+    const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
+    for (std::size_t v = 0; v < n_values; ++v) {
+      std::vector<std::string> set = base_set;
+      for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
+        set.push_back(c.sweep.keys[k] + "=" + Number(c.sweep.base[k] * c.sweep.values[v]));
+      }
+      set.insert(set.end(), cc.overrides.begin(), cc.overrides.end());
+      Scenario sc;
+      try {
+        sc = LoadScenarioFile(scenario_path, set);
+      } catch (const InputError& e) {
+        throw InputError(file, n.line(), n.path(),
+                         "scenario '" + c.scenario + "' with this configuration" +
+                             (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +
+                             ": " + e.what());
+      }
+      if (!sc.imu || !sc.fdi_gyro.enabled || !sc.fdi_accel.enabled) {
+        n.Fail("the scenario with this configuration must have an imu and both FDI channels enabled");
+      }
+      const int n_g = static_cast<int>(sc.imu->gyro_axes.rows());
+      const int n_a = static_cast<int>(sc.imu->accel_axes.rows());
+      if (c.faults.sensor_hi > std::min(n_g, n_a)) {
+        root.Child("faults").Child("sensors").Fail("the IMU has only " + std::to_string(std::min(n_g, n_a)) + " sensors of a type");
+      }
+      if (c.faults.onset_s.hi >= sc.duration_s) {
+        root.Child("faults").Child("onset_s").Fail("onsets must fall inside the flight (duration_s " +
+                                                   Number(sc.duration_s) + ")");
+      }
+      cc.scenarios.push_back(std::move(sc));
+    }
+    c.configs.push_back(std::move(cc));
+  }
+  const std::string fly = root.String("fly");
+  c.fly = -1;
+  for (std::size_t i = 0; i < c.configs.size(); ++i) {
+    if (c.configs[i].name == fly) c.fly = static_cast<int>(i);
+  }
+  if (c.fly < 0) root.Child("fly").Fail("must name one of the configurations ('" + fly + "' is none)");
+  root.Finish();
+  return c;
+}
+
+RunDraw DrawRun(const Campaign& c, long index) {
+  // Every draw is made on every run, in this order, so that each quantity's stream does not
+  // depend on the others' outcomes.
+  sensors::Rng rng(sensors::DeriveSeed(c.seed, 0xCA3A16, static_cast<std::uint64_t>(index)));
+  RunDraw d;
+  d.seed = rng.engine()() % 2000000001ULL;
+  const CampaignFaults& f = c.faults;
+  const double u_fault = rng.Uniform(), u_ch = rng.Uniform(), u_sensor = rng.Uniform(),
+               u_type = rng.Uniform(), u_size = rng.Uniform(), u_onset = rng.Uniform();
+  d.fault = !f.channels.empty() && u_fault < f.probability;
+  if (d.fault) {
+    auto pick = [](double u, std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n))); };
+    sensors::FaultSpec& s = d.spec;
+    s.kind = f.channels[pick(u_ch, f.channels.size())];
+    s.sensor_index = f.sensor_lo - 1 + static_cast<int>(pick(u_sensor, static_cast<std::size_t>(f.sensor_hi - f.sensor_lo + 1)));
+    s.type = f.types[pick(u_type, f.types.size())];
+    s.onset_s = f.onset_s.Draw(u_onset);
+    const bool g = s.kind == sensors::SensorKind::Gyro;
+    const double g0_mg = 1e-3 * dynamics::kG0;
+    if (s.type == sensors::FaultType::Step) {
+      d.size = (g ? f.step_gyro_deg_h : f.step_accel_mg).Draw(u_size);
+      d.unit = g ? "deg_h" : "mg";
+    } else {
+      d.size = (g ? f.ramp_gyro_deg_h_per_s : f.ramp_accel_mg_per_s).Draw(u_size);
+      d.unit = g ? "deg_h_per_s" : "mg_per_s";
+    }
+    s.magnitude = d.size * (g ? sensors::kDegPerHourToRadPerS : g0_mg);
+  }
+  const dynamics::Dispersions& sg = c.dispersion_sigma;
+  dynamics::Dispersions& x = d.dispersions;
+  x.thrust_scale = sg.thrust_scale * rng.Normal();
+  x.isp_scale = sg.isp_scale * rng.Normal();
+  x.dry_mass_scale = sg.dry_mass_scale * rng.Normal();
+  for (int i = 0; i < 3; ++i) x.cg_offset_m[i] = sg.cg_offset_m[i] * rng.Normal();
+  x.aero_axial_scale = sg.aero_axial_scale * rng.Normal();
+  x.aero_normal_scale = sg.aero_normal_scale * rng.Normal();
+  x.aero_moment_scale = sg.aero_moment_scale * rng.Normal();
+  // Relative dispersions stay above -1 (a 0.5 sigma cap makes that a > 2-sigma tail only).
+  for (double* v : {&x.thrust_scale, &x.isp_scale, &x.dry_mass_scale, &x.aero_axial_scale,
+                    &x.aero_normal_scale, &x.aero_moment_scale}) {
+    *v = std::max(*v, -0.9);
+  }
+  return d;
+}
+
+Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw) {
+  const RunDraw d = DrawRun(c, index);
+  Scenario s = c.configs[static_cast<std::size_t>(c.fly)].scenarios[c.SweepIndex(index)];
+  s.name = c.name + "_run" + std::to_string(index);
+  s.seed = d.seed;
+  s.imu->faults.clear();
+  if (d.fault) s.imu->faults.push_back(d.spec);
+  if (d.dispersions.any() || c.dispersion_sigma.any()) {
+    s.dispersions = d.dispersions;
+    s.truth.vehicle = dynamics::ApplyDispersions(s.nominal_vehicle, d.dispersions);
+  }
+  if (draw) *draw = d;
+  return s;
+}
+
+std::string CampaignRunsHeader() {
+  return "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,"
+         "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
+         "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
+         "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel";
+}
+
+std::string FlyCampaignRun(const Campaign& c, long index) {
+  RunDraw d;
+  const Scenario s = CampaignRunScenario(c, index, &d);
+  ClosedLoop loop(s);
+  std::vector<Scenario::FdiChannelSpec> g, a;
+  for (std::size_t k = 0; k < c.configs.size(); ++k) {
+    g.push_back(c.configs[k].scenarios[c.SweepIndex(index)].fdi_gyro);
+    a.push_back(c.configs[k].scenarios[c.SweepIndex(index)].fdi_accel);
+    if (static_cast<int>(k) == c.fly) g.back().enabled = a.back().enabled = false;  // the loop's own
+  }
+  loop.AddMonitors(g, a);
+  bool ok = true;
+  try {
+    std::vector<dynamics::SimEvent> events;
+    while (!loop.finished()) {
+      loop.Step(&events);
+      events.clear();
+    }
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  const double nav_end = loop.nav_error().position_ned_m.norm();
+  std::string rows;
+  for (std::size_t k = 0; k < c.configs.size(); ++k) {
+    // The flying configuration's monitors are the loop's own.
+    const bool flown = static_cast<int>(k) == c.fly;
+    const FdiMonitor* mg = flown ? loop.fdi_gyro() : loop.monitor_gyro(k);
+    const FdiMonitor* ma = flown ? loop.fdi_accel() : loop.monitor_accel(k);
+    const FdiMonitor::CampaignFigures fg = mg->Figures(), fa = ma->Figures();
+    const bool g = d.spec.kind == sensors::SensorKind::Gyro;
+    const FdiMonitor::CampaignFigures& ff = g ? fg : fa;  // the faulty channel's
+    std::ostringstream r;
+    r << index << ',' << c.configs[k].name << ','
+      << (c.sweep.values.empty() ? "" : Number(c.sweep.values[c.SweepIndex(index)])) << ',' << d.seed << ',' << (flown ? 1 : 0) << ',' << (d.fault ? 1 : 0) << ',';
+    if (d.fault) {
+      const bool detected = ff.detected_s >= 0.0;
+      r << sensors::ToString(d.spec.kind) << ',' << d.spec.sensor_index + 1 << ',' << sensors::ToString(d.spec.type)
+        << ',' << Number(d.size) << ',' << d.unit << ',' << Number(d.spec.onset_s) << ',' << (detected ? 1 : 0)
+        << ',' << (detected ? Number(ff.detected_s) : "") << ','
+        << (detected ? Number(ff.detected_s - d.spec.onset_s) : "") << ',' << ff.isolated_sensor << ','
+        << (ff.isolated_sensor == d.spec.sensor_index + 1 ? 1 : 0) << ',';
+    } else {
+      r << ",0,,0,,,0,,,0,0,";
+    }
+    const long fa_samples = fg.fa_samples + fa.fa_samples, samples = fg.samples + fa.samples;
+    r << fa_samples << ',' << samples << ',' << (fa_samples > 0 ? 1 : 0) << ','
+      << Number(std::max(fg.peak_fault_free, fa.peak_fault_free)) << ','
+      << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ','
+      << Number(nav_end) << ',' << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples << ','
+      << fa.fa_samples << ',' << fa.samples << '\n';
+    rows += r.str();
+  }
+  return rows;
+}
+
+namespace {
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+json Rate(long k, long n) {
+  const auto w = montecarlo::WilsonInterval(k, n);
+  return {{"k", k}, {"n", n}, {"rate", n > 0 ? json(w.rate) : json(nullptr)}, {"ci95", {w.lo, w.hi}}};
+}
+
+}  // namespace
+
+json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
+  std::ifstream in(runs_csv_path);
+  if (!in) throw std::runtime_error(runs_csv_path + ": cannot read");
+  std::string line;
+  std::getline(in, line);
+  if (line != CampaignRunsHeader()) throw std::runtime_error(runs_csv_path + ": unexpected header");
+  std::vector<std::string> head = SplitCsv(line);
+  std::map<std::string, int> col;
+  for (std::size_t i = 0; i < head.size(); ++i) col[head[i]] = static_cast<int>(i);
+  struct Acc {
+    long runs = 0, failed = 0, faulty = 0, detected = 0, correct = 0, wrong = 0, mission_fa = 0;
+    long fa_samples = 0, samples = 0;
+    long fa_g = 0, n_g = 0, fa_a = 0, n_a = 0;
+    std::vector<double> delays, peak_ff, peak_after;
+  };
+  std::map<std::string, Acc> acc;
+  std::map<std::pair<std::string, std::string>, Acc> by_value;  // (config, sweep value)
+  std::set<long> run_ids;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto v = SplitCsv(line);
+    if (v.size() != head.size()) throw std::runtime_error(runs_csv_path + ": malformed row: " + line);
+    auto get = [&](const char* k) -> const std::string& { return v[static_cast<std::size_t>(col.at(k))]; };
+    run_ids.insert(std::stol(get("run")));
+    for (Acc* ap : {&acc[get("config")], &by_value[{get("config"), get("sweep_value")}]}) {
+    Acc& a = *ap;
+    ++a.runs;
+    if (get("status") != "ok") {
+      ++a.failed;
+      continue;
+    }
+    a.fa_samples += std::stol(get("fa_samples"));
+    a.samples += std::stol(get("samples"));
+    a.fa_g += std::stol(get("fa_samples_gyro"));
+    a.n_g += std::stol(get("samples_gyro"));
+    a.fa_a += std::stol(get("fa_samples_accel"));
+    a.n_a += std::stol(get("samples_accel"));
+    a.mission_fa += std::stol(get("mission_false_alarm"));
+    a.peak_ff.push_back(std::stod(get("peak_fault_free")));
+    if (get("fault") == "1") {
+      ++a.faulty;
+      if (get("detected") == "1") {
+        ++a.detected;
+        a.delays.push_back(std::stod(get("delay_s")));
+      }
+      if (get("isolation_correct") == "1") ++a.correct;
+      else if (get("isolated_sensor") != "0") ++a.wrong;
+      a.peak_after.push_back(get("peak_after_fault").empty() ? 0.0 : std::stod(get("peak_after_fault")));
+    }
+    }
+  }
+  std::vector<double> scales;
+  for (int e = -8; e <= 40; ++e) scales.push_back(std::pow(10.0, e / 8.0));  // 0.1 .. 1e5
+  json configs = json::array();
+  for (const auto& cc : c.configs) {
+    const Acc& a = acc[cc.name];
+    const long ok = a.runs - a.failed;
+    json roc = json::array();
+    for (const auto& p : montecarlo::Roc(a.peak_ff, a.peak_after, scales)) {
+      roc.push_back({{"threshold_scale", p.threshold},
+                     {"false_alarm_rate", std::isnan(p.false_alarm_rate) ? json(nullptr) : json(p.false_alarm_rate)},
+                     {"detection_rate", std::isnan(p.detection_rate) ? json(nullptr) : json(p.detection_rate)}});
+    }
+    json delay = nullptr;
+    if (!a.delays.empty()) {
+      const auto s = montecarlo::Summarize(a.delays);
+      delay = {{"n", s.n}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean}, {"min", s.min}, {"max", s.max}};
+    }
+    json sweep = json::array();
+    for (const double v : c.sweep.values) {
+      const Acc& b = by_value[{cc.name, Number(v)}];
+      json dl = nullptr;
+      if (!b.delays.empty()) dl = montecarlo::Median(b.delays);
+      sweep.push_back({{"value", v}, {"runs", b.runs}, {"faulty_runs", b.faulty},
+                       {"per_sample_false_alarm", Rate(b.fa_samples, b.samples)},
+                       {"per_sample_false_alarm_gyro", Rate(b.fa_g, b.n_g)},
+                       {"per_sample_false_alarm_accel", Rate(b.fa_a, b.n_a)},
+                       {"per_mission_false_alarm", Rate(b.mission_fa, b.runs - b.failed)},
+                       {"missed_detection", Rate(b.faulty - b.detected, b.faulty)},
+                       {"correct_isolation", Rate(b.correct, b.faulty)},
+                       {"detection_delay_median_s", dl}});
+    }
+    configs.push_back({{"name", cc.name},
+                       {"by_sweep_value", sweep},
+                       {"flies", cc.name == c.configs[static_cast<std::size_t>(c.fly)].name},
+                       {"runs", a.runs},
+                       {"failed_runs", a.failed},
+                       {"faulty_runs", a.faulty},
+                       {"per_sample_false_alarm", Rate(a.fa_samples, a.samples)},
+                       {"per_sample_false_alarm_gyro", Rate(a.fa_g, a.n_g)},
+                       {"per_sample_false_alarm_accel", Rate(a.fa_a, a.n_a)},
+                       {"per_mission_false_alarm", Rate(a.mission_fa, ok)},
+                       {"missed_detection", Rate(a.faulty - a.detected, a.faulty)},
+                       {"correct_isolation", Rate(a.correct, a.faulty)},
+                       {"wrong_isolation", Rate(a.wrong, a.faulty)},
+                       {"detection_delay_s", delay},
+                       {"roc", roc}});
+  }
+  return {{"campaign", c.name},
+          {"file", c.file},
+          {"scenario", c.scenario},
+          {"seed", c.seed},
+          {"sweep", c.sweep.values.empty() ? json(nullptr)
+                                           : json({{"name", c.sweep.name}, {"keys", c.sweep.keys},
+                                                   {"base", c.sweep.base}, {"values", c.sweep.values}})},
+          {"runs_planned", c.runs},
+          {"runs_completed", static_cast<long>(run_ids.size())},
+          {"notes", "rates with 95 % Wilson score intervals; per-sample false alarms treat samples as "
+                    "independent (they are correlated in time, so that interval is optimistic); the fault-free "
+                    "part of a run is the whole flight without a fault, else the time before the onset"},
+          {"configurations", configs}};
+}
+
+std::string CampaignTable(const json& summary) {
+  std::ostringstream o;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-12s %6s %6s %12s %12s %12s %12s %10s %10s\n", "config", "runs", "faulty",
+                "missed", "correct_iso", "mission_FA", "sample_FA", "delay_med", "delay_p95");
+  o << buf;
+  auto rate = [](const json& r) {
+    char b[32];
+    if (r["rate"].is_null()) return std::string("-");
+    std::snprintf(b, sizeof b, "%.4f", r["rate"].get<double>());
+    return std::string(b);
+  };
+  for (const auto& c : summary["configurations"]) {
+    const json& d = c["detection_delay_s"];
+    char dm[32] = "-", dp[32] = "-";
+    if (!d.is_null()) {
+      std::snprintf(dm, sizeof dm, "%.2f", d["median"].get<double>());
+      std::snprintf(dp, sizeof dp, "%.2f", d["p95"].get<double>());
+    }
+    std::snprintf(buf, sizeof buf, "%-12s %6ld %6ld %12s %12s %12s %12s %10s %10s\n",
+                  (c["name"].get<std::string>() + (c["flies"].get<bool>() ? "*" : "")).c_str(),
+                  c["runs"].get<long>(), c["faulty_runs"].get<long>(), rate(c["missed_detection"]).c_str(),
+                  rate(c["correct_isolation"]).c_str(), rate(c["per_mission_false_alarm"]).c_str(),
+                  rate(c["per_sample_false_alarm"]).c_str(), dm, dp);
+    o << buf;
+  }
+  o << "(* flies the vehicle; rates as fractions, 95 % Wilson intervals in summary.json)\n";
+  if (!summary["sweep"].is_null()) {
+    o << "\nby " << summary["sweep"]["name"].get<std::string>() << ":\n";
+    std::snprintf(buf, sizeof buf, "%-12s %10s %6s %12s %12s %12s %12s\n", "config", "value", "runs",
+                  "gyro_smp_FA", "accel_smp_FA", "mission_FA", "missed");
+    o << buf;
+    for (const auto& c : summary["configurations"]) {
+      for (const auto& v : c["by_sweep_value"]) {
+        std::snprintf(buf, sizeof buf, "%-12s %10g %6ld %12s %12s %12s %12s\n", c["name"].get<std::string>().c_str(),
+                      v["value"].get<double>(), v["runs"].get<long>(), rate(v["per_sample_false_alarm_gyro"]).c_str(),
+                      rate(v["per_sample_false_alarm_accel"]).c_str(),
+                      rate(v["per_mission_false_alarm"]).c_str(), rate(v["missed_detection"]).c_str());
+        o << buf;
+      }
+    }
+  }
+  return o.str();
+}
+
+}  // namespace rocketsim::scenarios

@@ -1,0 +1,101 @@
+// Monte Carlo campaigns (issue 6): a base scenario, per-run random draws (the sensors'
+// Table 1 errors through the run's seed, fault presence, channel, sensor, type, size and
+// onset, vehicle dispersions), and the FDI configurations compared side by side as monitors
+// on the same sensor stream of the same flight (paired comparisons); one configuration
+// flies the vehicle.
+//
+// Run i is a pure function of the campaign file and i: its random draws come from
+// DeriveSeed(campaign seed, i), so any split over threads or MPI ranks gives the same rows.
+// runs.csv columns: docs/montecarlo.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/scenario.h"
+
+namespace rocketsim::scenarios {
+
+struct UniformRange {
+  double lo = 0.0, hi = 0.0;
+  double Draw(double u) const { return lo + (hi - lo) * u; }
+};
+
+struct CampaignFaults {
+  double probability = 0.0;                       // a fault in a run
+  std::vector<sensors::SensorKind> channels;      // drawn uniformly
+  int sensor_lo = 1, sensor_hi = 6;               // 1-based, inclusive, drawn uniformly
+  std::vector<sensors::FaultType> types;          // Step and/or Ramp, drawn uniformly
+  UniformRange onset_s;
+  // Magnitudes in external units, uniform: steps deg/h and mg; ramps deg/h/s and mg/s.
+  UniformRange step_gyro_deg_h, step_accel_mg, ramp_gyro_deg_h_per_s, ramp_accel_mg_per_s;
+};
+
+struct CampaignConfig {
+  std::string name;
+  std::vector<std::string> overrides;  // applied to the base scenario (fdi.<channel>.<key>=...)
+  // The base with them (its fdi specs are this config's), one per sweep value (one without
+  // a sweep).
+  std::vector<Scenario> scenarios;
+};
+
+// An optional sweep: run i flies sweep value values[i % values.size()], which sets every
+// key k_j to base_j * value (e.g. both sensor types' noise as multiples of Table 1).
+struct CampaignSweep {
+  std::string name;
+  std::vector<std::string> keys;
+  std::vector<double> base;
+  std::vector<double> values;
+};
+
+struct Campaign {
+  std::string name, description, file;
+  std::string scenario;                   // base scenario name or path
+  std::vector<std::string> scenario_set;  // its overrides
+  long runs = 0;
+  std::uint64_t seed = 1;
+  CampaignFaults faults;
+  dynamics::Dispersions dispersion_sigma;  // 1-sigma of normal draws, per component
+  std::vector<CampaignConfig> configs;
+  int fly = 0;                             // index of the configuration that flies
+  CampaignSweep sweep;                     // values empty: no sweep
+  std::size_t SweepIndex(long run) const {
+    return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();
+  }
+};
+
+// Parses and validates a campaign (InputError naming file, line, key and rule). `runs`
+// > 0 overrides the file's run count.
+Campaign LoadCampaign(const std::string& path, long runs = 0);
+
+struct RunDraw {
+  std::uint64_t seed = 0;    // the run's scenario seed (sensor errors and noise)
+  bool fault = false;
+  sensors::FaultSpec spec;
+  double size = 0.0;         // in `unit`
+  std::string unit;          // deg_h, mg, deg_h_per_s, mg_per_s
+  dynamics::Dispersions dispersions;
+};
+RunDraw DrawRun(const Campaign& c, long index);
+
+// The flying configuration's scenario for run `index` (what `rocketsim run --campaign C
+// --index i` flies).
+Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr);
+
+// runs.csv header (without the newline) and the rows of one run (one per configuration,
+// each ending with '\n'). A run whose flight fails still gives its rows (status failed).
+std::string CampaignRunsHeader();
+std::string FlyCampaignRun(const Campaign& c, long index);
+
+// Statistics per configuration from the rows of runs.csv (any order): rates with 95 %
+// Wilson intervals, detection delays, ROC points. Throws std::runtime_error on a malformed
+// file.
+nlohmann::json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path);
+
+// A fixed-width table of the summary's main figures, one line per configuration.
+std::string CampaignTable(const nlohmann::json& summary);
+
+}  // namespace rocketsim::scenarios

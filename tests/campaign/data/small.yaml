@@ -1,0 +1,20 @@
+# A small, fast campaign for the tests: 40 s flights, a fault in most runs.
+name: small
+scenario: paper_no_fault
+set: ["duration_s=40", "navigation.csv=false", "fdi.csv=false", "fdi.gyro.settle_s=2", "fdi.accel.settle_s=2"]
+runs: 8
+seed: 3
+faults:
+  probability: 0.75
+  channels: [gyro, accel]
+  sensors: [1, 6]
+  types: [step, ramp]
+  onset_s: [8, 30]
+  step: {gyro_deg_h: [0.05, 0.5], accel_mg: [0.05, 0.5]}
+  ramp: {gyro_deg_h_per_s: [0.005, 0.05], accel_mg_per_s: [0.005, 0.05]}
+dispersions: {thrust_scale: 0.01, cg_offset_m: [0.02, 0.005, 0.005]}
+configurations:
+  - {name: raw, decide: raw}
+  - {name: ls, regressor: ls}
+  - {name: truth, regressor: truth}
+fly: ls

@@ -1,0 +1,365 @@
+#!/usr/bin/python3
+"""Tests for output/plots/plot_montecarlo.py (self-contained; standard library only).
+
+Run:  /usr/bin/python3 tests/plots/test_plot_montecarlo.py [-v]
+Builds synthetic Monte Carlo output directories (runs.csv as docs/montecarlo_schema.md
+specifies it, optionally summary.json) with known rates in a temporary directory, runs the
+plot script as a subprocess with /usr/bin/python3 (as a file, and on stdin the way the
+rocketsim binary runs its embedded scripts) and checks exit codes, stderr, the PNGs written
+and the per-configuration table on stdout.
+Prints a final line "N passed, M failed" and exits non-zero on any failure.
+"""
+
+import importlib.util
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "output", "plots",
+                                       "plot_montecarlo.py"))
+PYTHON = "/usr/bin/python3"
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+MIN_PNG_BYTES = 20000   # a 10x6.5 in, 120 dpi figure with curves and labels is far larger
+TABLE_HEADER = ["config", "runs", "faulty", "detection", "isolation_ok", "fa_mission",
+                "median_delay_s"]
+COLUMNS = ["run", "config", "seed", "flown", "fault", "fault_channel", "fault_sensor",
+           "fault_type", "fault_size", "fault_unit", "onset_s", "detected", "detected_s",
+           "delay_s", "isolated_sensor", "isolation_correct", "fa_samples", "samples",
+           "mission_false_alarm", "peak_fault_free", "peak_after_fault", "nav_error_end_m",
+           "status"]
+UNITS = {("gyro", "step"): "deg_h", ("accel", "step"): "mg",
+         ("gyro", "ramp"): "deg_h_per_s", ("accel", "ramp"): "mg_per_s"}
+N_RUNS = 40
+ONSET = 20.0
+
+
+def g(x):
+    return "%.6g" % x
+
+
+def campaign_rows(n_runs=N_RUNS, with_faults=True, ramp=False, jitter=False):
+    """Rows (dicts) of a campaign with three configurations and known rates.
+
+    Even runs are fault-free, odd runs faulty (i = (run - 1) / 2 = 0 .. 19): gyro when i is
+    even, accel when odd; a step fault, or with ramp=True a ramp for i % 4 in (2, 3). Sizes:
+    5 levels (1, 2, 5, 10, 20); with jitter=True every run's size differs a little.
+      A: detects every fault (delay 0.1 (i + 1) s), isolates all correctly; mission false
+         alarm in the runs 0, 10, 20, 30 (4 of 40).
+      B: detects the faults with i % 4 in (0, 1) (half: 5 gyro, 5 accel), delay 2 + 0.1 i s;
+         isolates correctly 8 of them (not i = 0, 1); no false alarm.
+      C: every faulty row has status failed (so C has no faulty runs); mission false alarm
+         in the runs 0 and 2 (2 of the 20 fault-free runs).
+    """
+    rows = []
+    for run in range(n_runs):
+        faulty = with_faults and run % 2 == 1
+        i = (run - 1) // 2
+        channel = ("gyro" if i % 2 == 0 else "accel") if faulty else ""
+        ftype = ("ramp" if ramp and i % 4 >= 2 else "step") if faulty else ""
+        size = ([1.0, 2.0, 5.0, 10.0, 20.0][(i // 2) % 5] * (1.0 + 0.01 * run if jitter else 1.0)
+                if faulty else 0.0)
+        for config in ("A", "B", "C"):
+            if config == "A":
+                det = faulty
+                delay = 0.1 * (i + 1)
+                iso_ok = faulty
+                mfa = run % 10 == 0
+            elif config == "B":
+                det = faulty and i % 4 in (0, 1)
+                delay = 2.0 + 0.1 * i
+                iso_ok = det and i not in (0, 1)
+                mfa = False
+            else:
+                det = faulty
+                delay = 0.5
+                iso_ok = faulty
+                mfa = run in (0, 2)
+            sensor = 1 + run % 6 if faulty else 0
+            r = {"run": str(run), "config": config, "seed": str(1000 + run),
+                 "flown": "1" if config == "A" else "0", "fault": "1" if faulty else "0",
+                 "fault_channel": channel, "fault_sensor": str(sensor), "fault_type": ftype,
+                 "fault_size": g(size), "fault_unit": UNITS.get((channel, ftype), ""),
+                 "onset_s": g(ONSET) if faulty else "",
+                 "detected": "1" if det else "0",
+                 "detected_s": g(ONSET + delay) if det else "",
+                 "delay_s": g(delay) if det else "",
+                 "isolated_sensor": str(sensor if iso_ok else (0 if not det else 1 + (run + 1) % 6)),
+                 "isolation_correct": "1" if iso_ok else "0",
+                 "fa_samples": "3" if mfa else "0", "samples": "12000",
+                 "mission_false_alarm": "1" if mfa else "0",
+                 "peak_fault_free": g(1.5 + 0.1 * run if mfa else 0.2 + 0.015 * run),
+                 "peak_after_fault": (g((5.0 + run) if det else 0.4 + 0.01 * run)
+                                      if faulty else ""),
+                 "nav_error_end_m": g(12.5 + run),
+                 "status": "failed" if config == "C" and faulty else "ok"}
+            rows.append(r)
+    return rows
+
+
+def write_runs(d, rows, columns=COLUMNS, tail=""):
+    with open(os.path.join(d, "runs.csv"), "w") as f:
+        f.write(",".join(columns) + "\n")
+        for r in rows:
+            f.write(",".join(r.get(c, "") for c in columns) + "\n")
+        f.write(tail)
+
+
+def run_script(args, env=None, stdin_script=False):
+    if stdin_script:   # as `rocketsim` runs its embedded scripts: python3 - ARGS < script
+        with open(SCRIPT) as f:
+            src = f.read()
+        return subprocess.run([PYTHON, "-"] + list(args), input=src, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, universal_newlines=True, env=env,
+                              timeout=300)
+    return subprocess.run([PYTHON, SCRIPT] + list(args), stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, universal_newlines=True, env=env, timeout=300)
+
+
+def parse_output(stdout):
+    """({config: row dict}, [config order], PNG paths). The table ends at the first blank line."""
+    lines = stdout.splitlines()
+    blank = lines.index("")
+    table, paths = lines[:blank], [x for x in lines[blank + 1:] if x]
+    assert table[0].split() == TABLE_HEADER, table[0]
+    rows, order = {}, []
+    for line in table[1:]:
+        w = line.split()
+        row = dict(zip(TABLE_HEADER, [" ".join(w[:-6])] + w[-6:]))
+        rows[row["config"]] = row
+        order.append(row["config"])
+    return rows, order, paths
+
+
+def load_module():
+    sys.dont_write_bytecode = True   # no __pycache__ in the source tree
+    spec = importlib.util.spec_from_file_location("plot_montecarlo", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+class PlotMonteCarloTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="rocketsim_mcplot_test_")
+
+    @classmethod
+    def tearDownClass(cls):
+        if os.environ.get("ROCKETSIM_KEEP_PLOT_TEST"):
+            sys.stderr.write("kept %s\n" % cls.tmp)
+        else:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def make_dir(self, name, rows=None, summary=None, **kw):
+        d = os.path.join(self.tmp, name)
+        os.makedirs(d)
+        if rows is not None:
+            write_runs(d, rows, **kw)
+        if summary is not None:
+            with open(os.path.join(d, "summary.json"), "w") as f:
+                if isinstance(summary, str):
+                    f.write(summary)
+                else:
+                    json.dump(summary, f, indent=2)
+        return d
+
+    def assert_png(self, path):
+        self.assertTrue(os.path.isfile(path), "missing %s" % path)
+        with open(path, "rb") as f:
+            data = f.read()
+        self.assertEqual(data[:8], PNG_SIGNATURE, "%s is not a PNG" % path)
+        self.assertGreater(len(data), MIN_PNG_BYTES, "%s is trivially small" % path)
+
+    def assert_one_line_error(self, r, *fragments):
+        self.assertEqual(r.returncode, 2, r.stderr)
+        lines = r.stderr.strip("\n").split("\n")
+        self.assertEqual(len(lines), 1, "stderr is not one line: %r" % r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        for frag in fragments:
+            self.assertIn(frag, lines[0])
+        self.assertEqual(r.stdout, "")
+
+    def assert_known_rates(self, rows):
+        self.assertEqual(rows["A"], {"config": "A", "runs": "40", "faulty": "20",
+                                     "detection": "1.000", "isolation_ok": "1.000",
+                                     "fa_mission": "0.100", "median_delay_s": "1.050"})
+        self.assertEqual(rows["B"], {"config": "B", "runs": "40", "faulty": "20",
+                                     "detection": "0.500", "isolation_ok": "0.400",
+                                     "fa_mission": "0.000", "median_delay_s": "2.850"})
+        # C: its faulty rows failed -> 20 fault-free runs, no detection statistics.
+        self.assertEqual(rows["C"], {"config": "C", "runs": "20", "faulty": "0",
+                                     "detection": "-", "isolation_ok": "-",
+                                     "fa_mission": "0.100", "median_delay_s": "-"})
+
+    def test_full_campaign_default_out_dir(self):
+        d = self.make_dir("full", campaign_rows())
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        self.assertIn("20 row(s) with status != ok ignored (failed: 20)", r.stderr)
+        self.assertIn("without faulty runs", r.stderr)
+        out = os.path.join(d, "plots")
+        expected = ["mc_detection_vs_size_gyro_step.png", "mc_detection_vs_size_accel_step.png",
+                    "mc_delay_hist.png", "mc_roc.png"]
+        self.assertEqual(sorted(os.listdir(out)), sorted(expected))
+        for name in expected:
+            self.assert_png(os.path.join(out, name))
+        rows, order, paths = parse_output(r.stdout)
+        self.assertEqual(order, ["A", "B", "C"])   # campaign (first-appearance) order
+        self.assert_known_rates(rows)
+        self.assertEqual(sorted(paths), sorted(os.path.join(out, n) for n in expected))
+
+    def test_stdin_out_option_summary_order_and_ramps(self):
+        # As `rocketsim` would run it: /usr/bin/python3 - DIR --out OUT, script on stdin.
+        rows = campaign_rows(ramp=True)
+        rows.sort(key=lambda x: (x["config"] != "C", -int(x["run"])))   # streamed out of order
+        summary = {"campaign": "synthetic", "runs": N_RUNS,
+                   "configurations": [{"name": "C"}, {"name": "B"}, {"name": "A"}]}
+        d = self.make_dir("stdin", rows, summary=summary,
+                          tail="41,A,1041,1,0,,0,,0")   # a row being written: no newline
+        out = os.path.join(self.tmp, "stdin_out", "nested")
+        r = run_script([d, "--out", out], stdin_script=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("unterminated last line", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+        expected = ["mc_detection_vs_size_%s.png" % k for k in
+                    ("gyro_step", "gyro_ramp", "accel_step", "accel_ramp")]
+        expected += ["mc_delay_hist.png", "mc_roc.png"]
+        self.assertEqual(sorted(os.listdir(out)), sorted(expected))
+        for name in expected:
+            self.assert_png(os.path.join(out, name))
+        table, order, paths = parse_output(r.stdout)
+        self.assertEqual(order, ["C", "B", "A"])   # summary.json's configuration order
+        self.assertEqual(len(paths), len(expected))
+        self.assert_known_rates(table)   # the rates do not depend on the fault types
+
+    def test_continuous_sizes_and_bins_option(self):
+        rows = campaign_rows(jitter=True)   # 10 runs, 10 sizes per channel: 4 log bins
+        d = self.make_dir("bins", rows, summary="{ not json")
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("warning: cannot read", r.stderr)   # a broken summary.json is ignored
+        self.assert_png(os.path.join(d, "plots", "mc_detection_vs_size_gyro_step.png"))
+        self.assert_known_rates(parse_output(r.stdout)[0])
+        out = os.path.join(self.tmp, "bins_out")
+        r = run_script([d, "--bins", "3", "--out", out])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assert_png(os.path.join(out, "mc_detection_vs_size_accel_step.png"))
+        r = run_script([d, "--bins", "0"])
+        self.assert_one_line_error(r, "--bins")
+
+    def test_fault_free_campaign(self):
+        d = self.make_dir("fault_free", campaign_rows(with_faults=False))
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("no faulty runs", r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        out = os.path.join(d, "plots")
+        self.assertEqual(os.listdir(out), [])   # size, delay and ROC figures all skipped
+        rows, order, paths = parse_output(r.stdout)
+        self.assertEqual(paths, [])
+        self.assertEqual(order, ["A", "B", "C"])
+        self.assertEqual([rows["A"][k] for k in TABLE_HEADER[1:]],
+                         ["40", "0", "-", "-", "0.100", "-"])
+        self.assertEqual(rows["C"]["fa_mission"], "0.050")   # runs 0 and 2 of 40
+        self.assertEqual(rows["B"]["fa_mission"], "0.000")
+
+    def test_empty_cells_and_wrong_width_lines(self):
+        rows = campaign_rows()
+        for x in rows:
+            if x["config"] == "B":
+                x["peak_fault_free"] = ""            # missing peaks: left out of the ROC
+                x["peak_after_fault"] = ""
+        d = self.make_dir("cells", rows)
+        with open(os.path.join(d, "runs.csv"), "a") as f:
+            f.write("99,A,1\n")                       # too few fields
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("wrong field count", r.stderr)
+        self.assert_png(os.path.join(d, "plots", "mc_roc.png"))
+        self.assert_known_rates(parse_output(r.stdout)[0])
+
+    def test_missing_runs_csv(self):
+        d = self.make_dir("no_runs")
+        r = run_script([d])
+        self.assert_one_line_error(r, "runs.csv", d)
+        self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+        r = run_script([d], stdin_script=True)
+        self.assert_one_line_error(r, "runs.csv")
+
+    def test_missing_dir(self):
+        missing = os.path.join(self.tmp, "does_not_exist")
+        r = run_script([missing])
+        self.assert_one_line_error(r, missing)
+
+    def test_unusable_runs_csv(self):
+        d = self.make_dir("empty")
+        open(os.path.join(d, "runs.csv"), "w").close()
+        self.assert_one_line_error(run_script([d]), "empty")
+        d = self.make_dir("header_only", [])
+        self.assert_one_line_error(run_script([d]), "no data rows")
+        d = self.make_dir("no_config_col", campaign_rows(), columns=[c for c in COLUMNS
+                                                                     if c != "config"])
+        self.assert_one_line_error(run_script([d]), "config")
+        rows = campaign_rows()
+        for x in rows:
+            x["status"] = "failed"
+        d = self.make_dir("all_failed", rows)
+        self.assert_one_line_error(run_script([d]), "no usable rows")
+        self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+
+    def test_missing_matplotlib(self):
+        d = self.make_dir("nompl", campaign_rows())
+        fake = os.path.join(self.tmp, "fake_site")
+        os.makedirs(fake, exist_ok=True)
+        with open(os.path.join(fake, "matplotlib.py"), "w") as f:
+            f.write("raise ImportError('No module named matplotlib (test stub)')\n")
+        env = dict(os.environ)
+        env["PYTHONPATH"] = fake + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH")
+                                    else "")
+        r = run_script([d], env=env)
+        self.assert_one_line_error(r, "matplotlib is not available to /usr/bin/python3")
+        self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+
+    def test_wilson_and_percentile(self):
+        m = load_module()
+        p, lo, hi = m.wilson(5, 10)
+        self.assertEqual(p, 0.5)
+        self.assertAlmostEqual(lo, 0.236593, places=6)
+        self.assertAlmostEqual(hi, 0.763407, places=6)
+        p, lo, hi = m.wilson(0, 20)
+        self.assertEqual((p, lo), (0.0, 0.0))
+        self.assertAlmostEqual(hi, 0.161125, places=6)
+        p, lo, hi = m.wilson(20, 20)
+        self.assertEqual((p, hi), (1.0, 1.0))
+        self.assertAlmostEqual(lo, 0.838875, places=6)
+        for n in range(1, 201):   # the interval holds the rate exactly (no rounding past it)
+            for k in range(n + 1):
+                p, lo, hi = m.wilson(k, n)
+                self.assertTrue(0.0 <= lo <= p <= hi <= 1.0, (k, n, lo, p, hi))
+                self.assertEqual(lo == 0.0, k == 0, (k, n))
+                self.assertEqual(hi == 1.0, k == n, (k, n))
+        p, lo, hi = m.wilson(0, 0)
+        self.assertTrue(p != p and lo == 0.0 and hi == 1.0)
+        self.assertAlmostEqual(m.percentile([4, 1, 3, 2], 50), 2.5)
+        self.assertAlmostEqual(m.percentile(list(range(1, 21)), 95), 19.05)
+        self.assertTrue(m.percentile([], 50) != m.percentile([], 50))
+
+
+def main():
+    verbosity = 2 if "-v" in sys.argv[1:] else 1
+    suite = unittest.defaultTestLoader.loadTestsFromTestCase(PlotMonteCarloTest)
+    result = unittest.TextTestRunner(stream=sys.stdout, verbosity=verbosity).run(suite)
+    failed = len(result.failures) + len(result.errors) + len(result.unexpectedSuccesses)
+    passed = result.testsRun - failed - len(result.skipped)
+    print("%d passed, %d failed" % (passed, failed))
+    return 0 if failed == 0 and result.testsRun > 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
