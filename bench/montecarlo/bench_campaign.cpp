@@ -1,5 +1,5 @@
 // The fdi_rates campaign's throughput (issue 6): BM_FdiRatesCampaign/jobs:J flies runs
-// 0..15 of the shipped campaign (300 s flights, both FDI channels at 100 Hz, navigation, the
+// 0..31 of the shipped campaign (300 s flights, both FDI channels at 100 Hz, navigation, the
 // onboard model, 4 FDI configurations on the same sensor stream) with J worker threads, no
 // files written, and reports runs per second and the projected wall time of the 1,000-run
 // campaign. The speed-up from 1 to 2 jobs is the ratio of the two runs_per_s counters.
@@ -18,7 +18,7 @@ void BM_FdiRatesCampaign(benchmark::State& state) {
   const auto c = rocketsim::scenarios::LoadCampaign("fdi_rates");
   const int jobs = static_cast<int>(state.range(0));
   std::vector<long> idx;
-  for (long i = 0; i < 16; ++i) idx.push_back(i);
+  for (long i = 0; i < 32; ++i) idx.push_back(i);
   long runs = 0;
   std::size_t bytes = 0;
   for (auto _ : state) {
@@ -32,7 +32,7 @@ void BM_FdiRatesCampaign(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(runs) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   benchmark::DoNotOptimize(bytes);
 }
-BENCHMARK(BM_FdiRatesCampaign)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_FdiRatesCampaign)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
 }  // namespace
 
