@@ -34,6 +34,20 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}"
   INTERFACE_LINK_LIBRARIES "${GeographicLib_LIBRARIES}")
 
+# rocketsim_embed_text(SYMBOL FILE OUT_CPP): writes OUT_CPP defining
+# `const char* const SYMBOL` with FILE's text (re-configured when FILE changes), so that
+# scripts such as the plot scripts work from any directory.
+function(rocketsim_embed_text symbol file out)
+  file(READ ${file} _text)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(RELATIVE_PATH _rel ${PROJECT_SOURCE_DIR} ${file})
+  file(WRITE ${out}.in "// Generated from ${_rel} by rocketsim_embed_text (CMakeLists.txt). Do not edit.
+extern const char* const ${symbol};
+const char* const ${symbol} = R\"rocketsim_text(${_text})rocketsim_text\";
+")
+  configure_file(${out}.in ${out} COPYONLY)
+endfunction()
+
 add_subdirectory(dynamics)
 add_subdirectory(sensors)
 add_subdirectory(fdi)
