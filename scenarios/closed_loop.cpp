@@ -116,18 +116,11 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir)
   truth_.Outputs(&out_);
   if (!s.imu) return;
   imu_ = std::make_unique<sensors::Imu>(*s.imu, ImuSeed(s.seed));
-  auto make_monitor = [&](sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec) {
-    std::unique_ptr<FdiMonitor> m;
-    if (!spec.enabled) return m;
-    const fdi::ChannelConfig c = MakeChannelConfig(spec.config, kind, *imu_, *s.imu);
-    const std::string path = s.fdi_csv && !fdi_csv_dir.empty()
-                                 ? fdi_csv_dir + "/fdi_" + sensors::ToString(kind) + ".csv"
-                                 : "";
-    m = std::make_unique<FdiMonitor>(kind, c, s.imu->faults, path);
-    return m;
+  auto csv = [&](sensors::SensorKind kind) {
+    return s.fdi_csv && !fdi_csv_dir.empty() ? fdi_csv_dir + "/fdi_" + sensors::ToString(kind) + ".csv" : "";
   };
-  fdi_gyro_ = make_monitor(sensors::SensorKind::Gyro, s.fdi_gyro);
-  fdi_accel_ = make_monitor(sensors::SensorKind::Accel, s.fdi_accel);
+  fdi_gyro_ = MakeMonitor(sensors::SensorKind::Gyro, s.fdi_gyro, csv(sensors::SensorKind::Gyro));
+  fdi_accel_ = MakeMonitor(sensors::SensorKind::Accel, s.fdi_accel, csv(sensors::SensorKind::Accel));
   ls_gyro_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Gyro));
   ls_accel_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Accel));
 
@@ -147,19 +140,18 @@ ClosedLoop::~ClosedLoop() = default;
 void ClosedLoop::AddMonitors(const std::vector<Scenario::FdiChannelSpec>& gyro,
                              const std::vector<Scenario::FdiChannelSpec>& accel) {
   if (!imu_) throw std::invalid_argument("FDI monitors need an IMU");
+  const Scenario::FdiChannelSpec off;
   for (std::size_t i = 0; i < gyro.size() || i < accel.size(); ++i) {
-    for (const bool g : {true, false}) {
-      const auto& specs = g ? gyro : accel;
-      auto& out = g ? extra_gyro_ : extra_accel_;
-      const auto kind = g ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel;
-      std::unique_ptr<FdiMonitor> m;
-      if (i < specs.size() && specs[i].enabled) {
-        m = std::make_unique<FdiMonitor>(kind, MakeChannelConfig(specs[i].config, kind, *imu_, *s_.imu),
-                                         s_.imu->faults, "");
-      }
-      out.push_back(std::move(m));
-    }
+    extra_gyro_.push_back(MakeMonitor(sensors::SensorKind::Gyro, i < gyro.size() ? gyro[i] : off, ""));
+    extra_accel_.push_back(MakeMonitor(sensors::SensorKind::Accel, i < accel.size() ? accel[i] : off, ""));
   }
+}
+
+std::unique_ptr<FdiMonitor> ClosedLoop::MakeMonitor(sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec,
+                                                    const std::string& csv_path) const {
+  if (!spec.enabled) return nullptr;
+  return std::make_unique<FdiMonitor>(kind, MakeChannelConfig(spec.config, kind, *imu_, *s_.imu), s_.imu->faults,
+                                      csv_path);
 }
 
 gnc::FlightState ClosedLoop::FeedbackState() const {

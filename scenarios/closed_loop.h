@@ -111,6 +111,9 @@ class ClosedLoop {
 
  private:
   gnc::FlightState FeedbackState() const;
+  // An FDI monitor of the IMU's channel `kind` (null when the spec is disabled).
+  std::unique_ptr<FdiMonitor> MakeMonitor(sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec,
+                                          const std::string& csv_path) const;
 
   const Scenario& s_;
   dynamics::TruthSimulation truth_;
