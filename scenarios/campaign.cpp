@@ -242,6 +242,8 @@ RunDraw DrawRun(const Campaign& c, long index) {
   const double u_fault = rng.Uniform(), u_ch = rng.Uniform(), u_sensor = rng.Uniform(),
                u_type = rng.Uniform(), u_size = rng.Uniform(), u_onset = rng.Uniform();
   d.fault = !f.channels.empty() && u_fault < f.probability;
+  const double onset_draw = f.onset_s.Draw(u_onset);
+  d.reference_start_s = d.fault ? std::max(0.0, onset_draw - 10.0) : onset_draw;
   if (d.fault) {
     auto pick = [](double u, std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n))); };
     sensors::FaultSpec& s = d.spec;
@@ -310,6 +312,12 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
     if (static_cast<int>(k) == c.fly) g.back().enabled = a.back().enabled = false;  // the loop's own
   }
   loop.AddMonitors(g, a);
+  for (std::size_t k = 0; k < c.configs.size(); ++k) {
+    const bool flown = static_cast<int>(k) == c.fly;
+    for (FdiMonitor* m : {flown ? loop.fdi_gyro() : loop.monitor_gyro(k), flown ? loop.fdi_accel() : loop.monitor_accel(k)}) {
+      m->SetReferenceWindow(d.reference_start_s, d.reference_start_s + 10.0);
+    }
+  }
   bool ok = true;
   try {
     std::vector<dynamics::SimEvent> events;

@@ -78,6 +78,10 @@ struct RunDraw {
   double size = 0.0;         // in `unit`
   std::string unit;          // deg_h, mg, deg_h_per_s, mg_per_s
   dynamics::Dispersions dispersions;
+  // The 10 s reference window of the fault-free peak (peak_fault_free): the 10 s before the
+  // onset in a faulty run; in a fault-free run the 10 s from the onset drawn all the same,
+  // so that both peaks of the ROC span windows of one length and one placement.
+  double reference_start_s = 0.0;
 };
 RunDraw DrawRun(const Campaign& c, long index);
 

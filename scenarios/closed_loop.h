@@ -91,6 +91,8 @@ class ClosedLoop {
   // Monitor i of AddMonitors (null where that channel was disabled).
   const FdiMonitor* monitor_gyro(std::size_t i) const { return extra_gyro_[i].get(); }
   const FdiMonitor* monitor_accel(std::size_t i) const { return extra_accel_[i].get(); }
+  FdiMonitor* monitor_gyro(std::size_t i) { return extra_gyro_[i].get(); }
+  FdiMonitor* monitor_accel(std::size_t i) { return extra_accel_[i].get(); }
 
   // Flight software (null / meaningless without an IMU).
   const gnc::StrapdownNavigator* navigator() const { return nav_.get(); }

@@ -48,7 +48,10 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
       first_onset_s_(std::numeric_limits<double>::infinity()) {
   for (std::size_t i = 0; i < faults.size(); ++i) {
     if (faults[i].kind != kind) continue;
-    scores_.push_back({static_cast<int>(i), faults[i], {}, {}, -1.0, 0});
+    FaultScore score;
+    score.fault_index = static_cast<int>(i);
+    score.spec = faults[i];
+    scores_.push_back(std::move(score));
     first_onset_s_ = std::min(first_onset_s_, faults[i].onset_s);
   }
   if (!csv_path.empty()) {
@@ -127,7 +130,7 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
     if (!std::isnan(stat) && (raw || !comp_settling) && o.threshold > 0.0) {
       const double r = stat / o.threshold;
       if (t_s < first_onset_s_ - 1e-9) {
-        peak_ff_ = std::max(peak_ff_, r);
+        if (t_s >= ref_t0_ - 1e-9 && t_s < ref_t1_ - 1e-9) peak_ff_ = std::max(peak_ff_, r);
       } else if (after_open_ && t_s <= first_onset_s_ + 10.0 + 1e-9) {
         peak_after_ = std::max(peak_after_, r);
       }

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,13 +48,20 @@ class FdiMonitor {
   // whole flight without one), compensated decisions only once settled.
   struct CampaignFigures {
     long fa_samples = 0, samples = 0;   // alarm samples, decision samples (fault-free part)
-    double peak_fault_free = 0.0;       // max statistic / threshold, fault-free part
+    double peak_fault_free = 0.0;       // max statistic / threshold in the reference window
+                                        // (SetReferenceWindow; default: the fault-free part)
     double peak_after_fault = -1.0;     // max statistic / threshold in [onset, onset + 10 s]
                                         // until the channel reconfigures (-1: no fault)
     double detected_s = -1.0;           // first fault: decision detection time (-1: none)
     int isolated_sensor = 0;            // first fault: first isolation after onset (1-based)
   };
   CampaignFigures Figures() const;
+  // Restricts peak_fault_free to [t0_s, t1_s) (still fault-free only): a ROC compares it
+  // with peak_after_fault, whose window is 10 s, so both must span the same time.
+  void SetReferenceWindow(double t0_s, double t1_s) {
+    ref_t0_ = t0_s;
+    ref_t1_ = t1_s;
+  }
   const fdi::Channel& channel() const { return channel_; }
 
  private:
@@ -78,7 +86,7 @@ class FdiMonitor {
     nlohmann::json Json() const;
   };
   struct FaultScore {
-    int fault_index;          // in the run's fault list
+    int fault_index = -1;     // in the run's fault list
     sensors::FaultSpec spec;
     Detection raw, comp;
     double isolation_s = -1.0;  // the channel's own isolation after onset
@@ -105,6 +113,7 @@ class FdiMonitor {
   bool prev_alarm_ = false;
   bool detected_this_tick_ = false;
   double peak_ff_ = 0.0, peak_after_ = -1.0;
+  double ref_t0_ = -std::numeric_limits<double>::infinity(), ref_t1_ = std::numeric_limits<double>::infinity();
   bool after_open_ = true;
   int64_t ticks_since_reset_ = 0;
   fdi::ChannelState prev_state_ = fdi::ChannelState::Nominal;

@@ -168,10 +168,12 @@ TEST(CampaignRuns, IndependentOfJobCountAndReproducibleAlone) {
   const std::string rows = by1[static_cast<std::size_t>(i_fault)];
   std::string ls_row;
   for (std::istringstream in(rows); std::getline(in, ls_row);) {
-    if (ls_row.find("," + std::string("ls") + ",") != std::string::npos) break;
+    if (ls_row.find(",ls,") != std::string::npos) break;
   }
   ASSERT_FALSE(ls_row.empty());
-  EXPECT_NE(ls_row.find("," + std::to_string(s["seed"].get<long>()) + ","), std::string::npos) << ls_row;
+  std::string seed_cell(",");
+  seed_cell.append(std::to_string(s["seed"].get<long>())).append(",");  // (not "," + ...: GCC 12 -Wrestrict false positive)
+  EXPECT_NE(ls_row.find(seed_cell), std::string::npos) << ls_row;
   ASSERT_EQ(s["faults"].size(), 1u);
   const auto& det = s["faults"][0]["compensated"]["detected_s"];
   if (det.is_null()) {
@@ -180,7 +182,9 @@ TEST(CampaignRuns, IndependentOfJobCountAndReproducibleAlone) {
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, det.get<double>());  // shortest, as runs.csv
     const std::string t(buf, r.ptr);
-    EXPECT_NE(ls_row.find(",1," + t + ","), std::string::npos) << ls_row << " vs " << t;
+    std::string cell(",1,");
+    cell.append(t).append(",");
+    EXPECT_NE(ls_row.find(cell), std::string::npos) << ls_row << " vs " << t;
   }
 }
 
