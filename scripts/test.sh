@@ -8,7 +8,10 @@ bash scripts/install_deps.sh
 jobs=$(nproc)
 if [ "${1:-}" = "--sanitize" ]; then
   dir=build-asan
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROCKETSIM_SANITIZE=ON -DROCKETSIM_BUILD_BENCH=OFF
+  # -g1 (line tables and function names: enough for symbolised sanitizer reports) instead
+  # of full debug info, which is a large part of this build's time.
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    -DROCKETSIM_SANITIZE=ON -DROCKETSIM_BUILD_BENCH=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
