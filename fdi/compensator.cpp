@@ -50,8 +50,12 @@ MatS Compensator::InitialCovariance(const MatN3& H, const MatPN& V,
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d h = H.row(i).transpose();
     const Eigen::Vector3d hu = h / h.norm();
-    const Eigen::Matrix3d C =
-        sma2 * (Eigen::Matrix3d::Identity() - hu * hu.transpose()) + ssf2 * h * h.transpose();
+    // The outer products are evaluated on their own (Eigen would otherwise fold the scalar
+    // into one factor), so C(c, d) and C(d, c) are the same operations: P0 is then exactly
+    // symmetric, which the update relies on.
+    const Eigen::Matrix3d uu = hu * hu.transpose();
+    const Eigen::Matrix3d hh = h * h.transpose();
+    const Eigen::Matrix3d C = sma2 * (Eigen::Matrix3d::Identity() - uu) + ssf2 * hh;
     for (int r = 0; r < m; ++r) {
       for (int s = 0; s < m; ++s) {
         P.block<3, 3>(3 * r, 3 * s) += V(r, i) * V(s, i) * C;
@@ -92,6 +96,70 @@ void Compensator::Transform(const MatPP& T) {
   predicted_ = false;
 }
 
+namespace {
+
+// The update kernels, written once for a compile-time parity dimension M (Eigen::Dynamic:
+// the run-time m). The fixed sizes let the compiler unroll and vectorise the 4m x 4m loops;
+// every element is computed by the same operations in the same order for any M, so the
+// fixed and dynamic instances give bit-identical results.
+template <int M>
+struct Kernels {
+  static constexpr int kS = M == Eigen::Dynamic ? Eigen::Dynamic : 4 * M;
+  using P = Eigen::Map<Eigen::Matrix<double, kS, kS>>;
+  using E = Eigen::Map<Eigen::Matrix<double, kS, 1>>;
+  using W = Eigen::Map<Eigen::Matrix<double, kS, M>>;
+
+  // P M^T (column r = P(:, 3r:3r+3) w + P(:, 3m + r)) into pmt, and the lower triangle of
+  // S = M P M^T + s2 I into L.
+  static void Gain(double* p_data, double* pmt_data, MatPP* L, const Eigen::Vector3d& w,
+                   double s2, int m) {
+    const int ns = 4 * m;
+    const P Pm(p_data, ns, ns);
+    W PMt(pmt_data, ns, m);
+    for (int r = 0; r < m; ++r) {
+      PMt.col(r) = Pm.col(3 * r) * w(0) + Pm.col(3 * r + 1) * w(1) + Pm.col(3 * r + 2) * w(2) +
+                   Pm.col(3 * m + r);
+    }
+    for (int s = 0; s < m; ++s) {
+      for (int r = s; r < m; ++r) {
+        (*L)(r, s) = PMt.col(s).template segment<3>(3 * r).dot(w) + PMt(3 * m + r, s);
+      }
+      (*L)(s, s) += s2;
+    }
+  }
+
+  // W = (P M^T) L^-T in place, e += W y, P -= W W^T.
+  static void Update(double* p_data, double* e_data, double* pmt_data, const MatPP& L,
+                     const VecN& y, int m) {
+    const int ns = 4 * m;
+    P Pm(p_data, ns, ns);
+    E e(e_data, ns);
+    W Wm(pmt_data, ns, m);
+    for (int r = 0; r < m; ++r) {
+      for (int k = 0; k < r; ++k) Wm.col(r) -= L(r, k) * Wm.col(k);
+      Wm.col(r) /= L(r, r);
+    }
+    for (int r = 0; r < m; ++r) e += y(r) * Wm.col(r);
+    // Every element, both triangles: P(i,j) and P(j,i) start equal (P is exactly symmetric)
+    // and get the same products subtracted in the same order, so P stays exactly symmetric.
+    for (int r = 0; r < m; ++r) {
+      for (int j = 0; j < ns; ++j) Pm.col(j) -= Wm(j, r) * Wm.col(r);
+    }
+  }
+};
+
+template <typename F>
+void DispatchParity(int m, F&& f) {
+  switch (m) {
+    case 1: f(Kernels<1>{}); break;
+    case 2: f(Kernels<2>{}); break;
+    case 3: f(Kernels<3>{}); break;
+    default: f(Kernels<Eigen::Dynamic>{}); break;
+  }
+}
+
+}  // namespace
+
 double Compensator::Predict(const VecN& p, const Eigen::Vector3d& w, VecN* p_star) {
   const int m = m_;
   const int ns = 4 * m;
@@ -106,21 +174,11 @@ double Compensator::Predict(const VecN& p, const Eigen::Vector3d& w, VecN* p_sta
     (*p_star)(r) = p(r) - (e_.segment<3>(3 * r).dot(w) + e_(3 * m + r));
   }
 
-  // P M^T: column r = P(:, 3r:3r+3) w + P(:, 3m + r) (column axpys, no dense product).
+  // P M^T by column axpys (no dense product) and S = M P M^T + sigma^2 I from it.
   PMt_.resize(ns, m);
-  for (int r = 0; r < m; ++r) {
-    PMt_.col(r) = P_.col(3 * r) * w(0) + P_.col(3 * r + 1) * w(1) + P_.col(3 * r + 2) * w(2) +
-                  P_.col(3 * m + r);
-  }
-  // S = M P M^T + sigma^2 I: row r of M applied to PMt.
   L_.resize(m, m);
   const double s2 = params_.noise_sigma * params_.noise_sigma;
-  for (int s = 0; s < m; ++s) {
-    for (int r = s; r < m; ++r) {
-      L_(r, s) = PMt_.col(s).segment<3>(3 * r).dot(w) + PMt_(3 * m + r, s);
-    }
-    L_(s, s) += s2;
-  }
+  DispatchParity(m, [&](auto k) { decltype(k)::Gain(P_.data(), PMt_.data(), &L_, w, s2, m); });
   Cholesky(&L_);
   innovation_ = *p_star;
   ForwardSolve(L_, innovation_);  // whitened innovation L^-1 p*
@@ -131,21 +189,10 @@ double Compensator::Predict(const VecN& p, const Eigen::Vector3d& w, VecN* p_sta
 void Compensator::Correct() {
   if (!predicted_) throw std::logic_error("Compensator::Correct without Predict");
   predicted_ = false;
-  const int m = m_;
-  const VecN& y = innovation_;  // L^-1 p*, from Predict()
-  // W = (P M^T) L^-T, column by column in place (forward substitution on columns), so
-  // K p* = W y and P M^T S^-1 M P = W W^T.
-  for (int r = 0; r < m; ++r) {
-    for (int k = 0; k < r; ++k) PMt_.col(r) -= L_(r, k) * PMt_.col(k);
-    PMt_.col(r) /= L_(r, r);
-  }
-  const int ns = 4 * m;
-  for (int r = 0; r < m; ++r) e_ += y(r) * PMt_.col(r);
-  // P -= W W^T on the lower triangle (column tails), then mirrored: exactly symmetric.
-  for (int j = 0; j < ns; ++j) {
-    for (int r = 0; r < m; ++r) P_.col(j).tail(ns - j) -= PMt_(j, r) * PMt_.col(r).tail(ns - j);
-    for (int i = j + 1; i < ns; ++i) P_(j, i) = P_(i, j);
-  }
+  // W = (P M^T) L^-T, so K p* = W y (y = L^-1 p*, from Predict) and P M^T S^-1 M P = W W^T.
+  DispatchParity(m_, [&](auto k) {
+    decltype(k)::Update(P_.data(), e_.data(), PMt_.data(), L_, innovation_, m_);
+  });
 }
 
 MatP3 Compensator::A_hat() const {

@@ -20,9 +20,10 @@
 // Update: R is diagonal and M is structured, so P M^T (4m x m) and S = M P M^T + R are
 // formed from column blocks of P (O(m^2) per column instead of a dense product); the gain
 // is applied through the Cholesky factor L of S: W = (P M^T) L^-T, e += W L^-1 p*,
-// P -= W W^T (lower triangle, mirrored). This symmetric square-root-of-S form is
-// algebraically equal to the Joseph form for the optimal gain; P stays exactly symmetric
-// by construction.
+// P -= W W^T. This symmetric square-root-of-S form is algebraically equal to the Joseph
+// form for the optimal gain. P stays exactly symmetric by construction: P(i,j) and P(j,i)
+// always receive the same operations in the same order. The kernels are compiled for
+// m = 1, 2, 3 (n = 4, 5, 6 sensors) and generically for larger m, with identical results.
 #pragma once
 
 #include <Eigen/Core>

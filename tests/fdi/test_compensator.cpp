@@ -4,6 +4,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "fdi/compensator.h"
 #include "fdi/parity.h"
@@ -82,17 +83,16 @@ TEST(FdiCompensator, InitialCovarianceMatchesMonteCarloOfTheErrorModel) {
             1e-20);
 }
 
-// The structured update equals the textbook dense Kalman filter (Joseph form).
-TEST(FdiCompensator, StructuredUpdateEqualsDenseJosephKalmanFilter) {
-  Rng rng(5);
-  const MatN3 H = testing::Dodecahedron();
+// The structured update equals the textbook dense Kalman filter (Joseph form), for every
+// compiled kernel: n = 4, 5, 6 (m = 1, 2, 3, fixed sizes) and n = 7, 8 (the generic path).
+void CheckStructuredAgainstDense(const MatN3& H, Rng& rng) {
   const MatPN V = ParityMatrix(H);
   CompensatorParams par = AccelParams();
   par.process_noise_a = 1e-14;
   par.process_noise_b = 1e-12;
   Compensator c;
   c.Reset(H, V, par);
-  const int m = 3, ns = 12;
+  const int m = static_cast<int>(V.rows()), ns = 4 * m;
   Eigen::VectorXd e = Eigen::VectorXd::Zero(ns);
   Eigen::MatrixXd P = Compensator::InitialCovariance(H, V, par);
   const double r = par.noise_sigma * par.noise_sigma;
@@ -104,24 +104,55 @@ TEST(FdiCompensator, StructuredUpdateEqualsDenseJosephKalmanFilter) {
     const double d = c.Predict(p, w, &p_star);
     c.Correct();
     // Dense reference.
-    P.diagonal().head(9).array() += par.process_noise_a;
-    P.diagonal().tail(3).array() += par.process_noise_b;
+    P.diagonal().head(3 * m).array() += par.process_noise_a;
+    P.diagonal().tail(m).array() += par.process_noise_b;
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(m, ns);
     for (int i = 0; i < m; ++i) {
       M.block(i, 3 * i, 1, 3) = w.transpose();
-      M(i, 9 + i) = 1.0;
+      M(i, 3 * m + i) = 1.0;
     }
     const Eigen::VectorXd nu = p - M * e;
+    const double scale = p.norm() + (M * e).norm();
     const Eigen::MatrixXd Sk = M * P * M.transpose() + r * Eigen::MatrixXd::Identity(m, m);
     const Eigen::MatrixXd K = P * M.transpose() * Sk.inverse();
     e += K * nu;
     const Eigen::MatrixXd IKM = Eigen::MatrixXd::Identity(ns, ns) - K * M;
     P = IKM * P * IKM.transpose() + r * K * K.transpose();
-    EXPECT_NEAR((Eigen::VectorXd(p_star) - nu).norm(), 0.0, 1e-12 * nu.norm());
+    // Relative to the terms: the innovation p - M e can be a difference of nearly equal ones.
+    EXPECT_NEAR((Eigen::VectorXd(p_star) - nu).norm(), 0.0, 1e-12 * scale);
     EXPECT_NEAR(d, nu.dot(Sk.ldlt().solve(nu)), 1e-9 * d);
   }
   EXPECT_LT((Eigen::VectorXd(c.e_hat()) - e).norm(), 1e-8 * e.norm());
   EXPECT_LT((Eigen::MatrixXd(c.P()) - P).cwiseAbs().maxCoeff(), 1e-8 * P.cwiseAbs().maxCoeff());
+  // Exactly symmetric, bit for bit, after 60 updates.
+  const Eigen::MatrixXd Pc = c.P();
+  EXPECT_TRUE(Pc == Pc.transpose());
+}
+
+TEST(FdiCompensator, StructuredUpdateEqualsDenseJosephKalmanFilter) {
+  Rng rng(5);
+  const MatN3 D = testing::Dodecahedron();
+  for (int n = 4; n <= 6; ++n) {
+    SCOPED_TRACE("dodecahedron axes, n = " + std::to_string(n));
+    CheckStructuredAgainstDense(D.topRows(n), rng);
+  }
+  for (int n = 7; n <= 8; ++n) {
+    SCOPED_TRACE("random axes, n = " + std::to_string(n));
+    CheckStructuredAgainstDense(testing::RandomAxes(n, rng), rng);
+  }
+}
+
+// P0 is exactly symmetric, bit for bit (the update relies on it to keep P symmetric).
+TEST(FdiCompensator, InitialCovarianceIsExactlySymmetric) {
+  Rng rng(9);
+  for (int n = 4; n <= 8; ++n) {
+    const MatN3 H = testing::RandomAxes(n, rng);
+    CompensatorParams par = AccelParams();
+    par.scale_factor_sigma = 3e-5;
+    par.misalignment_sigma_rad = 1e-5;
+    const Eigen::MatrixXd P0 = Compensator::InitialCovariance(H, ParityMatrix(H), par);
+    EXPECT_TRUE(P0 == P0.transpose()) << "n = " << n;
+  }
 }
 
 // No fault, manoeuvres on all axes, paper accelerometer errors at 1 kHz for 20 s: e_hat
