@@ -75,6 +75,9 @@ std::string ChannelConfig::Validate() const {
   if (guard_threshold && !(std::isfinite(*guard_threshold) && *guard_threshold > 0.0))
     return Broken("guard_threshold", "must be finite and > 0", *guard_threshold);
   if (settle_ticks < 0) return Broken("settle_ticks", "must be >= 0", settle_ticks);
+  if (!compensate && decide != Decide::Raw) {
+    return "ChannelConfig.compensate: false needs decide: raw (got decide: compensated)";
+  }
   return {};
 }
 
@@ -91,7 +94,7 @@ Channel::Channel(const ChannelConfig& config) : cfg_(config) {
                                           : std::numeric_limits<double>::infinity();
   }
   Rebuild();
-  comp_.Reset(Ht_, V_, Params());
+  if (cfg_.compensate) comp_.Reset(Ht_, V_, Params());
   out_.n_trusted = nt_;
   out_.trusted_mask = trusted_mask();
   out_.state = state();
@@ -150,7 +153,7 @@ void Channel::Drop(int j) {
   --nt_;
   Rebuild();
   history_ = 0;
-  if (nt_ < 4) return;  // no filter without parity
+  if (nt_ < 4 || !cfg_.compensate) return;  // no filter without parity, or none at all
   if (cfg_.reset_on_reconfiguration || nt_old < 4) {
     comp_.Reset(Ht_, V_, Params());
     since_reset_ = 0;
@@ -223,7 +226,12 @@ const ChannelOutput& Channel::Update(const VecN& z, const Eigen::Vector3d* exter
   o.w_regressor = cfg_.regressor == ChannelConfig::RegressorSource::Ls ? w_ls : *external_regressor;
 
   // Parity, compensation (prior), statistics.
-  o.fd_star_innov = comp_.Predict(o.p, o.w_regressor, &o.p_star);
+  if (cfg_.compensate) {
+    o.fd_star_innov = comp_.Predict(o.p, o.w_regressor, &o.p_star);
+  } else {
+    o.p_star.setConstant(m, kNaN);
+    o.fd_star_innov = kNaN;
+  }
   const double sigma = cfg_.noise_sigma;
   o.fd = DetectionStatistic(o.p, sigma);
   o.fd_star = DetectionStatistic(o.p_star, sigma);
@@ -254,20 +262,20 @@ const ChannelOutput& Channel::Update(const VecN& z, const Eigen::Vector3d* exter
     isolate = ArgMax(compensated ? o.fi_star : o.fi);
   }
   ++since_reset_;
-  if (isolate < 0) {
+  if (isolate < 0 && cfg_.compensate) {
     const bool frozen = cfg_.absorption_guard && o.fd_star_innov > guard_[m];
     if (!frozen) {
       comp_.Correct();
       o.filter_updated = true;
     }
-  } else {
+  } else if (isolate >= 0) {
     Drop(isolate);
     o.isolated_sensor = isolate;
     o.reconfigured = true;
   }
 
   o.w_ls = isolate < 0 ? w_ls : EstimateLs(z);
-  o.e_hat_norm = nt_ >= 4 ? comp_.e_hat().norm() : kNaN;
+  o.e_hat_norm = nt_ >= 4 && cfg_.compensate ? comp_.e_hat().norm() : kNaN;
   o.n_trusted = nt_;
   o.trusted_mask = trusted_mask();
   o.state = state();

@@ -63,6 +63,11 @@ struct ChannelConfig {
   // reported. Raw decisions are never suppressed.
   int settle_ticks = 0;
 
+  // false: no compensation filter at all, only with decide: Raw (a plain GLT). FD*, p*,
+  // FI*, e_hat_norm and the innovation statistic are then NaN and alarm_comp never rises.
+  // For Monte Carlo's raw configurations, whose filter would be computed and never used.
+  bool compensate = true;
+
   // Empty if valid, else "ChannelConfig.<field>: <rule broken> (got <value>)" for the first
   // broken rule.
   std::string Validate() const;

@@ -92,7 +92,10 @@ void StrapdownNavigator::Update(const Vec3& dtheta_rad, const Vec3& dv_m_s, doub
   x_.v_IB_I = v1;
   x_.q_IB = (x_.q_IB * QuatExp(phi)).normalized();
   x_.t_s = t1;
-  g_prev_I_ = GravitationInertial(earth_, gravity_, x_.p_IB_I, t1);
+  // The next interval's start value: the predicted end differs from the end position by
+  // (g_end - g_prev) dt^2 / 4, a few nanometres, so re-evaluating gravitation there would
+  // change it by about 1e-14 m/s^2 (the gradient is 3e-6 /s^2).
+  g_prev_I_ = g_end;
 
   prev_dtheta_ = dtheta_rad;
   prev_dv_ = dv_cg;

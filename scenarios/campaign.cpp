@@ -305,11 +305,16 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
   RunDraw d;
   const Scenario s = CampaignRunScenario(c, index, &d);
   ClosedLoop loop(s);
+  loop.DisableShadowNavigation();  // runs.csv has no end_error_without_fdi
   std::vector<Scenario::FdiChannelSpec> g, a;
   for (std::size_t k = 0; k < c.configs.size(); ++k) {
     g.push_back(c.configs[k].scenarios[c.SweepIndex(index)].fdi_gyro);
     a.push_back(c.configs[k].scenarios[c.SweepIndex(index)].fdi_accel);
     if (static_cast<int>(k) == c.fly) g.back().enabled = a.back().enabled = false;  // the loop's own
+    // A plain GLT's row uses only FD: its compensation filter would never be read.
+    for (Scenario::FdiChannelSpec* spec : {&g.back(), &a.back()}) {
+      if (spec->config.decide == fdi::ChannelConfig::Decide::Raw) spec->config.compensate = false;
+    }
   }
   loop.AddMonitors(g, a);
   for (std::size_t k = 0; k < c.configs.size(); ++k) {

@@ -155,7 +155,7 @@ std::unique_ptr<FdiMonitor> ClosedLoop::MakeMonitor(sensors::SensorKind kind, co
 }
 
 gnc::FlightState ClosedLoop::FeedbackState() const {
-  if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(out_);
+  if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(outputs());
   return nav_->ToFlightState(w_hat_);
 }
 
@@ -167,7 +167,7 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     const gnc::GuidanceCommand gc = guidance_.Update(fs);
     const gnc::VehicleKnowledge know = s_.feedback == Feedback::Navigation && model_
                                            ? model_->knowledge()
-                                           : KnowledgeFromTruth(out_, truth_);
+                                           : KnowledgeFromTruth(outputs(), truth_);
     cmd_ = autopilot_.Update(fs, know, dynamics::RotationFromEuler321(gc.attitude), dt_);
   }
   if (model_) {
@@ -221,21 +221,21 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     if (w_sub || f_sub) ++substitutions_;
     const Eigen::Vector3d lever = s_.imu->position_B_m - model_->knowledge().cg_m;
     nav_->Update(w_hat_ * dt_, f_hat_ * dt_, dt_, lever);
-    nav_nofdi_->Update(w_all * dt_, f_all * dt_, dt_, lever);
+    if (nav_nofdi_) nav_nofdi_->Update(w_all * dt_, f_all * dt_, dt_, lever);
     const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
     model_->Correct(w_sub ? nan : w_hat_, f_sub ? nan : f_hat_, dt_);
   }
-  truth_.Outputs(&out_);
+  out_stale_ = true;
 }
 
 NavError ClosedLoop::nav_error() const {
   if (!nav_) return {};
-  return ComputeNavError(nav_->state(), out_, truth_.model().earth());
+  return ComputeNavError(nav_->state(), outputs(), truth_.model().earth());
 }
 
 NavError ClosedLoop::nav_error_without_fdi() const {
   if (!nav_nofdi_) return {};
-  return ComputeNavError(nav_nofdi_->state(), out_, truth_.model().earth());
+  return ComputeNavError(nav_nofdi_->state(), outputs(), truth_.model().earth());
 }
 
 }  // namespace rocketsim::scenarios

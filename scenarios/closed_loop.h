@@ -16,7 +16,8 @@
 //     the fault-tolerant least-squares estimates w_hat, f_hat from the trusted sensors
 //     (all sensors when a channel's FDI is off);
 //  5. navigation advanced with w_hat dt, f_hat dt; the onboard model anchored to them; a
-//     second, shadow navigation from all sensors (no FDI) runs alongside for comparison.
+//     second, shadow navigation from all sensors (no FDI) runs alongside for comparison
+//     (unless DisableShadowNavigation()).
 #pragma once
 
 #include <memory>
@@ -60,13 +61,24 @@ class ClosedLoop {
   explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "");
   ~ClosedLoop();
 
-  // The truth's outputs at the current tick.
-  const dynamics::ModelOutputs& outputs() const { return out_; }
+  // The truth's outputs at the current tick (evaluated on first use after each Step(): a
+  // Monte Carlo flight needs them only at the end).
+  const dynamics::ModelOutputs& outputs() const {
+    if (out_stale_) {
+      truth_.Outputs(&out_);
+      out_stale_ = false;
+    }
+    return out_;
+  }
   long tick() const { return k_; }
   // Duration reached or the flight terminated (ground impact).
   bool finished() const { return k_ >= n_ticks_ || truth_.terminated(); }
 
   void Step(std::vector<dynamics::SimEvent>* events);
+
+  // Drops the shadow all-sensor navigation (nav_error_without_fdi() is then zeros). For
+  // callers that do not report it, such as Monte Carlo runs; call before the first Step().
+  void DisableShadowNavigation() { nav_nofdi_.reset(); }
 
   // Whether the last Step() produced an IMU sample (not on the tick of an impact, whose
   // interval is partial), the sample, and the true interval averages of the last tick (also
@@ -128,7 +140,8 @@ class ClosedLoop {
   std::unique_ptr<gnc::StrapdownNavigator> nav_, nav_nofdi_;
   std::unique_ptr<gnc::OnboardModel> model_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> ls_gyro_, ls_accel_;  // all-sensor LS pseudo-inverses
-  dynamics::ModelOutputs out_;
+  mutable dynamics::ModelOutputs out_;  // see outputs()
+  mutable bool out_stale_ = false;
   dynamics::Command cmd_;
   sensors::ImuSample sample_;
   Eigen::Vector3d w_avg_ = Eigen::Vector3d::Zero(), f_avg_ = Eigen::Vector3d::Zero();

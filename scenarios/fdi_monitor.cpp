@@ -181,8 +181,8 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   }
 
   // Events: decision alarm onsets, isolations, reconfigurations and state changes.
-  const std::string stat = cfg.decide == fdi::ChannelConfig::Decide::Raw ? "FD" : "FD*";
   if (o.alarm && !prev_alarm_) {
+    const char* stat = cfg.decide == fdi::ChannelConfig::Decide::Raw ? "FD" : "FD*";
     const double v = cfg.decide == fdi::ChannelConfig::Decide::Raw ? o.fd : o.fd_star;
     events->push_back({t_s, "fdi_alarm", name_ + " " + stat + " = " + std::to_string(v) +
                                              " > " + std::to_string(o.threshold)});

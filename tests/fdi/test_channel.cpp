@@ -86,6 +86,10 @@ TEST(FdiChannel, ValidateNamesFieldAndRule) {
   b = c;
   b.settle_ticks = -1;
   expect_field(b, "settle_ticks");
+  b = c;
+  b.decide = Decide::Compensated;
+  b.compensate = false;  // compensated decisions need the filter
+  expect_field(b, "compensate");
 }
 
 // Noise only: per-sample alarm rate = pfa (99.9 % Clopper-Pearson), mean FD = n - 3
@@ -252,6 +256,41 @@ void SequentialFaults(bool reset) {
   EXPECT_EQ(ch.trusted_mask(), 0b101101u);
   // Uncompensated, the no-fault manoeuvres alone drive FD over the threshold (paper Fig. 4).
   EXPECT_GT(raw_alarms_before, 1000);
+}
+
+// A plain GLT without its (unused) filter decides, isolates and reconfigures exactly as one
+// that runs the filter alongside; only the compensated outputs are missing.
+TEST(FdiChannel, RawDecisionsDoNotDependOnTheFilter) {
+  Rng rng(4242);
+  ChannelConfig cfg = AccelConfig();
+  cfg.decide = Decide::Raw;
+  cfg.persistence_m = 3;
+  cfg.persistence_n = 5;
+  ChannelConfig bare = cfg;
+  bare.compensate = false;
+  Channel with(cfg), without(bare);
+  const auto err =
+      testing::DrawErrors(cfg.H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
+  int isolations = 0;
+  for (int k = 0; k < 4000; ++k) {
+    VecN fault = VecN::Zero(6);
+    if (k >= 1500) fault(2) += 2e-2 * testing::kG0;  // 20 mg
+    const Eigen::Vector3d sf = testing::ManoeuvreForce(1e-3 * k);
+    const VecN z = testing::Measure(cfg.H, err, sf, AccelErrors::noise, rng, &fault);
+    const ChannelOutput a = with.Update(z);
+    const ChannelOutput& b = without.Update(z);
+    ASSERT_EQ(a.fd, b.fd) << k;
+    ASSERT_EQ(a.alarm, b.alarm) << k;
+    ASSERT_EQ(a.isolated_sensor, b.isolated_sensor) << k;
+    ASSERT_EQ(a.trusted_mask, b.trusted_mask) << k;
+    ASSERT_EQ((a.w_ls - b.w_ls).norm(), 0.0) << k;
+    ASSERT_TRUE(std::isnan(b.fd_star) && std::isnan(b.e_hat_norm) && !b.alarm_comp) << k;
+    ASSERT_FALSE(b.filter_updated);
+    if (b.isolated_sensor >= 0) ++isolations;
+  }
+  // The reconfiguration path was exercised (the raw GLT also isolates healthy sensors here:
+  // the manoeuvre errors alone exceed its threshold).
+  EXPECT_GE(isolations, 1);
 }
 
 TEST(FdiChannel, SequentialFaultsResetFilter) { SequentialFaults(true); }
