@@ -298,7 +298,7 @@ std::string CampaignRunsHeader() {
   return "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,"
          "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
          "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
-         "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel";
+         "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset";
 }
 
 std::string FlyCampaignRun(const Campaign& c, long index) {
@@ -361,7 +361,7 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
       << Number(std::max(fg.peak_fault_free, fa.peak_fault_free)) << ','
       << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ','
       << Number(nav_end) << ',' << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples << ','
-      << fa.fa_samples << ',' << fa.samples << '\n';
+      << fa.fa_samples << ',' << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0) << '\n';
     rows += r.str();
   }
   return rows;
@@ -395,7 +395,10 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   std::map<std::string, int> col;
   for (std::size_t i = 0; i < head.size(); ++i) col[head[i]] = static_cast<int>(i);
   struct Acc {
-    long runs = 0, failed = 0, faulty = 0, detected = 0, correct = 0, wrong = 0, mission_fa = 0;
+    // faulty: all runs with a fault; excluded: of those, faults on a sensor the configuration
+    // had already excluded at the onset (nothing left to detect). Detection and isolation
+    // rates are over the others (faulty - excluded).
+    long runs = 0, failed = 0, faulty = 0, excluded = 0, detected = 0, correct = 0, wrong = 0, mission_fa = 0;
     long fa_samples = 0, samples = 0;
     long fa_g = 0, n_g = 0, fa_a = 0, n_a = 0;
     std::vector<double> delays, peak_ff, peak_after;
@@ -426,6 +429,10 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
     a.peak_ff.push_back(std::stod(get("peak_fault_free")));
     if (get("fault") == "1") {
       ++a.faulty;
+      if (get("excluded_at_onset") == "1") {
+        ++a.excluded;
+        continue;
+      }
       if (get("detected") == "1") {
         ++a.detected;
         a.delays.push_back(std::stod(get("delay_s")));
@@ -442,6 +449,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   for (const auto& cc : c.configs) {
     const Acc& a = acc[cc.name];
     const long ok = a.runs - a.failed;
+    const long at = a.faulty - a.excluded;  // faults the configuration could still see
     json roc = json::array();
     for (const auto& p : montecarlo::Roc(a.peak_ff, a.peak_after, scales)) {
       roc.push_back({{"threshold_scale", p.threshold},
@@ -458,13 +466,15 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
       const Acc& b = by_value[{cc.name, Number(v)}];
       json dl = nullptr;
       if (!b.delays.empty()) dl = montecarlo::Median(b.delays);
+      const long bt = b.faulty - b.excluded;
       sweep.push_back({{"value", v}, {"runs", b.runs}, {"faulty_runs", b.faulty},
+                       {"excluded_at_onset", b.excluded},
                        {"per_sample_false_alarm", Rate(b.fa_samples, b.samples)},
                        {"per_sample_false_alarm_gyro", Rate(b.fa_g, b.n_g)},
                        {"per_sample_false_alarm_accel", Rate(b.fa_a, b.n_a)},
                        {"per_mission_false_alarm", Rate(b.mission_fa, b.runs - b.failed)},
-                       {"missed_detection", Rate(b.faulty - b.detected, b.faulty)},
-                       {"correct_isolation", Rate(b.correct, b.faulty)},
+                       {"missed_detection", Rate(bt - b.detected, bt)},
+                       {"correct_isolation", Rate(b.correct, bt)},
                        {"detection_delay_median_s", dl}});
     }
     configs.push_back({{"name", cc.name},
@@ -473,13 +483,15 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
                        {"runs", a.runs},
                        {"failed_runs", a.failed},
                        {"faulty_runs", a.faulty},
+                       {"excluded_at_onset", Rate(a.excluded, a.faulty)},
+                       {"faulty_runs_scored", a.faulty - a.excluded},
                        {"per_sample_false_alarm", Rate(a.fa_samples, a.samples)},
                        {"per_sample_false_alarm_gyro", Rate(a.fa_g, a.n_g)},
                        {"per_sample_false_alarm_accel", Rate(a.fa_a, a.n_a)},
                        {"per_mission_false_alarm", Rate(a.mission_fa, ok)},
-                       {"missed_detection", Rate(a.faulty - a.detected, a.faulty)},
-                       {"correct_isolation", Rate(a.correct, a.faulty)},
-                       {"wrong_isolation", Rate(a.wrong, a.faulty)},
+                       {"missed_detection", Rate(at - a.detected, at)},
+                       {"correct_isolation", Rate(a.correct, at)},
+                       {"wrong_isolation", Rate(a.wrong, at)},
                        {"detection_delay_s", delay},
                        {"roc", roc}});
   }
@@ -501,8 +513,8 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
 std::string CampaignTable(const json& summary) {
   std::ostringstream o;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-12s %6s %6s %12s %12s %12s %12s %10s %10s\n", "config", "runs", "faulty",
-                "missed", "correct_iso", "mission_FA", "sample_FA", "delay_med", "delay_p95");
+  std::snprintf(buf, sizeof buf, "%-12s %6s %6s %5s %12s %12s %12s %12s %10s %10s\n", "config", "runs", "faulty",
+                "excl", "missed", "correct_iso", "mission_FA", "sample_FA", "delay_med", "delay_p95");
   o << buf;
   auto rate = [](const json& r) {
     char b[32];
@@ -517,14 +529,17 @@ std::string CampaignTable(const json& summary) {
       std::snprintf(dm, sizeof dm, "%.2f", d["median"].get<double>());
       std::snprintf(dp, sizeof dp, "%.2f", d["p95"].get<double>());
     }
-    std::snprintf(buf, sizeof buf, "%-12s %6ld %6ld %12s %12s %12s %12s %10s %10s\n",
+    std::snprintf(buf, sizeof buf, "%-12s %6ld %6ld %5ld %12s %12s %12s %12s %10s %10s\n",
                   (c["name"].get<std::string>() + (c["flies"].get<bool>() ? "*" : "")).c_str(),
-                  c["runs"].get<long>(), c["faulty_runs"].get<long>(), rate(c["missed_detection"]).c_str(),
+                  c["runs"].get<long>(), c["faulty_runs"].get<long>(), c["excluded_at_onset"]["k"].get<long>(),
+                  rate(c["missed_detection"]).c_str(),
                   rate(c["correct_isolation"]).c_str(), rate(c["per_mission_false_alarm"]).c_str(),
                   rate(c["per_sample_false_alarm"]).c_str(), dm, dp);
     o << buf;
   }
-  o << "(* flies the vehicle; rates as fractions, 95 % Wilson intervals in summary.json)\n";
+  o << "(* flies the vehicle; excl: faults on a sensor that configuration had already excluded at the\n"
+       "onset, left out of missed and isolation rates; rates as fractions, 95 % Wilson intervals in\n"
+       "summary.json)\n";
   if (!summary["sweep"].is_null()) {
     o << "\nby " << summary["sweep"]["name"].get<std::string>() << ":\n";
     std::snprintf(buf, sizeof buf, "%-12s %10s %6s %12s %12s %12s %12s\n", "config", "value", "runs",

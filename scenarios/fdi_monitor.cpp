@@ -113,6 +113,7 @@ void FdiMonitor::AttachToNewDetections(const json& navigation_error) {
 const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
                                              const Eigen::Vector3d* regressor,
                                              std::vector<dynamics::SimEvent>* events) {
+  const uint32_t trusted_before = channel_.trusted_mask();  // the set this tick's data meets
   const fdi::ChannelOutput& o = channel_.Update(z, regressor);
   const fdi::ChannelConfig& cfg = channel_.config();
 
@@ -151,6 +152,10 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   for (FaultScore& f : scores_) {
     f.new_raw = f.new_comp = false;
     if (t_s < f.spec.onset_s - 1e-9) continue;
+    if (!f.onset_seen) {
+      f.onset_seen = true;
+      f.excluded_at_onset = !((trusted_before >> f.spec.sensor_index) & 1u);
+    }
     if (f.raw.detected_s < 0.0 && raw_alarm) {
       f.raw.detected_s = t_s;
       f.raw.isolated_sensor = ArgMax(o.fi) + 1;
@@ -246,6 +251,7 @@ json FdiMonitor::FaultResults() const {
                    {"sensor", f.spec.sensor_index + 1},
                    {"type", sensors::ToString(f.spec.type)},
                    {"onset_s", f.spec.onset_s},
+                   {"excluded_at_onset", f.onset_seen ? json(f.excluded_at_onset) : json(nullptr)},
                    {"raw", DetectionJson(f.raw.detected_s, f.raw.isolated_sensor, f.spec.onset_s)},
                    {"compensated", DetectionJson(f.comp.detected_s, f.comp.isolated_sensor, f.spec.onset_s)},
                    {"isolation", f.isolation_s < 0.0 ? json(nullptr)
@@ -269,6 +275,7 @@ FdiMonitor::CampaignFigures FdiMonitor::Figures() const {
     const FaultScore& s = scores_.front();
     f.detected_s = raw ? s.raw.detected_s : s.comp.detected_s;
     f.isolated_sensor = s.isolation_sensor;
+    f.excluded_at_onset = s.excluded_at_onset;
   }
   return f;
 }

@@ -54,6 +54,8 @@ class FdiMonitor {
                                         // until the channel reconfigures (-1: no fault)
     double detected_s = -1.0;           // first fault: decision detection time (-1: none)
     int isolated_sensor = 0;            // first fault: first isolation after onset (1-based)
+    bool excluded_at_onset = false;     // first fault: its sensor was already excluded (by an
+                                        // earlier isolation) when the fault started
   };
   CampaignFigures Figures() const;
   // Restricts peak_fault_free to [t0_s, t1_s) (still fault-free only): a ROC compares it
@@ -91,6 +93,8 @@ class FdiMonitor {
     Detection raw, comp;
     double isolation_s = -1.0;  // the channel's own isolation after onset
     int isolation_sensor = 0;
+    bool onset_seen = false;
+    bool excluded_at_onset = false;  // the sensor was not trusted at the onset tick
     Absorption abs_raw, abs_comp;
     nlohmann::json nav_raw, nav_comp;  // navigation error at each detection
     bool new_raw = false, new_comp = false;

@@ -27,7 +27,9 @@ and prints to stdout a table, one row per configuration (in campaign order):
 
     config  runs  faulty  detection  isolation_ok  fa_mission  median_delay_s
 
-- runs: rows with status ok; faulty: those with fault = 1.
+- runs: rows with status ok; faulty: those with fault = 1, except faults on a sensor that
+  configuration had already excluded at the onset (excluded_at_onset = 1: nothing left to
+  detect; a file without that column counts every fault). The figures use the same set.
 - detection, isolation_ok: fractions of the faulty runs with detected = 1 and with
   isolation_correct = 1; fa_mission: fraction of the runs with mission_false_alarm = 1
   (the fault-free part of every run); median_delay_s: median delay_s of the detected faults.
@@ -146,7 +148,8 @@ class Row:
     def __init__(self, d):
         self.run = text(d.get("run"))
         self.config = text(d.get("config"))
-        self.fault = flag(d.get("fault"))
+        # A fault on a sensor already excluded at its onset cannot be detected: not scored.
+        self.fault = flag(d.get("fault")) and not flag(d.get("excluded_at_onset"))
         self.channel = text(d.get("fault_channel")) or "unknown"
         self.ftype = text(d.get("fault_type")) or "unknown"
         self.size = num(d.get("fault_size"))

@@ -22,6 +22,8 @@
 #include "montecarlo/executor.h"
 #include "montecarlo/stats.h"
 #include "scenarios/campaign.h"
+#include "scenarios/fdi_monitor.h"
+#include "sensors/geometry.h"
 #include "scenarios/yaml_reader.h"
 
 namespace {
@@ -222,7 +224,8 @@ TEST(CampaignRuns, ResumeAfterKillGivesTheUninterruptedResult) {
   EXPECT_EQ(Read(cut + "/summary.json"), Read(full + "/summary.json"));
 }
 
-// The statistics from a runs.csv with known counts: 4 runs per configuration, 3 faulty.
+// The statistics from a runs.csv with known counts: 5 runs per configuration, 4 faulty, of
+// which one is on a sensor already excluded at its onset (not scored for detection).
 TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
   const Campaign c = LoadCampaign(kSmall);
   const std::string path = Tmp("known") + ".csv";
@@ -231,20 +234,22 @@ TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
   // run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,
   // onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,
   // mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,
-  // fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel
+  // fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset
   for (const char* cfg : {"raw", "ls", "truth"}) {
     const std::string k(cfg);
-    f << "0," << k << ",,1,0,1,gyro,1,step,0.5,deg_h,10,1,11,1,1,1,0,100,0,0.5,20,1,ok,0,50,0,50\n";
-    f << "1," << k << ",,2,0,1,accel,2,ramp,0.01,mg_per_s,10,1,13,3,2,1,2,100,1,1.5,8,1,ok,1,50,1,50\n";
-    f << "2," << k << ",,3,0,1,gyro,3,step,0.1,deg_h,10,0,,,4,0,0,100,0,0.7,0.9,1,ok,0,50,0,50\n";
-    f << "3," << k << ",,4,0,0,,0,,0,,,0,,,0,0,0,100,0,0.8,,1,ok,0,50,0,50\n";
+    f << "0," << k << ",,1,0,1,gyro,1,step,0.5,deg_h,10,1,11,1,1,1,0,100,0,0.5,20,1,ok,0,50,0,50,0\n";
+    f << "1," << k << ",,2,0,1,accel,2,ramp,0.01,mg_per_s,10,1,13,3,2,1,2,100,1,1.5,8,1,ok,1,50,1,50,0\n";
+    f << "2," << k << ",,3,0,1,gyro,3,step,0.1,deg_h,10,0,,,4,0,0,100,0,0.7,0.9,1,ok,0,50,0,50,0\n";
+    f << "3," << k << ",,4,0,0,,0,,0,,,0,,,0,0,0,100,0,0.8,,1,ok,0,50,0,50,0\n";
+    f << "4," << k << ",,5,0,1,gyro,5,step,0.3,deg_h,10,0,,,0,0,0,100,0,0.6,0.4,1,ok,0,50,0,50,1\n";
   }
   f.close();
   const nlohmann::json s = rocketsim::scenarios::SummarizeCampaign(c, path);
   ASSERT_EQ(s["configurations"].size(), 3u);
   const auto& ls = s["configurations"][1];
   EXPECT_EQ(ls["name"], "ls");
-  EXPECT_EQ(ls["faulty_runs"], 3);
+  EXPECT_EQ(ls["faulty_runs"], 4);
+  EXPECT_EQ(ls["faulty_runs_scored"], 3);
   auto expect_rate = [](const nlohmann::json& r, long k, long n) {
     const auto w = rocketsim::montecarlo::WilsonInterval(k, n);
     EXPECT_EQ(r["k"], k);
@@ -253,24 +258,64 @@ TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
     EXPECT_DOUBLE_EQ(r["ci95"][0].get<double>(), w.lo);
     EXPECT_DOUBLE_EQ(r["ci95"][1].get<double>(), w.hi);
   };
+  expect_rate(ls["excluded_at_onset"], 1, 4);
   expect_rate(ls["missed_detection"], 1, 3);
   expect_rate(ls["correct_isolation"], 2, 3);
   expect_rate(ls["wrong_isolation"], 1, 3);
-  expect_rate(ls["per_mission_false_alarm"], 1, 4);
-  expect_rate(ls["per_sample_false_alarm"], 2, 400);
-  expect_rate(ls["per_sample_false_alarm_gyro"], 1, 200);
+  expect_rate(ls["per_mission_false_alarm"], 1, 5);
+  expect_rate(ls["per_sample_false_alarm"], 2, 500);
+  expect_rate(ls["per_sample_false_alarm_gyro"], 1, 250);
   EXPECT_DOUBLE_EQ(ls["detection_delay_s"]["median"].get<double>(), 2.0);  // delays 1 and 3
-  // ROC at threshold scale 1: fault-free peaks {0.5, 1.5, 0.7, 0.8} -> 1/4 alarm; after-fault
-  // peaks {20, 8, 0.9} -> 2/3 detected.
+  // ROC at threshold scale 1: fault-free peaks {0.5, 1.5, 0.7, 0.8, 0.6} -> 1/5 alarm;
+  // after-fault peaks of the scored faults {20, 8, 0.9} -> 2/3 detected.
   bool found = false;
   for (const auto& p : ls["roc"]) {
     if (std::abs(p["threshold_scale"].get<double>() - 1.0) < 1e-12) {
       found = true;
-      EXPECT_DOUBLE_EQ(p["false_alarm_rate"].get<double>(), 0.25);
+      EXPECT_DOUBLE_EQ(p["false_alarm_rate"].get<double>(), 0.2);
       EXPECT_DOUBLE_EQ(p["detection_rate"].get<double>(), 2.0 / 3.0);
     }
   }
   EXPECT_TRUE(found);
+}
+
+// A fault on a sensor that an earlier (false) alarm already isolated cannot be detected:
+// the monitor flags it instead of letting it count as missed. Sensor 2 carries a large
+// error from t = 1 s that is not declared as a fault (so it looks like a false alarm and is
+// isolated at once); the declared fault on sensor 2 starts at 5 s.
+TEST(FdiMonitorScoring, FaultOnASensorIsolatedBeforeItsOnsetIsExcludedAtOnset) {
+  rocketsim::fdi::ChannelConfig cfg;
+  cfg.H = rocketsim::sensors::DodecahedronAxes();
+  cfg.noise_sigma = 1.0;
+  cfg.decide = rocketsim::fdi::ChannelConfig::Decide::Raw;
+  cfg.compensate = false;
+  for (const int pre_error_sensor : {1, 3}) {  // 0-based: the faulty sensor itself, another one
+    rocketsim::sensors::FaultSpec fault;
+    fault.kind = rocketsim::sensors::SensorKind::Gyro;
+    fault.sensor_index = 1;
+    fault.type = rocketsim::sensors::FaultType::Step;
+    fault.onset_s = 5.0;
+    fault.magnitude = 100.0;
+    rocketsim::scenarios::FdiMonitor m(rocketsim::sensors::SensorKind::Gyro, cfg, {fault}, "");
+    std::vector<rocketsim::dynamics::SimEvent> events;
+    for (int k = 1; k <= 1000; ++k) {  // 100 Hz, noise-free sensors at rest
+      const double t = 0.01 * k;
+      rocketsim::sensors::VecN z = rocketsim::sensors::VecN::Zero(6);
+      if (t >= 1.0) z(pre_error_sensor) += 100.0;
+      if (t >= fault.onset_s - 1e-9) z(fault.sensor_index) += fault.magnitude;
+      m.Update(t, z, nullptr, &events);
+    }
+    const auto f = m.Figures();
+    if (pre_error_sensor == fault.sensor_index) {
+      EXPECT_TRUE(f.excluded_at_onset);
+      EXPECT_LT(f.detected_s, 0.0);  // nothing left to see
+    } else {
+      EXPECT_FALSE(f.excluded_at_onset);
+      EXPECT_NEAR(f.detected_s, 5.0, 1e-9);
+      EXPECT_EQ(f.isolated_sensor, 2);
+    }
+    EXPECT_EQ(m.FaultResults()[0]["excluded_at_onset"], pre_error_sensor == fault.sensor_index);
+  }
 }
 
 }  // namespace

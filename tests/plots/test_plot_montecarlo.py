@@ -196,6 +196,22 @@ class PlotMonteCarloTest(unittest.TestCase):
                                      "detection": "-", "isolation_ok": "-",
                                      "fa_mission": "0.100", "median_delay_s": "-"})
 
+    def test_faults_on_sensors_excluded_at_onset_are_not_scored(self):
+        # B's undetected faults (i % 4 in (2, 3): 10 of its 20) marked as on a sensor B had
+        # already excluded at the onset: B is then scored on the 10 others, all detected.
+        rows = campaign_rows()
+        for r in rows:
+            r["excluded_at_onset"] = "1" if (r["config"] == "B" and r["fault"] == "1"
+                                             and r["detected"] == "0") else "0"
+        d = self.make_dir("excluded", rows, columns=COLUMNS + ["excluded_at_onset"])
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        table, _, _ = parse_output(r.stdout)
+        self.assertEqual(table["B"], {"config": "B", "runs": "40", "faulty": "10",
+                                      "detection": "1.000", "isolation_ok": "0.800",
+                                      "fa_mission": "0.000", "median_delay_s": "2.850"})
+        self.assertEqual(table["A"]["faulty"], "20")   # A's rows are all scored
+
     def test_full_campaign_default_out_dir(self):
         d = self.make_dir("full", campaign_rows())
         r = run_script([d])
