@@ -1,31 +1,14 @@
 // Benchmark: one FDI tick of both channels (parity, GLT raw and compensated, 12-state
 // filter update each), gyros and accelerometers, n = 6 dodecahedron, paper Table 1 errors,
-// 1 kHz manoeuvre data generated beforehand. Heap allocations are counted by replacing the
-// global operator new; the allocs_per_tick counter must be 0.
+// 1 kHz manoeuvre data generated beforehand. Heap allocations are counted by the replaced
+// global operator new of tests/support/alloc_counter; the allocs_per_tick counter must be 0.
 #include <benchmark/benchmark.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "alloc_counter.h"  // tests/support
 #include "fdi/channel.h"
 #include "synthetic.h"  // tests/fdi: Eq. 1 data generator
-
-namespace {
-std::atomic<long> g_allocs{0};
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t size) { return operator new(size); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -75,7 +58,8 @@ void BM_FdiTickBothChannels(benchmark::State& state) {
     gyro.Update(d.zg[k % kSamples]);
     accel.Update(d.za[k % kSamples]);
   }
-  const long a0 = g_allocs.load();
+  if (!rocketsim::support::CountsAllocations()) state.SkipWithError("the allocation counter is not live");
+  const long a0 = rocketsim::support::AllocationCount();
   long ticks = 0;
   int k = 0;
   double sink = 0;
@@ -87,7 +71,7 @@ void BM_FdiTickBothChannels(benchmark::State& state) {
     k = (k + 1) & (kSamples - 1);
     ++ticks;
   }
-  const long allocs = g_allocs.load() - a0;
+  const long allocs = rocketsim::support::AllocationCount() - a0;
   state.counters["allocs_per_tick"] = double(allocs) / double(ticks);
   state.counters["n_trusted_g"] = gyro.n_trusted();
   state.counters["n_trusted_a"] = accel.n_trusted();
@@ -100,7 +84,8 @@ void BM_FdiTickAccelChannel(benchmark::State& state) {
   const Data d = MakeData();
   Channel accel(Config(false));
   for (int k = 0; k < 1000; ++k) accel.Update(d.za[k % kSamples]);
-  const long a0 = g_allocs.load();
+  if (!rocketsim::support::CountsAllocations()) state.SkipWithError("the allocation counter is not live");
+  const long a0 = rocketsim::support::AllocationCount();
   long ticks = 0;
   int k = 0;
   for (auto _ : state) {
@@ -108,7 +93,7 @@ void BM_FdiTickAccelChannel(benchmark::State& state) {
     k = (k + 1) & (kSamples - 1);
     ++ticks;
   }
-  state.counters["allocs_per_tick"] = double(g_allocs.load() - a0) / double(ticks);
+  state.counters["allocs_per_tick"] = double(rocketsim::support::AllocationCount() - a0) / double(ticks);
 }
 BENCHMARK(BM_FdiTickAccelChannel)->Unit(benchmark::kNanosecond);
 

@@ -1,4 +1,4 @@
 # Tests for the flight software (rocketsim_gnc): strapdown navigation against analytic truth.
 rocketsim_test(test_navigation
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_navigation.cpp
-  LIBS rocketsim_gnc rocketsim_dynamics)
+  LIBS rocketsim_gnc rocketsim_dynamics rocketsim_alloc_counter)

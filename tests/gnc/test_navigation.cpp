@@ -4,12 +4,10 @@
 // the measured error is printed.
 //
 // Rotations: R_AB maps B components to A components; q_IB / R_IB map body to inertial.
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
-#include <new>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -18,26 +16,7 @@
 #include "dynamics/rocket_model.h"
 #include "dynamics/truth_simulation.h"
 #include "gnc/navigation.h"
-
-// Count global operator new calls (Update must not allocate). GCC 12 flags free() in the
-// replaced operator delete once both are inlined (a false positive: both sides are malloc/free).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<long> g_news{0};
-}
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "alloc_counter.h"  // tests/support: Update must not allocate
 
 namespace rocketsim::gnc {
 namespace {
@@ -566,12 +545,13 @@ TEST(Navigation, UpdateDoesNotAllocate) {
   x0.p_IB_I = earth.GeodeticToEcef(0.5, 0.2, 100.0);
   x0.q_IB = kQ0;
   StrapdownNavigator nav(earth, gravity, x0);
-  const long before = g_news.load();
+  ASSERT_TRUE(support::CountsAllocations());
+  const long before = support::AllocationCount();
   for (int k = 0; k < 1000; ++k) {
     nav.Update(Vec3(1e-3, -2e-3, 3e-3), Vec3(0.1, 0.0, -0.098), kDt, Vec3(1.0, 0.2, -0.1));
   }
   const FlightState f = nav.ToFlightState(Vec3::Zero());
-  EXPECT_EQ(g_news.load() - before, 0);
+  EXPECT_EQ(support::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(f.alt_m));
 }
 

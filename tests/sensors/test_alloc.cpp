@@ -1,23 +1,8 @@
 // Imu::Sample does not allocate: count global operator new calls around it.
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include <gtest/gtest.h>
 
+#include "alloc_counter.h"  // tests/support
 #include "sensors/imu.h"
-
-namespace {
-std::atomic<long> g_news{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace rocketsim::sensors {
 namespace {
@@ -35,13 +20,14 @@ TEST(ImuAlloc, SampleDoesNotAllocate) {
   Imu imu(c, 3);
   ImuSample out;
   imu.Sample(0, Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(9, 1, 2), out);
-  const long before = g_news.load();
+  ASSERT_TRUE(rocketsim::support::CountsAllocations());
+  const long before = rocketsim::support::AllocationCount();
   for (int k = 1; k < 1000; ++k) {
     imu.Sample(2 * k - 1, Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(9, 1, 2), out);
     const ImuSample s = imu.Sample(2 * k, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     ASSERT_EQ(s.z_gyro.size(), 12);
   }
-  EXPECT_EQ(g_news.load() - before, 0);
+  EXPECT_EQ(rocketsim::support::AllocationCount() - before, 0);
 }
 
 }  // namespace
