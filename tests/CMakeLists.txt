@@ -8,7 +8,7 @@ function(rocketsim_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ROCKETSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ROCKETSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    ROCKETSIM_NESC_DIR="${PROJECT_SOURCE_DIR}/tests/data/nesc"
     ROCKETSIM_BINARY="$<TARGET_FILE:rocketsim>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()

@@ -1,5 +1,5 @@
 # NASA/TM-2015-218675 atmospheric check case 01: Dropped sphere with no drag (J2 gravity, WGS-84 rotating Earth).
-# Set up from ../shared/verification/nesc/01/case.yaml (SI values converted there with exact
+# Set up from tests/data/nesc/01/case.yaml (SI values converted there with exact
 # factors); the reference trajectories are compared in tests/dynamics/test_nesc.cpp.
 name: nesc_01
 description: NESC atmospheric check case 01, Dropped sphere with no drag (J2 gravity, WGS-84 rotating Earth)

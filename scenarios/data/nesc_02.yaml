@@ -1,5 +1,5 @@
 # NASA/TM-2015-218675 atmospheric check case 02: Tumbling brick with no damping or drag.
-# Set up from ../shared/verification/nesc/02/case.yaml (SI values converted there with exact
+# Set up from tests/data/nesc/02/case.yaml (SI values converted there with exact
 # factors); the reference trajectories are compared in tests/dynamics/test_nesc.cpp.
 name: nesc_02
 description: NESC atmospheric check case 02, Tumbling brick with no damping or drag

@@ -1,5 +1,5 @@
 # NASA/TM-2015-218675 atmospheric check case 06: Dropped sphere with constant CD over the rotating ellipsoidal Earth.
-# Set up from ../shared/verification/nesc/06/case.yaml (SI values converted there with exact
+# Set up from tests/data/nesc/06/case.yaml (SI values converted there with exact
 # factors); the reference trajectories are compared in tests/dynamics/test_nesc.cpp.
 name: nesc_06
 description: NESC atmospheric check case 06, Dropped sphere with constant CD over the rotating ellipsoidal Earth

@@ -66,7 +66,7 @@ CsvColumns ReadCsv(const std::string& path) {
 }
 
 std::string NescPath(const std::string& case_dir, const std::string& file) {
-  return std::string(ROCKETSIM_SHARED_DIR) + "/verification/nesc/" + case_dir + "/" + file;
+  return std::string(ROCKETSIM_NESC_DIR) + "/" + case_dir + "/" + file;
 }
 
 }  // namespace rocketsim::test

@@ -21,7 +21,7 @@ struct CsvColumns {
 // Throws std::runtime_error if the file cannot be opened, is empty, or a row is malformed.
 CsvColumns ReadCsv(const std::string& path);
 
-// Absolute path of a file under the shared verification data (ROCKETSIM_SHARED_DIR).
+// Absolute path of a file of the NESC reference data in tests/data/nesc (ROCKETSIM_NESC_DIR).
 std::string NescPath(const std::string& case_dir, const std::string& file);
 
 }  // namespace rocketsim::test

@@ -171,7 +171,7 @@ TEST(EnvironmentAtmosphere, BelowMinus5kmClampedAndNanPropagates) {
 
 // --- NESC check cases 01 and 06: every reference sim reports US-1976 air data along its own
 // trajectory (altitudeMsl = geodetic height, used as the geometric altitude). We evaluate our
-// model at each row's altitude and compare. Conversion factors: shared/verification/nesc/README.md.
+// model at each row's altitude and compare. Conversion factors: tests/data/nesc/README.md.
 constexpr double kM_per_ft = 0.3048;
 constexpr double kKgM3_per_SlugFt3 = 515.3788183931961;
 constexpr double kPa_per_PsF = 47.88025898033584;

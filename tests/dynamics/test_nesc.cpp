@@ -1,6 +1,6 @@
 // NASA/TM-2015-218675 atmospheric check cases 01, 02 and 06: the whole truth simulation
 // (scenario loader -> TruthSimulation -> ModelOutputs) against every reference simulation
-// shipped in shared/verification/nesc/{01,02,06}/ (see its README.md for the columns, the SI
+// shipped in tests/data/nesc/{01,02,06}/ (see its README.md for the columns, the SI
 // factors and the spread between the reference sims).
 //
 // We fly the shipped scenarios nesc_01, nesc_02 and nesc_06 with a zero Command in 0.01 s
@@ -166,7 +166,7 @@ const std::map<std::string, std::vector<int>> kSims = {
     {"01", {1, 2, 3, 4, 5, 6}}, {"02", {1, 2, 4, 5, 6}}, {"06", {1, 2, 3, 4, 5, 6}}};
 
 // Tolerances per case and reference column (SI value of the quantity). Spreads are quoted from
-// shared/verification/nesc/README.md and NN/sim_spread.csv, or (positions, inertial velocity,
+// tests/data/nesc/README.md and NN/sim_spread.csv, or (positions, inertial velocity,
 // gravity, air data, which those tables omit) computed the same way from the CSVs; "w/o" = the
 // spread without the most deviant sim.
 using TolTable = std::map<std::string, double>;
