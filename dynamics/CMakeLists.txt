@@ -4,6 +4,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/environment.cmake OPTIONAL)
 set(ROCKETSIM_DYNAMICS_CORE_SOURCES
   cvode_integrator.cpp
   vehicle.cpp
+  aero.cpp
+  mass_properties.cpp
   dispersions.cpp
   rocket_model.cpp
   truth_simulation.cpp)

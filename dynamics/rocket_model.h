@@ -22,6 +22,7 @@
 #include "dynamics/atmosphere.h"
 #include "dynamics/earth.h"
 #include "dynamics/gravity.h"
+#include "dynamics/mass_properties.h"
 #include "dynamics/math.h"
 #include "dynamics/vehicle.h"
 #include "dynamics/wind.h"

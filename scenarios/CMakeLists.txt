@@ -68,6 +68,8 @@ configure_file(${_embed_cpp}.in ${_embed_cpp} COPYONLY)
 add_library(rocketsim_scenarios STATIC
   yaml_reader.cpp
   loader.cpp
+  vehicle_loader.cpp
+  aero_loader.cpp
   runner.cpp
   closed_loop.cpp
   fdi_monitor.cpp

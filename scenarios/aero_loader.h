@@ -1,0 +1,12 @@
+// Loading of a configuration's `aero` map into dynamics::AeroParams (SI units, angles in
+// radians), validated like every other section (yaml_reader.h).
+#pragma once
+
+#include "dynamics/aero.h"
+#include "scenarios/yaml_reader.h"
+
+namespace rocketsim::scenarios {
+
+dynamics::AeroParams ReadAero(const Node& n);
+
+}  // namespace rocketsim::scenarios

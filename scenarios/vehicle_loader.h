@@ -1,0 +1,19 @@
+// Loading of the `vehicle` section: stages (mass properties, engines, staging), TVC, and
+// the aerodynamics of each configuration (aero_loader.h). YAML values become
+// dynamics::VehicleParams in SI units; every rule broken is an InputError (yaml_reader.h).
+#pragma once
+
+#include "dynamics/vehicle.h"
+#include "scenarios/yaml_reader.h"
+
+namespace rocketsim::scenarios {
+
+// The whole `vehicle` map, validated, including the staging sequence.
+dynamics::VehicleParams ReadVehicle(const Node& n);
+
+// An inertia tensor {xx, yy, zz, xy, xz, yz} [kg m^2] (products in the positive-integral
+// convention, Ixy = integral of x y dm), positive definite and obeying the triangle
+// inequality on its principal moments; allow_zero also accepts the zero tensor.
+dynamics::Mat3 ReadInertia(const Node& parent, const std::string& key, bool allow_zero);
+
+}  // namespace rocketsim::scenarios
