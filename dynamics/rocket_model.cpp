@@ -20,7 +20,31 @@ void Store3(double* p, const Vec3& v) {
 }  // namespace
 
 RocketModel::RocketModel(const EnvironmentParams& env, const VehicleParams& vehicle)
-    : env_(env), vehicle_(vehicle), earth_(env.earth), gravity_(env.gravity), wind_(env.wind) {}
+    : env_(env), vehicle_(vehicle), earth_(env.earth), gravity_(env.gravity), wind_(env.wind) {
+  booster_lines_.resize(vehicle_.stages.size());
+  for (std::size_t i = 0; i < vehicle_.stages.size(); ++i) {
+    const StageParams& s = vehicle_.stages[i];
+    if (!s.boosters || !s.engine) continue;
+    // Booster 1's thrust line: the body x axis tilted by the cant angle toward the vehicle
+    // axis, in the plane through the axis and its thrust point.
+    const Vec3 p1 = s.engine->gimbal_point_m;
+    Vec3 radial(0.0, p1.y(), p1.z());
+    radial = radial.norm() > 0.0 ? Vec3(radial / radial.norm()) : Vec3::Zero();
+    const double c = s.boosters->cant_rad;
+    const Vec3 d1 = std::cos(c) * Vec3::UnitX() - std::sin(c) * radial;
+    for (const double phi : s.boosters->roll_positions_rad) {
+      const Mat3 R = RollRotation(phi);
+      booster_lines_[i].push_back({R * d1, R * p1});
+    }
+  }
+}
+
+int RocketModel::GimballedStage(const DiscreteState& d) const {
+  for (std::size_t i = 0; i < vehicle_.stages.size(); ++i) {
+    if (d.burning[i] && !vehicle_.stages[i].boosters) return static_cast<int>(i);
+  }
+  return -1;
+}
 
 void RocketModel::Actuators(const ActuatorSegment& a, double t, double* gimbal_rad,
                             double* roll_Nm) const {
@@ -78,21 +102,54 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   double gimbal[2], roll_torque;
   Actuators(d.actuators, t, gimbal, &roll_torque);
 
-  // Propulsion.
+  // Propulsion: every burning engine. The TVC gimbals the engines of stages that are not
+  // booster groups (normally one); boosters thrust along their fixed, canted lines.
+  const std::size_t n_stages = vehicle_.stages.size();
   ThrustOutput thrust;
   Vec3 thrust_moment = Vec3::Zero();
-  if (d.burning_stage >= 0) {
-    const EngineParams& e = *vehicle_.stages[static_cast<std::size_t>(d.burning_stage)].engine;
-    thrust = ComputeThrust(e, t - d.ignition_time_s, atm.pressure_Pa, gimbal[0], gimbal[1]);
-    thrust_moment = (e.gimbal_point_m - mp.cg_m).cross(thrust.force_B_N);
+  double gimballed_thrust = 0.0;
+  for (std::size_t i = 0; i < n_stages; ++i) {
+    ydot[L::kProp + i] = 0.0;
+    if (!d.burning[i]) continue;
+    const StageParams& s = vehicle_.stages[i];
+    const EngineParams& e = *s.engine;
+    const double burn_time = t - d.ignition_time_s[i];
+    if (!s.boosters) {
+      const ThrustOutput th = ComputeThrust(e, burn_time, atm.pressure_Pa, gimbal[0], gimbal[1]);
+      thrust.thrust_N += th.thrust_N;
+      thrust.mass_flow_kg_s += th.mass_flow_kg_s;
+      thrust.force_B_N += th.force_B_N;
+      thrust_moment += (e.gimbal_point_m - mp.cg_m).cross(th.force_B_N);
+      gimballed_thrust += th.thrust_N;
+      ydot[L::kProp + i] = -th.mass_flow_kg_s;
+      continue;
+    }
+    const ThrustOutput one = ComputeThrust(e, burn_time, atm.pressure_Pa, 0.0, 0.0);
+    for (const BoosterLine& b : booster_lines_[i]) {
+      const Vec3 f = one.thrust_N * b.direction_B;
+      thrust.force_B_N += f;
+      thrust_moment += (b.point_m - mp.cg_m).cross(f);
+    }
+    const double count = static_cast<double>(booster_lines_[i].size());
+    thrust.thrust_N += count * one.thrust_N;
+    thrust.mass_flow_kg_s += count * one.mass_flow_kg_s;
+    ydot[L::kProp + i] = -one.mass_flow_kg_s;  // the state is one booster's propellant
   }
 
-  // Aerodynamics of the lowest attached stage's configuration.
+  // Aerodynamics of the configuration: that of the lowest attached stage other than a
+  // booster group, plus the increment of every booster group still attached.
   AeroOutput aero;
-  for (std::size_t i = 0; i < vehicle_.stages.size(); ++i) {
-    if (!attached[i]) continue;
+  for (std::size_t i = 0; i < n_stages; ++i) {
+    if (!attached[i] || vehicle_.stages[i].boosters) continue;
     if (vehicle_.stages[i].aero) aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, mp.cg_m);
     break;
+  }
+  for (std::size_t i = 0; i < n_stages; ++i) {
+    const StageParams& s = vehicle_.stages[i];
+    if (!attached[i] || !s.boosters || !s.aero_increment) continue;
+    const AeroOutput inc = ComputeAero(*s.aero_increment, air, w_B, mp.cg_m);
+    aero.force_B_N += inc.force_B_N;
+    aero.moment_cg_B_Nm += inc.moment_cg_B_Nm;
   }
 
   const Vec3 F_B = thrust.force_B_N + aero.force_B_N;
@@ -122,8 +179,6 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
 
   Store3(ydot + L::kTheta, w_B);
   Store3(ydot + L::kDeltaV, f_imu_B);
-  for (std::size_t i = 0; i < vehicle_.stages.size(); ++i) ydot[L::kProp + i] = 0.0;
-  if (d.burning_stage >= 0) ydot[L::kProp + d.burning_stage] = -thrust.mass_flow_kg_s;
 
   if (out != nullptr) {
     out->t_s = t;
@@ -142,6 +197,7 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
     out->air = air;
     out->wind_ned_m_s = wind_N;
     out->thrust = thrust;
+    out->gimballed_thrust_N = gimballed_thrust;
     out->aero = aero;
     out->gravity_I = g_I;
     out->specific_force_cg_B = f_cg_B;

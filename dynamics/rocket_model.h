@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "dynamics/atmosphere.h"
@@ -62,9 +63,15 @@ struct ActuatorSegment {
 
 struct DiscreteState {
   std::array<bool, kMaxStages> attached{};
-  int burning_stage = -1;          // index of the stage whose engine burns, -1: none
-  double ignition_time_s = 0.0;    // of the burning engine
+  std::array<bool, kMaxStages> burning{};            // the engine of stage i burns
+  std::array<double, kMaxStages> ignition_time_s{};  // of each burning engine
   ActuatorSegment actuators;
+  bool AnyBurning() const {
+    for (const bool b : burning) {
+      if (b) return true;
+    }
+    return false;
+  }
 };
 
 // Everything the model computes at one (t, y): used for logging, the IMU and guidance.
@@ -81,7 +88,8 @@ struct ModelOutputs {
   AtmosphereState atmosphere{};
   AirData air;
   Vec3 wind_ned_m_s;
-  ThrustOutput thrust;
+  ThrustOutput thrust;             // all burning engines together
+  double gimballed_thrust_N = 0.0;  // of the engine the TVC gimbals (0: none burns)
   AeroOutput aero;
   Vec3 gravity_I;                  // gravitational acceleration, inertial axes
   Vec3 specific_force_cg_B;        // non-gravitational acceleration of the CG, body axes
@@ -114,14 +122,24 @@ class RocketModel {
   // The segment that starts at t from the positions of `previous` at t with new commands.
   ActuatorSegment NextSegment(const ActuatorSegment& previous, double t, const Command& c) const;
 
+  // The burning stage whose engine the TVC gimbals: the lowest burning stage that is not a
+  // booster group (booster nozzles are fixed); -1 when none burns.
+  int GimballedStage(const DiscreteState& d) const;
+
   // Geodetic altitude of the state (used by the impact root function).
   double Altitude(double t, const double* y) const;
   // Radial component of the Earth-relative velocity (apogee root function) [m/s].
   double RadialVelocity(double t, const double* y) const;
 
  private:
+  // Per booster of a group stage (empty for other stages): its thrust direction (unit, body
+  // axes) and the point where its thrust acts.
+  struct BoosterLine {
+    Vec3 direction_B, point_m;
+  };
   EnvironmentParams env_;
   VehicleParams vehicle_;
+  std::vector<std::vector<BoosterLine>> booster_lines_;
   Earth earth_;
   Gravity gravity_;
   Wind wind_;

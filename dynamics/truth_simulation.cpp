@@ -51,6 +51,7 @@ TruthSimulation::TruthSimulation(const TruthParams& params)
   ignition_at_.assign(n, kInf);
   separation_at_.assign(n, kInf);
   burned_out_.assign(n, false);
+  thrust_table_end_.assign(n, kInf);
   for (int i = 0; i < n; ++i) {
     const StageParams& s = v.stages[i];
     if (s.engine && !s.ignition_after_separation) ignition_at_[i] = s.ignition_time_s;
@@ -77,9 +78,10 @@ TruthSimulation::TruthSimulation(const TruthParams& params)
   ydot_scratch_.resize(static_cast<std::size_t>(size));
   OdeProblem prob;
   prob.rhs = [this](double t, const double* y, double* ydot) { return Rhs(t, y, ydot); };
-  prob.num_roots = kNumRoots;
+  prob.num_roots = kBurnout0 + n;
   prob.roots = [this](double t, const double* y, double* g) { return Roots(t, y, g); };
-  prob.root_directions = {-1, +1, -1, -1};
+  prob.root_directions = {+1, -1, -1};
+  prob.root_directions.resize(static_cast<std::size_t>(kBurnout0 + n), -1);
 
   // Events due at t0 (typically first-stage ignition) happen before integration starts.
   std::vector<SimEvent> initial_events;
@@ -99,11 +101,12 @@ int TruthSimulation::Rhs(double t, const double* y, double* ydot) const {
 
 int TruthSimulation::Roots(double t, const double* y, double* g) const {
   using L = StateLayout;
-  g[kBurnout] = discrete_.burning_stage >= 0 ? y[L::kProp + discrete_.burning_stage] : 1.0;
   g[kScheduled] = std::isfinite(next_scheduled_) ? t - next_scheduled_ : -1.0;
   // 1 mm below the ground, so that round-off at rest on the pad is not an impact.
   g[kImpact] = model_.Altitude(t, y) - params_.ground_alt_m + 1e-3;
   g[kApogee] = model_.RadialVelocity(t, y);
+  const int n = static_cast<int>(burned_out_.size());
+  for (int i = 0; i < n; ++i) g[kBurnout0 + i] = discrete_.burning[i] ? y[L::kProp + i] : 1.0;
   return 0;
 }
 
@@ -112,36 +115,40 @@ void TruthSimulation::UpdateSchedule() {
   const int n = static_cast<int>(ignition_at_.size());
   for (int i = 0; i < n; ++i) {
     next_scheduled_ = std::min({next_scheduled_, ignition_at_[i], separation_at_[i]});
+    if (discrete_.burning[i]) next_scheduled_ = std::min(next_scheduled_, thrust_table_end_[i]);
   }
-  if (discrete_.burning_stage >= 0) next_scheduled_ = std::min(next_scheduled_, thrust_table_end_);
 }
 
 void TruthSimulation::Ignite(int stage, double t, std::vector<SimEvent>* events) {
-  const StageParams& s = params_.vehicle.stages[stage];
+  const VehicleParams& v = params_.vehicle;
+  const StageParams& s = v.stages[stage];
   ignition_at_[stage] = kInf;
   if (!discrete_.attached[stage]) return;
-  if (discrete_.burning_stage >= 0) {
-    throw std::runtime_error("stage '" + s.name + "' ignites while stage '" +
-                             params_.vehicle.stages[discrete_.burning_stage].name +
-                             "' is still burning (one engine at a time)");
+  const int n = static_cast<int>(v.stages.size());
+  for (int j = 0; j < n; ++j) {
+    if (!discrete_.burning[j] || MayBurnInParallel(v, j, stage)) continue;
+    // The loader rejects such a sequence from the nominal burn times; a dispersed vehicle
+    // that burns longer can still get here.
+    throw std::runtime_error("stage '" + s.name + "' ignites while stage '" + v.stages[j].name +
+                             "' is still burning (only booster groups burn in parallel with "
+                             "the stage above them)");
   }
-  if (state()[StateLayout::kProp + stage] <= 0.0) return;
-  discrete_.burning_stage = stage;
-  discrete_.ignition_time_s = t;
-  thrust_table_end_ = kInf;
+  if (discrete_.burning[stage] || state()[StateLayout::kProp + stage] <= 0.0) return;
+  discrete_.burning[stage] = true;
+  discrete_.ignition_time_s[stage] = t;
+  thrust_table_end_[stage] = kInf;
   if (s.engine->mode == EngineParams::ThrustMode::Table) {
-    thrust_table_end_ = t + s.engine->thrust_vac_table->x().back();
+    thrust_table_end_[stage] = t + s.engine->thrust_vac_table->x().back();
   }
   events->push_back({t, "ignition", s.name});
 }
 
-void TruthSimulation::Burnout(double t, std::vector<SimEvent>* events) {
-  const int stage = discrete_.burning_stage;
-  if (stage < 0) return;
+void TruthSimulation::Burnout(int stage, double t, std::vector<SimEvent>* events) {
+  if (!discrete_.burning[stage]) return;
   const StageParams& s = params_.vehicle.stages[stage];
-  discrete_.burning_stage = -1;
+  discrete_.burning[stage] = false;
   burned_out_[stage] = true;
-  thrust_table_end_ = kInf;
+  thrust_table_end_[stage] = kInf;
   events->push_back({t, "burnout", s.name});
   if (s.separation == StageParams::Separation::AtBurnout) {
     separation_at_[stage] = t + s.separation_time_s;
@@ -151,7 +158,7 @@ void TruthSimulation::Burnout(double t, std::vector<SimEvent>* events) {
 void TruthSimulation::Separate(int stage, double t, std::vector<SimEvent>* events) {
   separation_at_[stage] = kInf;
   if (!discrete_.attached[stage]) return;
-  if (discrete_.burning_stage == stage) Burnout(t, events);
+  if (discrete_.burning[stage]) Burnout(stage, t, events);
   separation_at_[stage] = kInf;
   discrete_.attached[stage] = false;
   events->push_back({t, "separation", params_.vehicle.stages[stage].name});
@@ -169,11 +176,13 @@ void TruthSimulation::ProcessScheduled(double t, std::vector<SimEvent>* events) 
   // Repeat until nothing more is due at t (a separation may schedule an ignition at t).
   for (int guard = 0; guard < 4 * kMaxStages; ++guard) {
     bool any = false;
-    if (discrete_.burning_stage >= 0 && thrust_table_end_ <= t + kTimeEps) {
-      Burnout(t, events);
-      any = true;
-    }
     const int n = static_cast<int>(ignition_at_.size());
+    for (int i = 0; i < n; ++i) {
+      if (discrete_.burning[i] && thrust_table_end_[i] <= t + kTimeEps) {
+        Burnout(i, t, events);
+        any = true;
+      }
+    }
     for (int i = 0; i < n; ++i) {
       if (separation_at_[i] <= t + kTimeEps) {
         Separate(i, t, events);
@@ -224,8 +233,9 @@ void TruthSimulation::Advance(double t_next, const Command& cmd, std::vector<Sim
       return;
     }
     if (r[kApogee] != 0) events->push_back({t, "apogee", ""});
-    if (r[kBurnout] != 0) {
-      Burnout(t, events);
+    for (std::size_t i = 0; i < burned_out_.size(); ++i) {
+      if (r[kBurnout0 + i] == 0) continue;
+      Burnout(static_cast<int>(i), t, events);
       restart = true;
     }
     if (r[kScheduled] != 0 || next_scheduled_ <= t + kTimeEps) {

@@ -81,12 +81,14 @@ class TruthSimulation {
   long num_rhs_evals() const { return stats().rhs_evals; }
 
  private:
-  enum Root { kBurnout = 0, kScheduled = 1, kImpact = 2, kApogee = 3, kNumRoots = 4 };
+  // Root functions: the next scheduled event, ground impact, apogee, then one burnout per
+  // stage (kBurnout0 + stage: its propellant, while it burns).
+  enum Root { kScheduled = 0, kImpact = 1, kApogee = 2, kBurnout0 = 3 };
   int Rhs(double t, const double* y, double* ydot) const;
   int Roots(double t, const double* y, double* g) const;
   void ProcessScheduled(double t, std::vector<SimEvent>* events);
   void Ignite(int stage, double t, std::vector<SimEvent>* events);
-  void Burnout(double t, std::vector<SimEvent>* events);
+  void Burnout(int stage, double t, std::vector<SimEvent>* events);
   void Separate(int stage, double t, std::vector<SimEvent>* events);
   void UpdateSchedule();
   void Restart();
@@ -100,7 +102,7 @@ class TruthSimulation {
   std::vector<double> ignition_at_, separation_at_;
   std::vector<bool> burned_out_;
   double next_scheduled_ = 0.0;
-  double thrust_table_end_ = 0.0;
+  std::vector<double> thrust_table_end_;  // per stage: when its thrust table ends (+inf: none)
   bool terminated_ = false;
   CvodeIntegrator::Stats stats_before_;
   Vec3 last_theta_ = Vec3::Zero(), last_dv_ = Vec3::Zero();

@@ -2,8 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rocketsim::dynamics {
+
+bool MayBurnInParallel(const VehicleParams& v, std::size_t a, std::size_t b) {
+  if (a > b) std::swap(a, b);
+  for (std::size_t i = a; i < b; ++i) {
+    if (!v.stages[i].boosters) return false;
+  }
+  return true;
+}
+
+Mat3 RollRotation(double phi_rad) {
+  const double c = std::cos(phi_rad), s = std::sin(phi_rad);
+  Mat3 R;
+  R << 1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c;
+  return R;
+}
 
 double RateLimitedLagResponse(double x0, double c, double tau, double rate, double s) {
   const double e0 = c - x0;

@@ -32,8 +32,25 @@ struct EngineParams {
   Vec3 gimbal_point_m = Vec3::Zero();        // where the thrust acts (body axes)
 };
 
+// A group of identical strap-on boosters (parallel staging). The stage's mass description,
+// engine and thrust point describe ONE booster, the first, in body axes; booster k is that
+// one turned about the body x axis by roll_positions_rad[k] (the first entry is 0). The
+// propellant state of the stage is the propellant of one booster (all burn alike); mass,
+// thrust and mass flow of the group are the booster's times the count. Booster nozzles do
+// not gimbal: each thrust line is the body x axis tilted by cant_rad toward the vehicle axis
+// (in the plane through the axis and the booster's thrust point).
+struct BoosterGroup {
+  std::vector<double> roll_positions_rad;  // one per booster, size 2..6
+  double cant_rad = 0.0;
+  int count() const { return static_cast<int>(roll_positions_rad.size()); }
+};
+
 struct StageParams {
   std::string name;
+  // Set: this stage is a group of strap-on boosters, which burns in parallel with the stage
+  // above it (the core) and adds `aero_increment` to that configuration's aerodynamics
+  // while attached.
+  std::optional<BoosterGroup> boosters;
   MassElement dry;
   double propellant_mass_kg = 0.0;
   Vec3 propellant_cg_full_m = Vec3::Zero();
@@ -47,6 +64,10 @@ struct StageParams {
   enum class Separation { Never, AtTime, AtBurnout } separation = Separation::Never;
   double separation_time_s = 0.0;    // AtTime: absolute time; AtBurnout: delay after burnout
   std::optional<AeroParams> aero;    // used while this stage is the lowest one attached
+                                     // (booster groups excepted, see below)
+  // Booster groups only: coefficients added (as separate forces and moments with their own
+  // reference geometry) to those of the configuration they are strapped to.
+  std::optional<AeroParams> aero_increment;
 };
 
 struct TvcParams {
@@ -68,6 +89,15 @@ struct VehicleParams {
   TvcParams tvc;
   Vec3 imu_position_m = Vec3::Zero();
 };
+
+// Can stages a < b burn at the same time? Only when every stage from a to b - 1 is a booster
+// group (boosters strap onto the stage above them; any other stage sits below the next one
+// and must be gone, or at least burnt out, before the next one ignites).
+bool MayBurnInParallel(const VehicleParams& v, std::size_t a, std::size_t b);
+
+// Rotation about the body x axis by angle phi (booster placement): maps booster 1's
+// body-axis vectors to booster k's.
+Mat3 RollRotation(double phi_rad);
 
 struct ThrustOutput {
   double thrust_N = 0.0;      // magnitude after back-pressure loss (>= 0)

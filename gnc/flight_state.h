@@ -26,7 +26,7 @@ struct VehicleKnowledge {
   double mass_kg = 0.0;
   Mat3 inertia_kg_m2 = Mat3::Identity();
   Vec3 cg_m = Vec3::Zero();
-  double thrust_N = 0.0;             // current thrust magnitude (0 when not burning)
+  double thrust_N = 0.0;             // thrust of the gimballed engine (0 when none burns)
   Vec3 gimbal_point_m = Vec3::Zero();
 };
 

@@ -38,10 +38,10 @@ void OnboardModel::Knowledge(const dynamics::ModelOutputs& o, const dynamics::Di
   knowledge_.mass_kg = o.mass.mass_kg;
   knowledge_.inertia_kg_m2 = o.mass.inertia_kg_m2;
   knowledge_.cg_m = o.mass.cg_m;
-  knowledge_.thrust_N = o.thrust.thrust_N;
-  if (d.burning_stage >= 0) {
-    knowledge_.gimbal_point_m =
-        model_.vehicle().stages[static_cast<std::size_t>(d.burning_stage)].engine->gimbal_point_m;
+  knowledge_.thrust_N = o.gimballed_thrust_N;  // the control authority: boosters do not gimbal
+  const int b = model_.GimballedStage(d);
+  if (b >= 0) {
+    knowledge_.gimbal_point_m = model_.vehicle().stages[static_cast<std::size_t>(b)].engine->gimbal_point_m;
   }
 }
 
@@ -53,10 +53,11 @@ void OnboardModel::Prime(const NavState& nav, const dynamics::DiscreteState& d) 
 void OnboardModel::Predict(const NavState& nav, const dynamics::DiscreteState& d, double dt_s) {
   // A staging event changes the vehicle: what the anchors learned about the previous
   // configuration's errors (thrust level, mass, CG) no longer applies.
-  if (d.burning_stage != last_burning_ || d.attached != last_attached_) {
+  if (!configuration_seen_ || d.burning != last_burning_ || d.attached != last_attached_) {
+    configuration_seen_ = true;
     b_f_.setZero();
     d_w_.setZero();
-    last_burning_ = d.burning_stage;
+    last_burning_ = d.burning;
     last_attached_ = d.attached;
   }
   double* y = y_.data();

@@ -82,7 +82,8 @@ class OnboardModel {
   Vec3 w_m_, w_end_ = Vec3::Zero();
   Vec3 b_f_ = Vec3::Zero();
   Vec3 d_w_ = Vec3::Zero();  // angular-acceleration disturbance estimate [rad/s^2]
-  int last_burning_ = -2;
+  bool configuration_seen_ = false;
+  std::array<bool, dynamics::kMaxStages> last_burning_{};
   std::array<bool, dynamics::kMaxStages> last_attached_{};
   Vec3 w_pred_ = Vec3::Zero(), f_pred_ = Vec3::Zero();
   std::vector<double> prop_end_;

@@ -29,8 +29,8 @@ gnc::VehicleKnowledge KnowledgeFromTruth(const dynamics::ModelOutputs& o,
   k.mass_kg = o.mass.mass_kg;
   k.inertia_kg_m2 = o.mass.inertia_kg_m2;
   k.cg_m = o.mass.cg_m;
-  k.thrust_N = o.thrust.thrust_N;
-  const int b = sim.discrete().burning_stage;
+  k.thrust_N = o.gimballed_thrust_N;  // the control authority: boosters do not gimbal
+  const int b = sim.model().GimballedStage(sim.discrete());
   if (b >= 0) {
     k.gimbal_point_m = sim.model().vehicle().stages[static_cast<std::size_t>(b)].engine->gimbal_point_m;
   }

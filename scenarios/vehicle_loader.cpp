@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -78,6 +79,34 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   return e;
 }
 
+// A group of identical strap-on boosters: `count` of them equally spaced in roll from the
+// first (whose data the stage gives), or their roll positions listed; and the cant of their
+// fixed nozzles toward the vehicle axis.
+dynamics::BoosterGroup ReadBoosters(const Node& n) {
+  dynamics::BoosterGroup g;
+  const bool has_count = n.Has("count"), has_list = n.Has("roll_positions_deg");
+  if (has_count == has_list) n.Fail("give exactly one of count and roll_positions_deg");
+  if (has_count) {
+    const double c = n.Number("count", Range::Closed(2.0, 6.0));
+    if (c != std::floor(c)) n.Child("count").Fail("must be a whole number of boosters (2 to 6)");
+    const int k = static_cast<int>(c);
+    for (int i = 0; i < k; ++i) g.roll_positions_rad.push_back(2.0 * dynamics::kPi * i / k);
+  } else {
+    const Node l = n.Child("roll_positions_deg");
+    if (!l.IsSequence() || l.size() < 2 || l.size() > 6) l.Fail("must list 2 to 6 roll positions");
+    const std::vector<double> deg = l.AsNumbers(l.size());
+    if (deg[0] != 0.0) l.Element(0).Fail("must be 0 (the first booster is the one the stage describes)");
+    for (std::size_t i = 0; i < deg.size(); ++i) {
+      if (!(deg[i] >= 0.0 && deg[i] < 360.0)) l.Element(i).Fail("must be in [0, 360)");
+      if (i > 0 && !(deg[i] > deg[i - 1])) l.Element(i).Fail("must be strictly increasing");
+      g.roll_positions_rad.push_back(deg[i] * kDegToRad);
+    }
+  }
+  g.cant_rad = n.NumberOr("cant_deg", 0.0, Range::Closed(-30.0, 30.0)) * kDegToRad;
+  n.Finish();
+  return g;
+}
+
 dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
   dynamics::StageParams s;
   s.name = n.StringOr("name", "stage" + std::to_string(index + 1));
@@ -112,7 +141,23 @@ dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
     }
     sep->Finish();
   }
-  if (auto a = n.OptionalChild("aero")) s.aero = ReadAero(*a);
+  if (auto b = n.OptionalChild("boosters")) {
+    s.boosters = ReadBoosters(*b);
+    if (!s.engine) b->Fail("a booster group needs an engine (one booster's)");
+    if (s.separation == dynamics::StageParams::Separation::Never) {
+      b->Fail("a booster group must separate (give separation: time_s or after_burnout_s)");
+    }
+    if (n.Has("aero")) {
+      n.Child("aero").Fail("a booster group has no configuration of its own: give what it adds to "
+                           "the stage above as aero_increment");
+    }
+    if (auto a = n.OptionalChild("aero_increment")) s.aero_increment = ReadAero(*a);
+  } else if (n.Has("aero_increment")) {
+    n.Child("aero_increment").Fail("only a booster group (boosters:) has an aero_increment");
+  }
+  if (!s.boosters) {
+    if (auto a = n.OptionalChild("aero")) s.aero = ReadAero(*a);
+  }
   n.Finish();
   return s;
 }
@@ -137,33 +182,43 @@ double BurnDuration(const dynamics::StageParams& s) {
   return table_end;
 }
 
-// The staging sequence must let one engine burn at a time: checked before flight from the
-// nominal burn durations, so that an overlap is an input error, not a runtime failure.
+// The staging sequence, checked before flight from the nominal burn times so that an
+// impossible one is an input error, not a runtime failure: two stages may burn at the same
+// time only where every stage between them (the lower included) is a booster group.
 void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) {
-  double prev_burnout = -std::numeric_limits<double>::infinity();
-  double prev_separation = std::numeric_limits<double>::infinity();
-  std::string prev_name;
-  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::size_t n = v.stages.size();
+  std::vector<double> ignition(n, kInf), burn_end(n, -kInf);
+  double prev_separation = kInf;
+  for (std::size_t i = 0; i < n; ++i) {
     const dynamics::StageParams& s = v.stages[i];
-    double ignition = std::numeric_limits<double>::infinity();
-    double burnout = std::numeric_limits<double>::infinity();
+    double burnout = kInf;
     if (s.engine) {
-      ignition = s.ignition_after_separation ? prev_separation + s.ignition_time_s : s.ignition_time_s;
-      if (std::isfinite(ignition) && ignition < prev_burnout - 1e-9) {
-        stages.Element(i).Child("engine").Fail(
-            "ignites at " + std::to_string(ignition) + " s while stage '" + prev_name +
-            "' burns until " + std::to_string(prev_burnout) + " s (one engine burns at a time)");
-      }
-      burnout = ignition + BurnDuration(s);
+      ignition[i] = s.ignition_after_separation ? prev_separation + s.ignition_time_s : s.ignition_time_s;
+      burnout = ignition[i] + BurnDuration(s);
     }
-    double separation = std::numeric_limits<double>::infinity();
+    double separation = kInf;
     if (s.separation == dynamics::StageParams::Separation::AtTime) separation = s.separation_time_s;
     if (s.separation == dynamics::StageParams::Separation::AtBurnout) separation = burnout + s.separation_time_s;
-    if (s.engine) {
-      prev_burnout = burnout;
-      prev_name = s.name;
-    }
+    if (s.engine) burn_end[i] = std::min(burnout, separation);
     prev_separation = separation;
+  }
+  for (std::size_t b = 0; b < n; ++b) {
+    if (!std::isfinite(ignition[b])) continue;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (a == b || !std::isfinite(ignition[a]) || dynamics::MayBurnInParallel(v, a, b)) continue;
+      // Does stage b ignite while stage a burns?
+      if (ignition[a] <= ignition[b] + 1e-9 && ignition[b] < burn_end[a] - 1e-9) {
+        const std::string why = a < b ? "one engine burns at a time; only booster groups burn in "
+                                        "parallel with the stage above them"
+                                      : "it sits below stage '" + v.stages[a].name +
+                                            "' and only booster groups burn in parallel with the "
+                                            "stages above them";
+        stages.Element(b).Child("engine").Fail(
+            "ignites at " + std::to_string(ignition[b]) + " s while stage '" + v.stages[a].name +
+            "' burns until " + std::to_string(burn_end[a]) + " s (" + why + ")");
+      }
+    }
   }
 }
 
@@ -187,6 +242,16 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
   }
   if (!v.stages.empty() && v.stages[0].ignition_after_separation) {
     stages.Element(0).Fail("the first stage cannot ignite after a separation");
+  }
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    if (!v.stages[i].boosters) continue;
+    std::size_t core = i + 1;
+    while (core < v.stages.size() && v.stages[core].boosters) ++core;
+    if (core == v.stages.size()) {
+      stages.Element(i).Child("boosters").Fail(
+          "a booster group straps onto the stage above it: a stage that is not a booster group "
+          "must follow it in the list");
+    }
   }
   CheckStagingSequence(stages, v);
   if (auto t = n.OptionalChild("tvc")) {
