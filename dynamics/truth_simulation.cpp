@@ -238,6 +238,8 @@ void TruthSimulation::Advance(double t_next, const Command& cmd, std::vector<Sim
       Burnout(static_cast<int>(i), t, events);
       restart = true;
     }
+    // A separation due at burnout (after_burnout_s: 0) is due now.
+    if (restart) UpdateSchedule();
     if (r[kScheduled] != 0 || next_scheduled_ <= t + kTimeEps) {
       ProcessScheduled(t, events);
       restart = true;

@@ -2,6 +2,7 @@
 # the closed-loop runner.
 set(ROCKETSIM_SHIPPED_SCENARIOS
   ascent_nominal
+  ascent_boosters
   paper_no_fault
   paper_accel_step
   paper_gyro_step

@@ -188,7 +188,7 @@ double BurnDuration(const dynamics::StageParams& s) {
 void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n = v.stages.size();
-  std::vector<double> ignition(n, kInf), burn_end(n, -kInf);
+  std::vector<double> ignition(n, kInf), burn_end(n, -kInf), separation(n, kInf);
   double prev_separation = kInf;
   for (std::size_t i = 0; i < n; ++i) {
     const dynamics::StageParams& s = v.stages[i];
@@ -197,11 +197,23 @@ void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) 
       ignition[i] = s.ignition_after_separation ? prev_separation + s.ignition_time_s : s.ignition_time_s;
       burnout = ignition[i] + BurnDuration(s);
     }
-    double separation = kInf;
-    if (s.separation == dynamics::StageParams::Separation::AtTime) separation = s.separation_time_s;
-    if (s.separation == dynamics::StageParams::Separation::AtBurnout) separation = burnout + s.separation_time_s;
-    if (s.engine) burn_end[i] = std::min(burnout, separation);
-    prev_separation = separation;
+    if (s.separation == dynamics::StageParams::Separation::AtTime) separation[i] = s.separation_time_s;
+    if (s.separation == dynamics::StageParams::Separation::AtBurnout) separation[i] = burnout + s.separation_time_s;
+    if (s.engine) burn_end[i] = std::min(burnout, separation[i]);
+    prev_separation = separation[i];
+  }
+  // Stages leave from the bottom: none separates while a stage below it is still attached
+  // (a booster group, say, still strapped onto its core).
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (separation[i] < separation[j] - 1e-9) {
+        stages.Element(i).Child("separation").Fail(
+            "separates at " + std::to_string(separation[i]) + " s while stage '" + v.stages[j].name +
+            "' below it stays attached until " +
+            (std::isfinite(separation[j]) ? std::to_string(separation[j]) + " s" : std::string("the end")) +
+            " (stages separate from the bottom up)");
+      }
+    }
   }
   for (std::size_t b = 0; b < n; ++b) {
     if (!std::isfinite(ignition[b])) continue;
