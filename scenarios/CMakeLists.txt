@@ -3,6 +3,7 @@
 set(ROCKETSIM_SHIPPED_SCENARIOS
   ascent_nominal
   ascent_boosters
+  boosters_accel_step
   paper_no_fault
   paper_accel_step
   paper_gyro_step

@@ -6,4 +6,5 @@ rocketsim_test(test_paper
           ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_gyro.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_ehat.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_reconfiguration.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_boosters.cpp
   LIBS rocketsim_scenarios)
