@@ -1,5 +1,6 @@
 #include "dynamics/dispersions.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,9 +40,12 @@ VehicleParams ApplyDispersions(const VehicleParams& nominal, const Dispersions& 
   for (StageParams& s : v.stages) {
     s.dry.mass_kg *= km;
     s.dry.inertia_kg_m2 *= km;
-    s.dry.cg_m += d.cg_offset_m;
-    s.propellant_cg_full_m += d.cg_offset_m;
-    s.propellant_cg_empty_m += d.cg_offset_m;
+    // A booster group's data describe one booster, which is turned to each booster's place:
+    // a lateral offset would turn with it, so a group moves along the axis only.
+    const Vec3 offset = s.boosters ? Vec3(d.cg_offset_m.x(), 0.0, 0.0) : d.cg_offset_m;
+    s.dry.cg_m += offset;
+    s.propellant_cg_full_m += offset;
+    s.propellant_cg_empty_m += offset;
     if (s.engine) {
       EngineParams& e = *s.engine;
       e.thrust_vac_N *= kf;
@@ -53,8 +57,9 @@ VehicleParams ApplyDispersions(const VehicleParams& nominal, const Dispersions& 
       e.isp_vac_s *= ki;
       e.mass_flow_kg_s *= kf / ki;
     }
-    if (s.aero) {
-      AeroParams& a = *s.aero;
+    for (std::optional<AeroParams>* aero : {&s.aero, &s.aero_increment}) {
+      if (!*aero) continue;
+      AeroParams& a = **aero;
       Scale(&a.CA, ka);
       Scale(&a.CD, ka);
       Scale(&a.CN, kn);

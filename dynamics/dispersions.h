@@ -16,6 +16,7 @@ struct Dispersions {
                                 // thrust / Isp: x (1 + thrust_scale) / (1 + isp_scale)
   double dry_mass_scale = 0.0;  // relative: every stage's dry mass and dry inertia
   Vec3 cg_offset_m = Vec3::Zero();  // every stage's dry and propellant CG moved by this
+                                    // (booster groups: along the axis only)
   double aero_axial_scale = 0.0;    // relative: CA and CD tables
   double aero_normal_scale = 0.0;   // relative: CN and CY tables
   double aero_moment_scale = 0.0;   // relative: Cm, Cn (and Cl) tables

@@ -1,4 +1,4 @@
-// Whole-flight and right-hand-side benchmarks for the truth world (issue: speed targets).
+// Whole-flight and right-hand-side benchmarks for the truth world.
 //   BM_AscentNominalFlight/imu:0|1: ascent_nominal end to end through RunScenario
 //     (trajectory.csv at 10 Hz, events, KML, summary) into a temporary directory, without or
 //     with the redundant IMU at 100 Hz; reports the real-time factor.
@@ -48,6 +48,17 @@ void BM_AscentNominalFlight(benchmark::State& state) {
   FlyEachIteration(state, s, "flight");
 }
 BENCHMARK(BM_AscentNominalFlight)->ArgName("imu")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
+// ascent_boosters without its IMU (and so without FDI and navigation): the truth of a
+// three-body vehicle, two engines burning at once for the first 88 s.
+void BM_AscentBoostersFlight(benchmark::State& state) {
+  auto s = LoadScenarioFile("ascent_boosters");
+  s.imu.reset();
+  s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
+  s.feedback = rocketsim::scenarios::Scenario::Feedback::Truth;
+  FlyEachIteration(state, s, "boosters");
+}
+BENCHMARK(BM_AscentBoostersFlight)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 // The closed-loop paper scenario: truth, IMU at 100 Hz, both FDI channels (raw and
 // compensated GLT, 12-state filters), strapdown navigation (plus the shadow all-sensor one)
