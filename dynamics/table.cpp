@@ -30,7 +30,7 @@ std::string Num(double v) {
   throw std::invalid_argument(std::string(name) + ": " + what);
 }
 
-// Breakpoints of one axis: non-empty, finite, strictly increasing. `axis` is "x" or "y".
+// Breakpoints of one axis: non-empty, finite, strictly increasing. `axis` is "x", "y" or "z".
 void ValidateAxis(const std::vector<double>& v, std::string_view axis, std::string_view name) {
   const std::string a(axis);
   if (v.empty()) Fail(name, "at least 1 breakpoint required: " + a + " is empty");
@@ -144,6 +144,50 @@ double Table2D::operator()(double x, double y) const noexcept {
   const double z0 = z_(i0, j0) + by.t * (z_(i0, j1) - z_(i0, j0));  // along y at x[i0]
   const double z1 = z_(i1, j0) + by.t * (z_(i1, j1) - z_(i1, j0));  // along y at x[i1]
   return z0 + bx.t * (z1 - z0);
+}
+
+Table3D::Table3D(std::vector<double> x, std::vector<double> y, std::vector<double> z,
+                 std::vector<double> values, std::string_view name)
+    : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), v_(std::move(values)) {
+  ValidateAxis(x_, "x", name);
+  ValidateAxis(y_, "y", name);
+  ValidateAxis(z_, "z", name);
+  const std::size_t n = x_.size() * y_.size() * z_.size();
+  if (v_.size() != n) {
+    Fail(name, "values must have one entry per grid point (x * y * z = " + std::to_string(x_.size()) +
+                   " * " + std::to_string(y_.size()) + " * " + std::to_string(z_.size()) + " = " +
+                   std::to_string(n) + "): values has " + std::to_string(v_.size()) + " entries");
+  }
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    for (std::size_t j = 0; j < y_.size(); ++j) {
+      for (std::size_t k = 0; k < z_.size(); ++k) {
+        if (!std::isfinite(at(i, j, k))) {
+          Fail(name, "values must be finite: v(" + std::to_string(i) + ", " + std::to_string(j) +
+                         ", " + std::to_string(k) + ") = " + Num(at(i, j, k)));
+        }
+      }
+    }
+  }
+}
+
+double Table3D::operator()(double x, double y, double z) const noexcept {
+  if (std::isnan(x) || std::isnan(y) || std::isnan(z)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const Bracket bx = Locate(x_, x);
+  const Bracket by = Locate(y_, y);
+  const Bracket bz = Locate(z_, z);
+  // Along z at the four (x, y) corners, then along y, then along x: the same order as Table2D
+  // (inner axis first), so a table constant along z gives Table2D's numbers.
+  auto along_z = [&](std::size_t i, std::size_t j) {
+    const double v0 = at(i, j, bz.i0);
+    return v0 + bz.t * (at(i, j, bz.i1) - v0);
+  };
+  const double v00 = along_z(bx.i0, by.i0), v01 = along_z(bx.i0, by.i1);
+  const double v10 = along_z(bx.i1, by.i0), v11 = along_z(bx.i1, by.i1);
+  const double v0 = v00 + by.t * (v01 - v00);  // along y at x[i0]
+  const double v1 = v10 + by.t * (v11 - v10);  // along y at x[i1]
+  return v0 + bx.t * (v1 - v0);
 }
 
 }  // namespace rocketsim::dynamics

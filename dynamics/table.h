@@ -1,5 +1,5 @@
-// Lookup tables: 1-D linear interpolation (scalar or 3-vector values) and 2-D bilinear
-// interpolation, both clamped at the ends (no extrapolation).
+// Lookup tables: 1-D linear interpolation (scalar or 3-vector values), 2-D bilinear and 3-D
+// trilinear interpolation, all clamped at the ends (no extrapolation).
 //
 // Construction validates the data and throws std::invalid_argument naming the rule broken and the
 // index. Lookup is noexcept, allocation-free and stateless (std::upper_bound on the breakpoints),
@@ -61,6 +61,35 @@ class Table2D {
   std::vector<double> x_;
   std::vector<double> y_;
   Eigen::MatrixXd z_;
+};
+
+// v(x, y, z) trilinear on the grid x (size nx) by y (size ny) by z (size nz). The values are
+// stored flat with z fastest: values[(i * ny + j) * nz + k] = value at (x[i], y[j], z[k]), the
+// order of a nested list [x][y][z] read front to back. Each axis is clamped independently; an
+// axis with one breakpoint is constant along that axis.
+class Table3D {
+ public:
+  // Requires: each axis non-empty, finite and strictly increasing; values.size() ==
+  // nx * ny * nz; every value finite.
+  Table3D(std::vector<double> x, std::vector<double> y, std::vector<double> z,
+          std::vector<double> values, std::string_view name = "Table3D");
+
+  double operator()(double x, double y, double z) const noexcept;
+
+  const std::vector<double>& x() const noexcept { return x_; }
+  const std::vector<double>& y() const noexcept { return y_; }
+  const std::vector<double>& z() const noexcept { return z_; }
+  const std::vector<double>& values() const noexcept { return v_; }
+  // Value at the grid point (x[i], y[j], z[k]); indices unchecked.
+  double at(std::size_t i, std::size_t j, std::size_t k) const noexcept {
+    return v_[(i * y_.size() + j) * z_.size() + k];
+  }
+
+ private:
+  std::vector<double> x_;
+  std::vector<double> y_;
+  std::vector<double> z_;
+  std::vector<double> v_;
 };
 
 }  // namespace rocketsim::dynamics
