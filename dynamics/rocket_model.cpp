@@ -88,10 +88,14 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   }
 
   // Aerodynamics of the lowest attached stage's configuration.
+  // Damping acts on the rate relative to the air, which rotates with the Earth.
   AeroOutput aero;
   for (std::size_t i = 0; i < vehicle_.stages.size(); ++i) {
     if (!attached[i]) continue;
-    if (vehicle_.stages[i].aero) aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, mp.cg_m);
+    if (vehicle_.stages[i].aero) {
+      const Vec3 w_EB_B = w_B - R_IB.transpose() * earth_.omega_IE_I();
+      aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, w_EB_B, mp.cg_m);
+    }
     break;
   }
 

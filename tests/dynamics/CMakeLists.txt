@@ -8,8 +8,9 @@ rocketsim_test(test_dynamics_verification
     ${CMAKE_CURRENT_SOURCE_DIR}/test_liftoff_impact.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/nesc_csv.cpp
   LIBS rocketsim_scenarios rocketsim_dynamics nlohmann_json::nlohmann_json)
-# Aerodynamics: Table3D.
+# Aerodynamics: Table3D, wind-axis and 3-D coefficients, reference lengths, damping rates.
 rocketsim_test(test_aero
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/test_table3d.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_aero.cpp
   LIBS rocketsim_dynamics rocketsim_alloc_counter)
