@@ -1,4 +1,5 @@
-// The `aero` section: reference geometry, coefficient tables against Mach and angle, damping.
+// The `aero` section: reference geometry, coefficient tables against Mach, angle and an
+// optional third angle, damping.
 #include "scenarios/aero_loader.h"
 
 #include <string>
@@ -6,87 +7,147 @@
 
 namespace rocketsim::scenarios {
 
+using dynamics::AeroParams;
 using dynamics::kDegToRad;
 using dynamics::Vec3;
 
 namespace {
 
-// A coefficient: a number (constant), a list with one value per Mach breakpoint, or a list of
-// rows (one per Mach breakpoint) of values per angle breakpoint.
-dynamics::Table2D ReadCoefficient(const Node& parent, const std::string& key,
-                                  const std::vector<double>& mach,
-                                  const std::vector<double>& angle_rad) {
+// Breakpoints of one table axis (a key naming the angle in degrees).
+struct Axis {
+  std::string key;
+  std::vector<double> values;  // SI (rad for angles)
+};
+
+std::string Per(const Axis& a) {
+  return "one entry per " + a.key + " breakpoint (" + std::to_string(a.values.size()) + ")";
+}
+
+// A coefficient: a number (constant), a list with one value per Mach breakpoint, a list of
+// rows (one per Mach breakpoint) of values per angle breakpoint, or a list (per Mach) of lists
+// (per angle) of values per third-axis breakpoint. The nesting depth is that of the first
+// entry; every other entry must follow it. 0 to 2 levels fill `t2`, 3 levels fill `t3`.
+void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mach,
+                     const Axis& angle, const Axis& third, std::optional<dynamics::Table2D>* t2,
+                     std::optional<dynamics::Table3D>* t3) {
   const Node n = parent.Child(key);
   if (n.IsScalar()) {
     const double v = n.AsNumber();
-    return dynamics::Table2D({0.0}, {0.0}, Eigen::MatrixXd::Constant(1, 1, v), n.path());
+    t2->emplace(std::vector<double>{0.0}, std::vector<double>{0.0},
+                Eigen::MatrixXd::Constant(1, 1, v), n.path());
+    return;
   }
-  if (!n.IsSequence() || n.size() != mach.size()) {
-    n.Fail("must be a number, or a list with one entry per mach breakpoint (" +
-           std::to_string(mach.size()) + ")");
+  const std::size_t nm = mach.values.size(), na = angle.values.size(),
+                    nt = third.values.size();
+  if (!n.IsSequence() || n.size() != nm) {
+    n.Fail("must be a number, or a list with " + Per(mach));
   }
-  const bool rows = n.Element(0).IsSequence();
-  if (!rows) {
-    const std::vector<double> v = n.AsNumbers(mach.size());
-    Eigen::MatrixXd z(static_cast<Eigen::Index>(mach.size()), 1);
+  if (!n.Element(0).IsSequence()) {
+    const std::vector<double> v = n.AsNumbers(nm);
+    Eigen::MatrixXd z(static_cast<Eigen::Index>(nm), 1);
     for (std::size_t i = 0; i < v.size(); ++i) z(static_cast<Eigen::Index>(i), 0) = v[i];
-    return dynamics::Table2D(mach, {0.0}, z, n.path());
+    t2->emplace(mach.values, std::vector<double>{0.0}, z, n.path());
+    return;
   }
-  Eigen::MatrixXd z(static_cast<Eigen::Index>(mach.size()),
-                    static_cast<Eigen::Index>(angle_rad.size()));
-  for (std::size_t i = 0; i < mach.size(); ++i) {
+  const Node first_row = n.Element(0);
+  const bool three = first_row.size() > 0 && first_row.Element(0).IsSequence();
+  if (!three) {
+    Eigen::MatrixXd z(static_cast<Eigen::Index>(nm), static_cast<Eigen::Index>(na));
+    for (std::size_t i = 0; i < nm; ++i) {
+      const Node row = n.Element(i);
+      if (!row.IsSequence() || row.size() != na) {
+        row.Fail("each row must have " + Per(angle));
+      }
+      const std::vector<double> v = row.AsNumbers(na);
+      for (std::size_t j = 0; j < v.size(); ++j) {
+        z(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v[j];
+      }
+    }
+    t2->emplace(mach.values, angle.values, z, n.path());
+    return;
+  }
+  std::vector<double> values;
+  values.reserve(nm * na * nt);
+  for (std::size_t i = 0; i < nm; ++i) {
     const Node row = n.Element(i);
-    if (!row.IsSequence() || row.size() != angle_rad.size()) {
-      row.Fail("each row must have one entry per angle breakpoint (" +
-               std::to_string(angle_rad.size()) + ")");
+    if (!row.IsSequence() || row.size() != na) {
+      row.Fail("each row of a 3-level table must be a list with " + Per(angle));
     }
-    const std::vector<double> v = row.AsNumbers(angle_rad.size());
-    for (std::size_t j = 0; j < v.size(); ++j) {
-      z(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v[j];
+    for (std::size_t j = 0; j < na; ++j) {
+      const Node cell = row.Element(j);
+      if (!cell.IsSequence() || cell.size() != nt) {
+        cell.Fail("each entry of a 3-level table must be a list with " + Per(third));
+      }
+      for (double v : cell.AsNumbers(nt)) values.push_back(v);
     }
   }
-  return dynamics::Table2D(mach, angle_rad, z, n.path());
+  t3->emplace(mach.values, angle.values, third.values, std::move(values), n.path());
+}
+
+// Angle breakpoints [deg] within `limit_deg`, strictly increasing; {0} when absent.
+Axis ReadAngleAxis(const Node& n, const std::string& key, double limit_deg) {
+  Axis a{key, {0.0}};
+  if (n.Has(key)) {
+    a.values = n.Numbers(key, 1, true, Range::Closed(-limit_deg, limit_deg));
+    for (double& x : a.values) x *= kDegToRad;
+  }
+  return a;
 }
 
 }  // namespace
 
-dynamics::AeroParams ReadAero(const Node& n) {
-  dynamics::AeroParams a;
+AeroParams ReadAero(const Node& n) {
+  AeroParams a;
   const std::string mode = n.ChoiceOr("angle_mode", "total", {"total", "alpha_beta"});
-  a.angle_mode = mode == "total" ? dynamics::AeroParams::AngleMode::Total
-                                 : dynamics::AeroParams::AngleMode::AlphaBeta;
+  const bool total = mode == "total";
+  a.angle_mode = total ? AeroParams::AngleMode::Total : AeroParams::AngleMode::AlphaBeta;
   a.reference_area_m2 = n.Number("reference_area_m2", Range::Positive());
   a.reference_length_m = n.NumberOr("reference_length_m", 1.0, Range::Positive());
+  a.reference_span_m = n.NumberOr("reference_span_m", a.reference_length_m, Range::Positive());
+  a.reference_chord_m = n.NumberOr("reference_chord_m", a.reference_length_m, Range::Positive());
   a.moment_reference_m = n.Vector3Or("moment_reference_m", Vec3::Zero());
-  std::vector<double> mach{0.0}, angle{0.0};
-  if (n.Has("mach")) mach = n.Numbers("mach", 1, true, Range::NonNegative());
-  if (n.Has("angle_deg")) {
-    angle = n.Numbers("angle_deg", 1, true, Range::Closed(-180.0, 180.0));
-    for (double& x : angle) x *= kDegToRad;
+  Axis mach{"mach", {0.0}};
+  if (n.Has("mach")) mach.values = n.Numbers("mach", 1, true, Range::NonNegative());
+  const Axis angle = ReadAngleAxis(n, "angle_deg", 180.0);
+  // The third axis: sideslip (asin, so within +-90 deg) in alpha_beta mode, the aerodynamic
+  // roll angle (atan2, +-180 deg) in total mode.
+  const char* third_key = total ? "roll_angle_deg" : "beta_deg";
+  const char* other_key = total ? "beta_deg" : "roll_angle_deg";
+  if (n.Has(other_key)) {
+    n.Child(other_key).Fail(std::string("must be absent with angle_mode ") + mode +
+                            " (the third table axis is " + third_key + ")");
   }
-  auto coef = [&](const char* key, std::optional<dynamics::Table2D>* out) {
-    if (n.Has(key)) out->emplace(ReadCoefficient(n, key, mach, angle));
+  const Axis third = ReadAngleAxis(n, third_key, total ? 180.0 : 90.0);
+  auto coef = [&](const char* key, std::optional<dynamics::Table2D>* t2,
+                  std::optional<dynamics::Table3D>* t3) {
+    if (n.Has(key)) ReadCoefficient(n, key, mach, angle, third, t2, t3);
   };
-  coef("CA", &a.CA);
-  coef("CN", &a.CN);
-  coef("CY", &a.CY);
-  coef("Cl", &a.Cl);
-  coef("Cm", &a.Cm);
-  coef("Cn", &a.Cn);
-  coef("CD", &a.CD);
-  if (a.angle_mode == dynamics::AeroParams::AngleMode::Total) {
+  AeroParams::Tables3D& t3 = a.tables_3d;
+  coef("CA", &a.CA, &t3.CA);
+  coef("CN", &a.CN, &t3.CN);
+  coef("CY", &a.CY, &t3.CY);
+  coef("Cl", &a.Cl, &t3.Cl);
+  coef("Cm", &a.Cm, &t3.Cm);
+  coef("Cn", &a.Cn, &t3.Cn);
+  coef("CD", &a.CD, &t3.CD);
+  coef("CL", &a.CL, &t3.CL);
+  coef("CC", &a.CC, &t3.CC);
+  if (total) {
     if (n.Has("CY")) n.Child("CY").Fail("must be absent with angle_mode total (CN acts in the total-angle plane)");
     if (n.Has("Cn")) n.Child("Cn").Fail("must be absent with angle_mode total (Cm acts in the total-angle plane)");
+    if (n.Has("CC")) n.Child("CC").Fail("must be absent with angle_mode total (CL acts in the total-angle plane)");
   }
   if (auto d = n.OptionalChild("damping")) {
     a.Clp = d->NumberOr("Clp_per_rad", 0.0);
     a.Cmq = d->NumberOr("Cmq_per_rad", 0.0);
     a.Cnr = d->NumberOr("Cnr_per_rad", 0.0);
+    const std::string rates = d->ChoiceOr("rates", "air", {"air", "inertial"});
+    a.damping_rates = rates == "air" ? AeroParams::DampingRates::Air
+                                     : AeroParams::DampingRates::Inertial;
     d->Finish();
   }
   n.Finish();
   return a;
 }
-
 
 }  // namespace rocketsim::scenarios
