@@ -3,6 +3,7 @@
 // body, 3-D tables and their third argument, per-axis reference lengths, and which body rate
 // the damping derivatives act on (down to a whole truth simulation on a rotating Earth).
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -46,6 +47,99 @@ AeroOutput Aero(const AeroParams& p, const AirData& air, const Vec3& w = Vec3::Z
 
 constexpr auto kAB = AeroParams::AngleMode::AlphaBeta;
 constexpr auto kTotal = AeroParams::AngleMode::Total;
+
+// The body-axis model as it was before wind-axis, 3-D and per-axis-length inputs existed,
+// kept verbatim as the reference that 2-D data must still reproduce bit for bit (inertial
+// rates: the only damping there was).
+AeroOutput ReferenceBodyAxisAero(const AeroParams& p, const AirData& air, const Vec3& omega_B_rad_s,
+                                 const Vec3& cg_m) {
+  auto Lookup = [](const std::optional<Table2D>& t, double mach, double angle) {
+    return t ? (*t)(mach, angle) : 0.0;
+  };
+  AeroOutput out;
+  const double V = air.airspeed_m_s;
+  if (V < 1e-6 || air.qbar_Pa <= 0.0) return out;
+  const double qS = air.qbar_Pa * p.reference_area_m2;
+  const double qSl = qS * p.reference_length_m;
+  const double M = air.mach;
+  const double at = air.alpha_total_rad;
+  Vec3 F = Vec3::Zero();
+  Vec3 Mom = Vec3::Zero();
+  F.x() = -qS * Lookup(p.CA, M, at);
+  Mom.x() = qSl * Lookup(p.Cl, M, at);
+  if (p.angle_mode == AeroParams::AngleMode::AlphaBeta) {
+    F.z() = -qS * Lookup(p.CN, M, air.alpha_rad);
+    F.y() = qS * Lookup(p.CY, M, air.beta_rad);
+    Mom.y() = qSl * Lookup(p.Cm, M, air.alpha_rad);
+    Mom.z() = qSl * Lookup(p.Cn, M, air.beta_rad);
+  } else {
+    const double v = air.v_air_B_m_s.y(), w = air.v_air_B_m_s.z();
+    const double cross = std::hypot(v, w);
+    const double s = cross > 0.0 ? v / cross : 0.0;
+    const double c = cross > 0.0 ? w / cross : 1.0;
+    const double CN = Lookup(p.CN, M, at);
+    const double Cm = Lookup(p.Cm, M, at);
+    F.y() = -qS * CN * s;
+    F.z() = -qS * CN * c;
+    Mom.y() = qSl * Cm * c;
+    Mom.z() = -qSl * Cm * s;
+  }
+  if (p.CD) F += -qS * (*p.CD)(M, at) * air.v_air_B_m_s / V;
+  const double k = p.reference_length_m / (2.0 * V);
+  Mom.x() += qSl * p.Clp * omega_B_rad_s.x() * k;
+  Mom.y() += qSl * p.Cmq * omega_B_rad_s.y() * k;
+  Mom.z() += qSl * p.Cnr * omega_B_rad_s.z() * k;
+  out.force_B_N = F;
+  out.moment_cg_B_Nm = Mom + (p.moment_reference_m - cg_m).cross(F);
+  return out;
+}
+
+// A Mach x angle table with irregular values.
+Table2D Irregular(const std::vector<double>& angle_deg, double scale) {
+  const std::vector<double> mach{0.0, 0.8, 1.2, 3.0};
+  std::vector<double> rad;
+  for (double d : angle_deg) rad.push_back(d * kDegToRad);
+  Eigen::MatrixXd z(4, static_cast<Eigen::Index>(rad.size()));
+  for (Eigen::Index i = 0; i < z.rows(); ++i)
+    for (Eigen::Index j = 0; j < z.cols(); ++j) z(i, j) = scale * std::sin(0.7 * i + 1.3 * j + 0.1);
+  return Table2D(mach, rad, z);
+}
+
+TEST(AeroBodyAxes, TwoDimensionalDataGiveTheFormerNumbersBitForBit) {
+  for (auto mode : {kAB, kTotal}) {
+    AeroParams p = Base(mode);
+    p.reference_area_m2 = 7.0686;
+    p.reference_length_m = 3.0;
+    p.moment_reference_m = Vec3(22.0, 0.1, -0.05);
+    p.CA = Irregular({0, 4, 10, 20}, 0.4);
+    p.CN = Irregular({-20, -4, 0, 4, 20}, 1.5);
+    p.Cl = Irregular({0, 10}, 0.01);
+    p.Cm = Irregular({-20, 0, 20}, 0.3);
+    p.CD = Irregular({0, 20}, 0.05);
+    if (mode == kAB) {
+      p.CY = Irregular({-10, 0, 10}, 0.8);
+      p.Cn = Irregular({-10, 10}, 0.2);
+    }
+    p.Clp = -0.5;
+    p.Cmq = -60.0;
+    p.Cnr = -45.0;
+    p.damping_rates = AeroParams::DampingRates::Inertial;
+    const Vec3 w_IB(0.05, -0.2, 0.13), w_EB(0.0501, -0.2003, 0.1302), cg(20.0, 0.0, 0.02);
+    int n = 0;
+    for (double speed : {30.0, 250.0, 900.0})
+      for (double vy : {-40.0, 0.0, 7.0})
+        for (double vz : {-60.0, 0.0, 3.0, 90.0}) {
+          const AirData air = ComputeAirData(Vec3(speed, vy, vz), 0.4, 320.0);
+          const AeroOutput now = ComputeAero(p, air, w_IB, w_EB, cg);
+          const AeroOutput ref = ReferenceBodyAxisAero(p, air, w_IB, cg);
+          for (int i = 0; i < 3; ++i) {
+            EXPECT_EQ(now.force_B_N[i], ref.force_B_N[i]) << n << " " << i;
+            EXPECT_EQ(now.moment_cg_B_Nm[i], ref.moment_cg_B_Nm[i]) << n << " " << i;
+          }
+          ++n;
+        }
+  }
+}
 
 TEST(AeroWindAxes, LiftAndDragAtAlpha10DegByHand) {
   const AirData air = AirAt(10.0, 0.0);
