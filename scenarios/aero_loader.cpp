@@ -56,7 +56,7 @@ void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mac
     for (std::size_t i = 0; i < nm; ++i) {
       const Node row = n.Element(i);
       if (!row.IsSequence() || row.size() != na) {
-        row.Fail("each row must have " + Per(angle));
+        row.Fail("each row must have one entry per angle breakpoint (" + std::to_string(na) + ")");
       }
       const std::vector<double> v = row.AsNumbers(na);
       for (std::size_t j = 0; j < v.size(); ++j) {
@@ -133,9 +133,14 @@ AeroParams ReadAero(const Node& n) {
   coef("CL", &a.CL, &t3.CL);
   coef("CC", &a.CC, &t3.CC);
   if (total) {
-    if (n.Has("CY")) n.Child("CY").Fail("must be absent with angle_mode total (CN acts in the total-angle plane)");
-    if (n.Has("Cn")) n.Child("Cn").Fail("must be absent with angle_mode total (Cm acts in the total-angle plane)");
-    if (n.Has("CC")) n.Child("CC").Fail("must be absent with angle_mode total (CL acts in the total-angle plane)");
+    // These act out of the total-angle plane, which total mode does not have.
+    const char* in_plane[][2] = {{"CY", "CN"}, {"Cn", "Cm"}, {"CC", "CL"}};
+    for (const auto& k : in_plane) {
+      if (n.Has(k[0])) {
+        n.Child(k[0]).Fail(std::string("must be absent with angle_mode total (") + k[1] +
+                           " acts in the total-angle plane)");
+      }
+    }
   }
   if (auto d = n.OptionalChild("damping")) {
     a.Clp = d->NumberOr("Clp_per_rad", 0.0);
