@@ -3,6 +3,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rocketsim::dynamics {
 
@@ -11,6 +13,28 @@ namespace {
 void Scale(std::optional<Table2D>* t, double factor) {
   if (!*t) return;
   **t = Table2D((*t)->x(), (*t)->y(), (*t)->z() * factor);
+}
+
+void Scale(std::optional<Table3D>* t, double factor) {
+  if (!*t) return;
+  std::vector<double> v = (*t)->values();
+  for (double& c : v) c *= factor;
+  **t = Table3D((*t)->x(), (*t)->y(), (*t)->z(), std::move(v));
+}
+
+// Axial (drag-like), normal (lift-like) and moment coefficients of one configuration, in
+// either table form.
+template <typename Tables>
+void ScaleCoefficients(Tables* a, double axial, double normal, double moment) {
+  Scale(&a->CA, axial);
+  Scale(&a->CD, axial);
+  Scale(&a->CN, normal);
+  Scale(&a->CY, normal);
+  Scale(&a->CL, normal);
+  Scale(&a->CC, normal);
+  Scale(&a->Cm, moment);
+  Scale(&a->Cn, moment);
+  Scale(&a->Cl, moment);
 }
 
 double Factor(double relative, const char* name) {
@@ -60,13 +84,8 @@ VehicleParams ApplyDispersions(const VehicleParams& nominal, const Dispersions& 
     for (std::optional<AeroParams>* aero : {&s.aero, &s.aero_increment}) {
       if (!*aero) continue;
       AeroParams& a = **aero;
-      Scale(&a.CA, ka);
-      Scale(&a.CD, ka);
-      Scale(&a.CN, kn);
-      Scale(&a.CY, kn);
-      Scale(&a.Cm, kc);
-      Scale(&a.Cn, kc);
-      Scale(&a.Cl, kc);
+      ScaleCoefficients(&a, ka, kn, kc);
+      ScaleCoefficients(&a.tables_3d, ka, kn, kc);
     }
   }
   return v;

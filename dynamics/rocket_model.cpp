@@ -137,17 +137,19 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   }
 
   // Aerodynamics of the configuration: that of the lowest attached stage other than a
-  // booster group, plus the increment of every booster group still attached.
+  // booster group, plus the increment of every booster group still attached. Damping acts
+  // on the rate relative to the air, which rotates with the Earth.
+  const Vec3 w_EB_B = w_B - R_IB.transpose() * earth_.omega_IE_I();
   AeroOutput aero;
   for (std::size_t i = 0; i < n_stages; ++i) {
     if (!attached[i] || vehicle_.stages[i].boosters) continue;
-    if (vehicle_.stages[i].aero) aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, mp.cg_m);
+    if (vehicle_.stages[i].aero) aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, w_EB_B, mp.cg_m);
     break;
   }
   for (std::size_t i = 0; i < n_stages; ++i) {
     const StageParams& s = vehicle_.stages[i];
     if (!attached[i] || !s.boosters || !s.aero_increment) continue;
-    const AeroOutput inc = ComputeAero(*s.aero_increment, air, w_B, mp.cg_m);
+    const AeroOutput inc = ComputeAero(*s.aero_increment, air, w_B, w_EB_B, mp.cg_m);
     aero.force_B_N += inc.force_B_N;
     aero.moment_cg_B_Nm += inc.moment_cg_B_Nm;
   }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dynamics/dispersions.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
 
@@ -196,6 +197,26 @@ TEST(Boosters, AnUnbalancedGroupTurnsTheVehicle) {
   ModelOutputs o;
   sim.Outputs(&o);
   EXPECT_GT(o.omega_IB_B.norm(), 1e-4);
+}
+
+TEST(Boosters, DispersionsMoveAGroupAlongTheAxisAndScaleEveryAeroForm) {
+  VehicleParams v = CoreAndBoosters(2);
+  AeroParams inc;
+  inc.CL = Table2D({0.0}, {0.0}, Eigen::MatrixXd::Constant(1, 1, 0.5));
+  inc.tables_3d.CA = Table3D({0.0, 1.0}, {0.0}, {0.0}, {0.2, 0.4});
+  v.stages[0].aero_increment = inc;
+  Dispersions d;
+  d.cg_offset_m = Vec3(0.1, 0.2, -0.3);
+  d.aero_axial_scale = 0.1;
+  d.aero_normal_scale = -0.2;
+  const VehicleParams w = ApplyDispersions(v, d);
+  // The core moves by the whole offset; the group's data (one booster, turned to each
+  // booster's place) along the axis only, so both boosters move alike.
+  EXPECT_NEAR((w.stages[1].dry.cg_m - v.stages[1].dry.cg_m - d.cg_offset_m).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((w.stages[0].dry.cg_m - v.stages[0].dry.cg_m - Vec3(0.1, 0, 0)).norm(), 0.0, 1e-15);
+  const AeroParams& a = *w.stages[0].aero_increment;
+  EXPECT_NEAR((*a.CL)(0.0, 0.0), 0.5 * 0.8, 1e-15);
+  EXPECT_NEAR((*a.tables_3d.CA)(1.0, 0.0, 0.0), 0.4 * 1.1, 1e-15);
 }
 
 }  // namespace
