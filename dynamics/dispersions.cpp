@@ -1,5 +1,7 @@
 #include "dynamics/dispersions.h"
 
+#include "dynamics/mass_properties.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +22,32 @@ double Factor(double relative, const char* name) {
   return 1.0 + relative;
 }
 
+// A mass table has no separate dry element: its empty (last) row is the stage's dry mass.
+// dry_mass_scale adds (km - 1) times that row, at its CG and with its inertia, to every row,
+// so that the propellant (the mass drop, which the engine must burn) is unchanged and a table
+// built from a dry + propellant stage disperses row by row exactly as that stage does.
+// cg_offset_m moves every row's CG (the inertia about the CG is unchanged).
+void DisperseTable(MassTable* t, double km, const Vec3& cg_offset_m) {
+  MassElement extra;
+  extra.mass_kg = (km - 1.0) * t->mass_kg.back();
+  extra.cg_m = t->cg_m.back();
+  extra.inertia_kg_m2 = (km - 1.0) * t->inertia_cg_kg_m2.back();
+  for (std::size_t i = 0; i < t->mass_kg.size(); ++i) {
+    if (extra.mass_kg != 0.0) {
+      MassElement parts[2];
+      parts[0].mass_kg = t->mass_kg[i];
+      parts[0].cg_m = t->cg_m[i];
+      parts[0].inertia_kg_m2 = t->inertia_cg_kg_m2[i];
+      parts[1] = extra;
+      const MassProperties row = CombineMassElements(parts, 2);
+      t->mass_kg[i] = row.mass_kg;
+      t->cg_m[i] = row.cg_m;
+      t->inertia_cg_kg_m2[i] = row.inertia_kg_m2;
+    }
+    t->cg_m[i] += cg_offset_m;
+  }
+}
+
 }  // namespace
 
 bool Dispersions::any() const {
@@ -37,11 +65,15 @@ VehicleParams ApplyDispersions(const VehicleParams& nominal, const Dispersions& 
   const double kc = Factor(d.aero_moment_scale, "aero_moment_scale");
   VehicleParams v = nominal;
   for (StageParams& s : v.stages) {
-    s.dry.mass_kg *= km;
-    s.dry.inertia_kg_m2 *= km;
-    s.dry.cg_m += d.cg_offset_m;
-    s.propellant_cg_full_m += d.cg_offset_m;
-    s.propellant_cg_empty_m += d.cg_offset_m;
+    if (s.mass_table) {
+      DisperseTable(&*s.mass_table, km, d.cg_offset_m);
+    } else {
+      s.dry.mass_kg *= km;
+      s.dry.inertia_kg_m2 *= km;
+      s.dry.cg_m += d.cg_offset_m;
+      s.propellant_cg_full_m += d.cg_offset_m;
+      s.propellant_cg_empty_m += d.cg_offset_m;
+    }
     if (s.engine) {
       EngineParams& e = *s.engine;
       e.thrust_vac_N *= kf;

@@ -14,8 +14,9 @@ struct Dispersions {
   double thrust_scale = 0.0;    // relative: vacuum thrust (constant or table) x (1 + value)
   double isp_scale = 0.0;       // relative: Isp x (1 + value); a given mass flow follows
                                 // thrust / Isp: x (1 + thrust_scale) / (1 + isp_scale)
-  double dry_mass_scale = 0.0;  // relative: every stage's dry mass and dry inertia
-  Vec3 cg_offset_m = Vec3::Zero();  // every stage's dry and propellant CG moved by this
+  double dry_mass_scale = 0.0;  // relative: every stage's dry mass and dry inertia (a mass
+                                // table: its empty row, added to every row; see .cpp)
+  Vec3 cg_offset_m = Vec3::Zero();  // every stage's dry and propellant CG (table rows) moved
   double aero_axial_scale = 0.0;    // relative: CA and CD tables
   double aero_normal_scale = 0.0;   // relative: CN and CY tables
   double aero_moment_scale = 0.0;   // relative: Cm, Cn (and Cl) tables

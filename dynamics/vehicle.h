@@ -30,15 +30,32 @@ struct EngineParams {
   double mass_flow_kg_s = 0.0;               // ... unless this is > 0 (constant mass flow)
   double nozzle_exit_area_m2 = 0.0;          // back-pressure loss: F = F_vac - p_ambient A_e
   Vec3 gimbal_point_m = Vec3::Zero();        // where the thrust acts (body axes)
+  // Where the exhaust leaves the control volume (body axes): the lever arm of the jet-damping
+  // term of the variable-mass rotational equations. Unset: the gimbal point.
+  std::optional<Vec3> nozzle_exit_m;
+};
+
+// Stage mass properties tabulated against the propellant consumed since ignition (the loader
+// converts tables given against propellant fraction or time since ignition to this form).
+// Rows are linearly interpolated in consumed mass; the inertia is about the row's own CG.
+struct MassTable {
+  std::vector<double> consumed_kg;       // strictly increasing, 0 (full) ... mass drop (empty)
+  std::vector<double> mass_kg;           // whole stage (structure + propellant), non-increasing
+  std::vector<Vec3> cg_m;                // body axes from the reference point
+  std::vector<Mat3> inertia_cg_kg_m2;    // about the row's CG, body axes
 };
 
 struct StageParams {
   std::string name;
+  // Mass properties: either the dry element plus a draining propellant (dry, propellant_*),
+  // or, when mass_table is set, the table alone (then dry and propellant_cg/inertia are
+  // unused and propellant_mass_kg is the table's mass drop from full to empty).
   MassElement dry;
   double propellant_mass_kg = 0.0;
   Vec3 propellant_cg_full_m = Vec3::Zero();
   Vec3 propellant_cg_empty_m = Vec3::Zero();
   Mat3 propellant_inertia_full_kg_m2 = Mat3::Zero();  // about the propellant's own CG, full
+  std::optional<MassTable> mass_table;
   std::optional<EngineParams> engine;
   // Ignition: at an absolute time, or (when ignition_after_separation) this long after the
   // stage below has separated.
@@ -66,6 +83,10 @@ struct VehicleParams {
   std::string name;
   std::vector<StageParams> stages;   // bottom (first to burn) first
   TvcParams tvc;
+  // Rotational equation (docs/vehicle_data_mass.md): Rigid, J w_dot = M - w x J w about the
+  // current CG; Full adds the variable-mass terms of a body-fixed control volume, the rate of
+  // the inertia (-J_dot w) and the jet damping (-sum mdot r_e x (w x r_e)).
+  enum class RotationalTerms { Rigid, Full } variable_mass_terms = RotationalTerms::Rigid;
   Vec3 imu_position_m = Vec3::Zero();
 };
 
