@@ -100,10 +100,23 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   const Vec3 f_cg_B = F_B / mp.mass_kg;
   const Vec3 g_I = R_IE * gravity_.GravitationEcef(p_E);
 
-  // Rigid-body rotation about the current CG (the I_dot and jet-damping terms of the
-  // variable-mass equations are neglected).
+  // Rotation about the current CG. Rigid: J w_dot = M - w x J w. Full (variable mass, rigid
+  // propellant in a body-fixed control volume, docs/vehicle_data_mass.md): also the rate of
+  // the total inertia about the moving CG, -J_dot w, and the jet damping of the exhaust
+  // leaving at the nozzle exit, -mdot r_e x (w x r_e). Only the burning stage changes mass.
   const Mat3& J = mp.inertia_kg_m2;
-  const Vec3 w_dot = J.ldlt().solve(M_B - w_B.cross(J * w_B));
+  Vec3 rot_rhs = M_B - w_B.cross(J * w_B);
+  if (vehicle_.variable_mass_terms == VehicleParams::RotationalTerms::Full && d.burning_stage >= 0 &&
+      thrust.mass_flow_kg_s > 0.0) {
+    const auto b = static_cast<std::size_t>(d.burning_stage);
+    const StageParams& s = vehicle_.stages[b];
+    MassElement d_dm;
+    const MassElement el = StageMass(s, prop[b], &d_dm);
+    const Mat3 J_dot = ElementInertiaRate(el, d_dm, -thrust.mass_flow_kg_s, mp.cg_m);
+    const Vec3 r_e = s.engine->nozzle_exit_m.value_or(s.engine->gimbal_point_m) - mp.cg_m;
+    rot_rhs -= J_dot * w_B + thrust.mass_flow_kg_s * r_e.cross(w_B.cross(r_e));
+  }
+  const Vec3 w_dot = J.ldlt().solve(rot_rhs);
 
   // Specific force at the IMU (rigid-body lever arm from the current CG).
   const Vec3 r_imu = vehicle_.imu_position_m - mp.cg_m;
