@@ -69,6 +69,7 @@ add_library(rocketsim_scenarios STATIC
   yaml_reader.cpp
   loader.cpp
   vehicle_loader.cpp
+  mass_table_loader.cpp
   aero_loader.cpp
   runner.cpp
   closed_loop.cpp

@@ -11,6 +11,7 @@
 
 #include "dynamics/rocket_model.h"
 #include "scenarios/aero_loader.h"
+#include "scenarios/mass_table_loader.h"
 
 namespace rocketsim::scenarios {
 
@@ -28,15 +29,21 @@ Mat3 ReadInertia(const Node& parent, const std::string& key, bool allow_zero) {
   Mat3 J;
   // Products of inertia in the positive-integral convention (Ixy = integral of x y dm).
   J << xx, -xy, -xz, -xy, yy, -yz, -xz, -yz, zz;
+  if (allow_zero && J.norm() == 0.0) return J;
+  const std::string problem = InertiaTensorProblem(J);
+  if (!problem.empty()) n.Fail(problem);
+  return J;
+}
+
+std::string InertiaTensorProblem(const Mat3& J) {
   const Eigen::SelfAdjointEigenSolver<Mat3> es(J);
   const Vec3 ev = es.eigenvalues();
   const double tol = 1e-9 * std::max(1.0, ev.maxCoeff());
-  if (allow_zero && J.norm() == 0.0) return J;
-  if (ev.minCoeff() <= 0.0) n.Fail("inertia tensor must be positive definite");
+  if (ev.minCoeff() <= 0.0) return "inertia tensor must be positive definite";
   if (ev[0] + ev[1] < ev[2] - tol || ev[0] + ev[2] < ev[1] - tol || ev[1] + ev[2] < ev[0] - tol) {
-    n.Fail("principal moments of inertia must satisfy the triangle inequality");
+    return "principal moments of inertia must satisfy the triangle inequality";
   }
-  return J;
+  return {};
 }
 
 namespace {
@@ -65,6 +72,7 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   if (has_mdot) e.mass_flow_kg_s = n.Number("mass_flow_kg_s", Range::Positive());
   e.nozzle_exit_area_m2 = n.NumberOr("nozzle_exit_area_m2", 0.0, Range::NonNegative());
   e.gimbal_point_m = n.Vector3("gimbal_point_m");
+  if (n.Has("nozzle_exit_m")) e.nozzle_exit_m = n.Vector3("nozzle_exit_m");
   const Node ign = n.Child("ignition");
   const bool at = ign.Has("time_s"), after = ign.Has("after_separation_s");
   if (at == after) ign.Fail("give exactly one of time_s and after_separation_s");
@@ -78,26 +86,47 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   return e;
 }
 
-dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
-  dynamics::StageParams s;
-  s.name = n.StringOr("name", "stage" + std::to_string(index + 1));
+// The dry element and the (optional) draining propellant, then the engine.
+void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
   const Node dry = n.Child("dry");
-  s.dry.mass_kg = dry.Number("mass_kg", Range::Positive());
-  s.dry.cg_m = dry.Vector3("cg_m");
-  s.dry.inertia_kg_m2 = ReadInertia(dry, "inertia_kg_m2", false);
+  s->dry.mass_kg = dry.Number("mass_kg", Range::Positive());
+  s->dry.cg_m = dry.Vector3("cg_m");
+  s->dry.inertia_kg_m2 = ReadInertia(dry, "inertia_kg_m2", false);
   dry.Finish();
   if (auto p = n.OptionalChild("propellant")) {
-    s.propellant_mass_kg = p->Number("mass_kg", Range::NonNegative());
-    s.propellant_cg_full_m = p->Vector3("cg_full_m");
-    s.propellant_cg_empty_m = p->Vector3Or("cg_empty_m", s.propellant_cg_full_m);
+    s->propellant_mass_kg = p->Number("mass_kg", Range::NonNegative());
+    s->propellant_cg_full_m = p->Vector3("cg_full_m");
+    s->propellant_cg_empty_m = p->Vector3Or("cg_empty_m", s->propellant_cg_full_m);
     if (p->Has("inertia_full_kg_m2")) {
-      s.propellant_inertia_full_kg_m2 = ReadInertia(*p, "inertia_full_kg_m2", true);
+      s->propellant_inertia_full_kg_m2 = ReadInertia(*p, "inertia_full_kg_m2", true);
     }
     p->Finish();
   }
   if (auto e = n.OptionalChild("engine")) {
-    s.engine = ReadEngine(*e, &s);
-    if (s.propellant_mass_kg <= 0.0) e->Fail("an engine needs propellant (propellant.mass_kg > 0)");
+    s->engine = ReadEngine(*e, s);
+    if (s->propellant_mass_kg <= 0.0) e->Fail("an engine needs propellant (propellant.mass_kg > 0)");
+  }
+}
+
+// Mass properties given as a table (after the engine, which a time table needs).
+void ReadTableStage(const Node& n, dynamics::StageParams* s) {
+  const std::optional<Node> e = n.OptionalChild("engine");
+  if (e) s->engine = ReadEngine(*e, s);
+  s->mass_table = ReadMassTable(n.Child("mass_table"), s->engine ? &*s->engine : nullptr,
+                                &s->propellant_mass_kg);
+}
+
+dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
+  dynamics::StageParams s;
+  s.name = n.StringOr("name", "stage" + std::to_string(index + 1));
+  const bool has_table = n.Has("mass_table");
+  if (has_table == (n.Has("dry") || n.Has("propellant"))) {
+    n.Fail("give exactly one form of mass properties: dry (with propellant) or mass_table");
+  }
+  if (has_table) {
+    ReadTableStage(n, &s);
+  } else {
+    ReadDryAndPropellant(n, &s);
   }
   if (auto sep = n.OptionalChild("separation")) {
     const bool at = sep->Has("time_s"), after = sep->Has("after_burnout_s");
@@ -173,6 +202,9 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
   dynamics::VehicleParams v;
   v.name = n.StringOr("name", "vehicle");
   v.imu_position_m = n.Vector3Or("imu_position_m", Vec3::Zero());
+  if (n.ChoiceOr("variable_mass_terms", "rigid", {"full", "rigid"}) == "full") {
+    v.variable_mass_terms = dynamics::VehicleParams::RotationalTerms::Full;
+  }
   const Node stages = n.Child("stages");
   if (!stages.IsSequence() || stages.size() < 1 || stages.size() > dynamics::kMaxStages) {
     stages.Fail("must be a list of 1 to " + std::to_string(dynamics::kMaxStages) + " stages");

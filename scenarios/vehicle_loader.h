@@ -3,6 +3,8 @@
 // dynamics::VehicleParams in SI units; every rule broken is an InputError (yaml_reader.h).
 #pragma once
 
+#include <string>
+
 #include "dynamics/vehicle.h"
 #include "scenarios/yaml_reader.h"
 
@@ -15,5 +17,9 @@ dynamics::VehicleParams ReadVehicle(const Node& n);
 // convention, Ixy = integral of x y dm), positive definite and obeying the triangle
 // inequality on its principal moments; allow_zero also accepts the zero tensor.
 dynamics::Mat3 ReadInertia(const Node& parent, const std::string& key, bool allow_zero);
+
+// The rule an inertia tensor breaks (not positive definite, or principal moments violating
+// the triangle inequality), or "" when it is a valid rigid-body inertia.
+std::string InertiaTensorProblem(const dynamics::Mat3& J);
 
 }  // namespace rocketsim::scenarios

@@ -1,0 +1,25 @@
+// Loading of a stage's `mass_table`: mass, CG and inertia tabulated against propellant
+// fraction remaining, consumed propellant mass or time since ignition, validated and stored
+// against consumed propellant mass (dynamics::MassTable). docs/vehicle_data_mass.md.
+#pragma once
+
+#include "dynamics/vehicle.h"
+#include "scenarios/yaml_reader.h"
+
+namespace rocketsim::scenarios {
+
+// Relative tolerance of the consistency between a table and its engine (and between the
+// mass column and the propellant consumed at each row): 0.5 % of the table's mass drop.
+inline constexpr double kMassTableTolerance = 0.005;
+
+// The `mass_table` map `t` of a stage whose engine is `engine` (nullptr: no engine). Returns
+// the table against consumed propellant; *propellant_mass_kg receives the mass drop from
+// full to empty (the stage's propellant).
+dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
+                                  double* propellant_mass_kg);
+
+// The engine's nominal propellant use [kg] from ignition to `burn_time_s` (vacuum mass flow,
+// integrated exactly: it is constant or piecewise linear in time).
+double EnginePropellantUse(const dynamics::EngineParams& e, double burn_time_s);
+
+}  // namespace rocketsim::scenarios
