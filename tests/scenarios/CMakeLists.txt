@@ -2,5 +2,6 @@
 # command line (exit statuses, error messages, outputs), run against the real binary.
 rocketsim_test(test_scenarios
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_mass_table_loader.cpp
   LIBS rocketsim_scenarios)
 add_dependencies(test_scenarios rocketsim)
