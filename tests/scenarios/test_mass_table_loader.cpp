@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/mass_properties.h"
 #include "dynamics/vehicle.h"
 #include "scenarios/scenario.h"
 #include "scenarios/yaml_reader.h"
@@ -160,6 +161,59 @@ TEST(MassTableLoader, InertiaAboutTheReferencePointIsMovedToTheCg) {
   EXPECT_EQ(t.inertia_cg_kg_m2[0](0, 0), 14.0);
   EXPECT_EQ(*Stage(s).engine->nozzle_exit_m, dynamics::Vec3(-0.3, 0, 0));
   EXPECT_EQ(s.truth.vehicle.variable_mass_terms, dynamics::VehicleParams::RotationalTerms::Full);
+}
+
+// The examples of docs/vehicle_data_mass.md in place of ascent_nominal's stage 1 dry +
+// propellant: they load, and at their rows reproduce the shipped stage's mass properties (the
+// documented values are rounded to 5 significant digits).
+TEST(MassTableLoader, DocumentedExamplesReproduceTheShippedStage) {
+  const std::string nominal = EmbeddedScenarioText("ascent_nominal");
+  const std::string from = "      dry:\n        mass_kg: 14000";
+  const std::string to = "inertia_full_kg_m2: {xx: 123750, yy: 3730000, zz: 3730000}\n";
+  const auto a = nominal.find(from), b = nominal.find(to);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const std::string rows =
+      "        Ixx_kg_m2: [31500, 93375, 155250]\n"
+      "        Iyy_kg_m2: [745000, 2710435, 4487419]\n"
+      "        Izz_kg_m2: [745000, 2710435, 4487419]\n"
+      "        inertia_about: cg\n";
+  const std::vector<std::string> tables = {
+      "      mass_table:\n        variable: propellant_fraction\n        breakpoints: [0, 0.5, 1]\n"
+      "        mass_kg: [14000, 69000, 124000]\n        cg_x_m: [10.0, 7.6087, 10.8871]\n" + rows,
+      "      mass_table:\n        variable: consumed_propellant_kg\n        breakpoints: [0, 55000, 110000]\n"
+      "        mass_kg: [124000, 69000, 14000]\n        cg_x_m: [10.8871, 7.6087, 10.0]\n"
+      "        Ixx_kg_m2: [155250, 93375, 31500]\n        Iyy_kg_m2: [4487419, 2710435, 745000]\n"
+      "        Izz_kg_m2: [4487419, 2710435, 745000]\n        inertia_about: cg\n",
+      "      mass_table:\n        variable: time_since_ignition_s\n        breakpoints: [0, 73.55, 147.1]\n"
+      "        mass_kg: [124000, 69000, 14000]\n        cg_x_m: [10.8871, 7.6087, 10.0]\n"
+      "        Ixx_kg_m2: [155250, 93375, 31500]\n        Iyy_kg_m2: [4487419, 2710435, 745000]\n"
+      "        Izz_kg_m2: [4487419, 2710435, 745000]\n        inertia_about: cg\n",
+      "      mass_table:\n        variable: propellant_fraction\n        breakpoints: [0, 1]\n"
+      "        mass_kg: [14000, 124000]\n        cg_x_m: [10.0, 10.8871]\n        Ixx_kg_m2: [31500, 155250]\n"
+      "        Iyy_kg_m2: [2145000, 19185000]\n        Izz_kg_m2: [2145000, 19185000]\n"
+      "        inertia_about: reference\n"};
+  const Scenario shipped = LoadScenario(nominal, kFile, {});
+  const bool attached[2] = {true, false};
+  for (const std::string& table : tables) {
+    SCOPED_TRACE(table);
+    const std::string text = nominal.substr(0, a) + table + nominal.substr(b + to.size());
+    const Scenario s = LoadScenario(text, kFile, {});
+    ASSERT_TRUE(Stage(s).mass_table.has_value());
+    EXPECT_EQ(Stage(s).propellant_mass_kg, 110000.0);
+    const std::vector<double> remaining = table.find("[0, 1]") != std::string::npos
+                                              ? std::vector<double>{110000.0, 0.0}
+                                              : std::vector<double>{110000.0, 55000.0, 0.0};
+    for (double p : remaining) {
+      const double prop[2] = {p, 0.0};
+      const auto want = dynamics::ComputeMassProperties(shipped.truth.vehicle, prop, attached);
+      const auto got = dynamics::ComputeMassProperties(s.truth.vehicle, prop, attached);
+      EXPECT_NEAR(got.mass_kg, want.mass_kg, 1e-6) << p;
+      EXPECT_NEAR(got.cg_m.x(), want.cg_m.x(), 1e-4) << p;
+      // The CG rounded to 0.1 mm moves m c^2 by up to 2 m c dc ~ 8 kg m^2 (1.3e-6 relative).
+      EXPECT_LT((got.inertia_kg_m2 - want.inertia_kg_m2).norm(), 1e-5 * want.inertia_kg_m2.norm()) << p;
+    }
+  }
 }
 
 // --- Rejections ------------------------------------------------------------------------------
