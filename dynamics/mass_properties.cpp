@@ -1,7 +1,6 @@
 #include "dynamics/mass_properties.h"
 
 #include <algorithm>
-#include <array>
 #include <vector>
 
 namespace rocketsim::dynamics {
@@ -26,13 +25,16 @@ MassElement DryAndPropellant(const StageParams& s, double remaining_kg, MassElem
   MassElement e;
   e.mass_kg = s.dry.mass_kg + m;
   e.cg_m = (s.dry.mass_kg * s.dry.cg_m + m * cg_p) / e.mass_kg;
-  const Vec3 r_p = cg_p - e.cg_m;
-  e.inertia_kg_m2 = s.dry.inertia_kg_m2 + ParallelAxis(s.dry.mass_kg, s.dry.cg_m - e.cg_m) +
-                    frac * s.propellant_inertia_full_kg_m2 + ParallelAxis(m, r_p);
+  // Two bodies about their common CG: the parallel-axis terms sum to that of the reduced mass
+  // m_d m / (m_d + m) at their separation (one term instead of two).
+  const Vec3 d = cg_p - s.dry.cg_m;
+  e.inertia_kg_m2 = s.dry.inertia_kg_m2 + frac * s.propellant_inertia_full_kg_m2 +
+                    ParallelAxis(s.dry.mass_kg * m / e.mass_kg, d);
   if (d_dm != nullptr) {
     // Differentiating each part's own inertia and parallel-axis term about the moving stage
     // CG: the CG motion drops out, since sum m_k (c_k - c) = 0 (see ElementInertiaRate).
     const Vec3 dcg_p = (s.propellant_cg_full_m - s.propellant_cg_empty_m) / P;
+    const Vec3 r_p = cg_p - e.cg_m;
     d_dm->mass_kg = 1.0;
     d_dm->cg_m = (cg_p + m * dcg_p - e.cg_m) / e.mass_kg;
     d_dm->inertia_kg_m2 = s.propellant_inertia_full_kg_m2 / P + ParallelAxis(1.0, r_p) +
@@ -66,6 +68,38 @@ MassElement FromTable(const StageParams& s, double remaining_kg, MassElement* d_
   return e;
 }
 
+// Combines elements about their common CG in one pass, without storing them (this runs in
+// every right-hand-side evaluation): inertias are summed about the first element's CG, which
+// keeps the parallel-axis offsets as short as those from the total CG, and moved to the total
+// CG at the end.
+class MassAccumulator {
+ public:
+  void Add(const MassElement& e) {
+    if (count_++ == 0) origin_ = e.cg_m;
+    const Vec3 r = e.cg_m - origin_;
+    mass_ += e.mass_kg;
+    first_moment_ += e.mass_kg * r;
+    inertia_origin_ += e.inertia_kg_m2 + ParallelAxis(e.mass_kg, r);
+  }
+
+  MassProperties Result() const {
+    MassProperties mp;
+    mp.mass_kg = mass_;
+    if (mass_ <= 0.0) return mp;
+    const Vec3 offset = first_moment_ / mass_;  // total CG from the origin
+    mp.cg_m = origin_ + offset;
+    mp.inertia_kg_m2 = inertia_origin_ - ParallelAxis(mass_, offset);
+    return mp;
+  }
+
+ private:
+  int count_ = 0;
+  Vec3 origin_ = Vec3::Zero();
+  double mass_ = 0.0;
+  Vec3 first_moment_ = Vec3::Zero();    // about origin_
+  Mat3 inertia_origin_ = Mat3::Zero();  // about origin_
+};
+
 }  // namespace
 
 Mat3 ParallelAxis(double m, const Vec3& r) {
@@ -78,39 +112,18 @@ MassElement StageMass(const StageParams& s, double propellant_remaining_kg, Mass
 }
 
 MassProperties CombineMassElements(const MassElement* elements, std::size_t n) {
-  MassProperties mp;
-  Vec3 first_moment = Vec3::Zero();
-  for (std::size_t k = 0; k < n; ++k) {
-    mp.mass_kg += elements[k].mass_kg;
-    first_moment += elements[k].mass_kg * elements[k].cg_m;
-  }
-  if (mp.mass_kg <= 0.0) return mp;
-  mp.cg_m = first_moment / mp.mass_kg;
-  for (std::size_t k = 0; k < n; ++k) {
-    const MassElement& e = elements[k];
-    mp.inertia_kg_m2 += e.inertia_kg_m2 + ParallelAxis(e.mass_kg, e.cg_m - mp.cg_m);
-  }
-  return mp;
+  MassAccumulator acc;
+  for (std::size_t k = 0; k < n; ++k) acc.Add(elements[k]);
+  return acc.Result();
 }
 
 MassProperties ComputeMassProperties(const VehicleParams& v, const double* propellant_kg,
                                      const bool* attached) {
-  // The elements live on the stack (this is called in every right-hand-side evaluation); a
-  // vehicle with more stages than the buffer holds (the loader allows 8) uses the heap.
-  constexpr std::size_t kBuffer = 8;
-  std::array<MassElement, kBuffer> buffer;
-  std::vector<MassElement> heap;
-  MassElement* el = buffer.data();
-  const std::size_t n = v.stages.size();
-  if (n > kBuffer) {
-    heap.resize(n);
-    el = heap.data();
+  MassAccumulator acc;
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    if (attached[i]) acc.Add(StageMass(v.stages[i], propellant_kg[i]));
   }
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (attached[i]) el[count++] = StageMass(v.stages[i], propellant_kg[i]);
-  }
-  return CombineMassElements(el, count);
+  return acc.Result();
 }
 
 // With r_k = c_k - c the offsets from the total CG, I = sum_k [I_k + m_k (|r_k|^2 E - r_k r_k^T)]

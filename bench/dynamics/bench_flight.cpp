@@ -2,11 +2,13 @@
 //   BM_AscentNominalFlight/imu:0|1: ascent_nominal end to end through RunScenario
 //     (trajectory.csv at 10 Hz, events, KML, summary) into a temporary directory, without or
 //     with the redundant IMU at 100 Hz; reports the real-time factor.
-//   BM_RhsEvaluation: one RocketModel::Derivatives call at a mid-flight state (t = 60 s).
+//   BM_RhsEvaluation/full:0|1: one RocketModel::Derivatives call at a mid-flight state
+//     (t = 60 s, stage 1 burning) with the rigid or the full variable-mass rotational terms.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "dynamics/truth_simulation.h"
@@ -70,8 +72,11 @@ void BM_PaperFlightOnTruth(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperFlightOnTruth)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
+// state.range(0): 0 = the shipped rigid rotational equation, 1 = vehicle.variable_mass_terms
+// full (inertia rate and jet damping of the burning stage added).
 void BM_RhsEvaluation(benchmark::State& state) {
-  const auto s = LoadScenarioFile("ascent_nominal");
+  const auto s = LoadScenarioFile(
+      "ascent_nominal", {std::string("vehicle.variable_mass_terms=") + (state.range(0) ? "full" : "rigid")});
   rocketsim::dynamics::TruthSimulation sim(s.truth);
   std::vector<rocketsim::dynamics::SimEvent> ev;
   for (int k = 1; k <= 6000; ++k) sim.Advance(0.01 * k, {}, &ev);  // to t = 60 s, uncontrolled
@@ -83,7 +88,7 @@ void BM_RhsEvaluation(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_RhsEvaluation)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhsEvaluation)->ArgName("full")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
