@@ -34,7 +34,7 @@ RocketModel::RocketModel(const EnvironmentParams& env, const VehicleParams& vehi
     const Vec3 d1 = std::cos(c) * Vec3::UnitX() - std::sin(c) * radial;
     for (const double phi : s.boosters->roll_positions_rad) {
       const Mat3 R = RollRotation(phi);
-      booster_lines_[i].push_back({R * d1, R * p1});
+      booster_lines_[i].push_back({R * d1, R * p1, R * s.engine->nozzle_exit_m.value_or(p1)});
     }
   }
 }
@@ -159,10 +159,33 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   const Vec3 f_cg_B = F_B / mp.mass_kg;
   const Vec3 g_I = R_IE * gravity_.GravitationEcef(p_E);
 
-  // Rigid-body rotation about the current CG (the I_dot and jet-damping terms of the
-  // variable-mass equations are neglected).
+  // Rotation about the current CG. Rigid: J w_dot = M - w x J w. Full (variable mass, rigid
+  // propellant in a body-fixed control volume, docs/vehicle_data_mass.md): also the rate of
+  // the total inertia about the moving CG, -J_dot w, and the jet damping of the exhaust
+  // leaving at each nozzle exit, -mdot r_e x (w x r_e). Only burning stages change mass.
   const Mat3& J = mp.inertia_kg_m2;
-  const Vec3 w_dot = J.ldlt().solve(M_B - w_B.cross(J * w_B));
+  Vec3 rot_rhs = M_B - w_B.cross(J * w_B);
+  if (vehicle_.variable_mass_terms == VehicleParams::RotationalTerms::Full && thrust.mass_flow_kg_s > 0.0) {
+    // ydot's propellant entries hold each stage's (one booster's) mass rate by now.
+    const Mat3 J_dot = InertiaRate(vehicle_, prop, ydot + L::kProp, attached.data(), mp);
+    Vec3 jet = Vec3::Zero();
+    for (std::size_t i = 0; i < n_stages; ++i) {
+      if (!d.burning[i]) continue;
+      const double mdot = -ydot[L::kProp + i];
+      const EngineParams& e = *vehicle_.stages[i].engine;
+      if (booster_lines_[i].empty()) {
+        const Vec3 r_e = e.nozzle_exit_m.value_or(e.gimbal_point_m) - mp.cg_m;
+        jet += mdot * r_e.cross(w_B.cross(r_e));
+      } else {
+        for (const BoosterLine& b : booster_lines_[i]) {
+          const Vec3 r_e = b.nozzle_exit_m - mp.cg_m;
+          jet += mdot * r_e.cross(w_B.cross(r_e));
+        }
+      }
+    }
+    rot_rhs -= J_dot * w_B + jet;
+  }
+  const Vec3 w_dot = J.ldlt().solve(rot_rhs);
 
   // Specific force at the IMU (rigid-body lever arm from the current CG).
   const Vec3 r_imu = vehicle_.imu_position_m - mp.cg_m;

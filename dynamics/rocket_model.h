@@ -133,9 +133,9 @@ class RocketModel {
 
  private:
   // Per booster of a group stage (empty for other stages): its thrust direction (unit, body
-  // axes) and the point where its thrust acts.
+  // axes), the point where its thrust acts and its nozzle exit (for jet damping).
   struct BoosterLine {
-    Vec3 direction_B, point_m;
+    Vec3 direction_B, point_m, nozzle_exit_m;
   };
   EnvironmentParams env_;
   VehicleParams vehicle_;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/dispersions.h"
+#include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
 
@@ -197,6 +198,35 @@ TEST(Boosters, AnUnbalancedGroupTurnsTheVehicle) {
   ModelOutputs o;
   sim.Outputs(&o);
   EXPECT_GT(o.omega_IB_B.norm(), 1e-4);
+}
+
+TEST(Boosters, InertiaRateOfABurningGroupMatchesACentralDifference) {
+  // Core and three boosters (not axisymmetric in the products), both burning: the analytic
+  // rate of the total inertia about the moving CG against a central difference of
+  // ComputeMassProperties along the same propellant rates (per booster for the group).
+  BoosterRocket c = BoosterRocketCase();
+  VehicleParams& v = c.p.vehicle;
+  v.stages[0].boosters->roll_positions_rad = {0.0, 100.0 * kDegToRad, 230.0 * kDegToRad};
+  // A booster whose propellant CG drifts sideways and whose grain is not axisymmetric, so
+  // that turning each booster's derivatives to its place matters.
+  v.stages[0].propellant_cg_empty_m = Vec3(5.0, 0.4, 2.5);
+  v.stages[0].propellant_inertia_full_kg_m2 = Diag(300, 6000, 9000);
+  const bool attached[2] = {true, true};
+  const double prop[2] = {1800.0, 5000.0};
+  const double rate[2] = {-37.0, -48.0};
+  const MassProperties mp = ComputeMassProperties(v, prop, attached);
+  const Mat3 analytic = InertiaRate(v, prop, rate, attached, mp);
+  const double h = 1e-2;  // s: the state moves by < 0.5 kg
+  const double plus[2] = {prop[0] + h * rate[0], prop[1] + h * rate[1]};
+  const double minus[2] = {prop[0] - h * rate[0], prop[1] - h * rate[1]};
+  const Mat3 numeric = (ComputeMassProperties(v, plus, attached).inertia_kg_m2 -
+                        ComputeMassProperties(v, minus, attached).inertia_kg_m2) / (2 * h);
+  // The mass properties are quadratic-over-linear in the propellant: the central difference's
+  // error is O(h^2) ~ 1e-7 of the rate; 1e-6 of the largest entry leaves margin, and a booster
+  // element left unturned would be off by tens of percent.
+  EXPECT_LT((analytic - numeric).norm(), 1e-6 * numeric.cwiseAbs().maxCoeff())
+      << "analytic\n" << analytic << "\nnumeric\n" << numeric;
+  EXPECT_GT(std::fabs(numeric(1, 2)), 1.0);  // the products do change: the test has teeth
 }
 
 TEST(Boosters, DispersionsMoveAGroupAlongTheAxisAndScaleEveryAeroForm) {
