@@ -1,6 +1,6 @@
 // Aerodynamics: air data from the air-relative velocity, and the forces and moments of a
 // configuration's coefficient tables. Pure functions of parameters and state.
-// docs/vehicle_data_aero.md gives the input forms, the frames and the sign conventions.
+// docs/vehicle_data.md gives the input forms, the frames and the sign conventions.
 #pragma once
 
 #include <optional>

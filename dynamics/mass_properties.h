@@ -38,7 +38,7 @@ MassProperties ComputeMassProperties(const VehicleParams& v, const double* prope
 
 // Rate of the total inertia about the moving total CG (cg_total_m) contributed by one element
 // whose mass changes at dm_dt [kg/s] (d_dm: StageMass's derivatives). Elements whose mass does
-// not change contribute nothing (docs/vehicle_data_mass.md derives this), so the total rate is
+// not change contribute nothing (docs/vehicle_data.md derives this), so the total rate is
 // the sum over the burning elements only.
 Mat3 ElementInertiaRate(const MassElement& element, const MassElement& d_dm, double dm_dt,
                         const Vec3& cg_total_m);

@@ -160,7 +160,7 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   const Vec3 g_I = R_IE * gravity_.GravitationEcef(p_E);
 
   // Rotation about the current CG. Rigid: J w_dot = M - w x J w. Full (variable mass, rigid
-  // propellant in a body-fixed control volume, docs/vehicle_data_mass.md): also the rate of
+  // propellant in a body-fixed control volume, docs/vehicle_data.md): also the rate of
   // the total inertia about the moving CG, -J_dot w, and the jet damping of the exhaust
   // leaving at each nozzle exit, -mdot r_e x (w x r_e). Only burning stages change mass.
   const Mat3& J = mp.inertia_kg_m2;

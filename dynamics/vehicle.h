@@ -104,7 +104,7 @@ struct VehicleParams {
   std::string name;
   std::vector<StageParams> stages;   // bottom (first to burn) first
   TvcParams tvc;
-  // Rotational equation (docs/vehicle_data_mass.md): Rigid, J w_dot = M - w x J w about the
+  // Rotational equation (docs/vehicle_data.md): Rigid, J w_dot = M - w x J w about the
   // current CG; Full adds the variable-mass terms of a body-fixed control volume, the rate of
   // the inertia (-J_dot w) and the jet damping (-sum mdot r_e x (w x r_e)).
   enum class RotationalTerms { Rigid, Full } variable_mass_terms = RotationalTerms::Rigid;

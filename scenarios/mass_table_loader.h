@@ -1,6 +1,6 @@
 // Loading of a stage's `mass_table`: mass, CG and inertia tabulated against propellant
 // fraction remaining, consumed propellant mass or time since ignition, validated and stored
-// against consumed propellant mass (dynamics::MassTable). docs/vehicle_data_mass.md.
+// against consumed propellant mass (dynamics::MassTable). docs/vehicle_data.md.
 #pragma once
 
 #include "dynamics/vehicle.h"

@@ -43,6 +43,8 @@ def main():
     fractions = [i / 10.0 for i in range(11)]
     rows = [row(f) for f in fractions]
     fmt = lambda xs, d: "[" + ", ".join(f"{x:.{d}f}" for x in xs) + "]"
+    print("variable: propellant_fraction")
+    print("inertia_about: cg")
     print("breakpoints: " + fmt(fractions, 1))
     print("mass_kg: " + fmt([r[0] for r in rows], 1))
     print("cg_x_m: " + fmt([r[1] for r in rows], 4))

@@ -4,6 +4,8 @@
 //     with the redundant IMU at 100 Hz; reports the real-time factor.
 //   BM_RhsEvaluation/full:0|1: one RocketModel::Derivatives call at a mid-flight state
 //     (t = 60 s, stage 1 burning) with the rigid or the full variable-mass rotational terms.
+//   BM_AscentTableFlight: ascent_nominal without IMU, mass properties from 11-row tables.
+//   BM_AscentBoostersFlight: ascent_boosters without IMU (core, two boosters, upper stage).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -50,6 +53,35 @@ void BM_AscentNominalFlight(benchmark::State& state) {
   FlyEachIteration(state, s, "flight");
 }
 BENCHMARK(BM_AscentNominalFlight)->ArgName("imu")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+
+// Stage s's dry + propellant description as an 11-row mass table (every 10 % of its
+// propellant), as a data book would give it.
+rocketsim::dynamics::MassTable TableOf(const rocketsim::dynamics::StageParams& s) {
+  rocketsim::dynamics::MassTable t;
+  for (int k = 0; k <= 10; ++k) {
+    const double used = s.propellant_mass_kg * k / 10.0;
+    const auto e = rocketsim::dynamics::StageMass(s, s.propellant_mass_kg - used);
+    t.consumed_kg.push_back(used);
+    t.mass_kg.push_back(e.mass_kg);
+    t.cg_m.push_back(e.cg_m);
+    t.inertia_cg_kg_m2.push_back(e.inertia_kg_m2);
+  }
+  return t;
+}
+
+// ascent_nominal without its IMU, every stage's mass properties from an 11-row table made
+// from its dry + propellant description: what table-driven mass properties cost.
+void BM_AscentTableFlight(benchmark::State& state) {
+  auto s = LoadScenarioFile("ascent_nominal");
+  s.imu.reset();
+  for (auto* v : {&s.truth.vehicle, &s.nominal_vehicle}) {
+    for (auto& st : v->stages) {
+      if (st.propellant_mass_kg > 0.0) st.mass_table = TableOf(st);
+    }
+  }
+  FlyEachIteration(state, s, "tables");
+}
+BENCHMARK(BM_AscentTableFlight)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 // ascent_boosters without its IMU (and so without FDI and navigation): the truth of a
 // three-body vehicle, two engines burning at once for the first 88 s.

@@ -1,5 +1,5 @@
 // Mass properties from tables and the variable-mass rotational equations
-// (docs/vehicle_data_mass.md). The expected values are independent of the code under test:
+// (docs/vehicle_data.md). The expected values are independent of the code under test:
 // closed-form mass properties worked by hand, central finite differences, and the
 // angular-momentum balance of a body-fixed control volume integrated by quadrature.
 #include <cmath>

@@ -1,4 +1,4 @@
-// Loading of stage mass tables (docs/vehicle_data_mass.md): the three table variables convert
+// Loading of stage mass tables (docs/vehicle_data.md): the three table variables convert
 // to the same table against consumed propellant, inertia about the reference point is moved
 // to the CG, and every class of bad table is rejected with an InputError naming the file,
 // the line, the full key path and the rule broken.
@@ -163,7 +163,7 @@ TEST(MassTableLoader, InertiaAboutTheReferencePointIsMovedToTheCg) {
   EXPECT_EQ(s.truth.vehicle.variable_mass_terms, dynamics::VehicleParams::RotationalTerms::Full);
 }
 
-// The examples of docs/vehicle_data_mass.md in place of ascent_nominal's stage 1 dry +
+// The examples of docs/vehicle_data.md in place of ascent_nominal's stage 1 dry +
 // propellant: they load, and at their rows reproduce the shipped stage's mass properties (the
 // documented values are rounded to 5 significant digits).
 TEST(MassTableLoader, DocumentedExamplesReproduceTheShippedStage) {
