@@ -5,6 +5,7 @@ rocketsim_test(test_dynamics_verification
     ${CMAKE_CURRENT_SOURCE_DIR}/test_nesc.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_analytic.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_boosters.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_table_flight.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_mass_table.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_convergence.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_liftoff_impact.cpp
