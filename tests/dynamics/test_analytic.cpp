@@ -13,6 +13,7 @@
 
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
+#include "analytic_support.h"
 
 namespace rocketsim::dynamics {
 namespace {
@@ -20,34 +21,15 @@ namespace {
 constexpr double kGM = 3.986004418e14;
 constexpr double kA = 6378137.0;  // WGS-84 equatorial radius
 
-// Free space: no gravitation, no atmosphere, non-rotating Earth. The vehicle starts at 500 km
-// over (0, 0) so the impact root can never fire.
-TruthParams FreeSpace() {
-  TruthParams p;
-  p.environment.earth.rotation_rate_rad_s = 0.0;
-  p.environment.gravity.model = GravityParams::Model::None;
-  p.environment.atmosphere = false;
-  p.initial.alt_m = 500e3;
-  return p;
-}
+using test::Diag;
+using test::FreeSpace;
 
 // The rocket-equation, torque-free and Kepler checks run with every integrator tolerance 100x
 // below the defaults (rel_tol 1e-10): the errors then scale with the tolerance (checked: 1x,
 // 0.1x, 0.01x, 0.001x of the defaults give Kepler energy drifts 1.1e-6, 1.4e-9, 3.6e-10,
 // 3.6e-11 and torque-free momentum drifts 2.2e-7, 5.4e-8, 7.6e-9, 4.7e-10), so the bounds
 // below are integrator error with margin, and a physics error of 1e-8 relative would show.
-void Tighten100(TruthParams* p) {
-  IntegrationParams& i = p->integration;
-  const IntegrationParams d;
-  i.rel_tol = d.rel_tol / 100;
-  i.abs_tol_position_m = d.abs_tol_position_m / 100;
-  i.abs_tol_velocity_m_s = d.abs_tol_velocity_m_s / 100;
-  i.abs_tol_attitude = d.abs_tol_attitude / 100;
-  i.abs_tol_rate_rad_s = d.abs_tol_rate_rad_s / 100;
-  i.abs_tol_mass_kg = d.abs_tol_mass_kg / 100;
-}
-
-Mat3 Diag(double a, double b, double c) { return Vec3(a, b, c).asDiagonal(); }
+void Tighten100(TruthParams* p) { test::TightenTolerances(p, 100.0); }
 
 StageParams Dry(const std::string& name, double m, const Vec3& cg, const Mat3& J) {
   StageParams s;

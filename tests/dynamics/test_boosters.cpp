@@ -12,11 +12,12 @@
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
+#include "analytic_support.h"
 
 namespace rocketsim::dynamics {
 namespace {
 
-Mat3 Diag(double a, double b, double c) { return Vec3(a, b, c).asDiagonal(); }
+using test::Diag;
 
 StageParams DryStage(const std::string& name, double m, const Vec3& cg, const Mat3& J) {
   StageParams s;
@@ -104,10 +105,7 @@ struct BoosterRocket {
 
 BoosterRocket BoosterRocketCase() {
   BoosterRocket c;
-  c.p.environment.earth.rotation_rate_rad_s = 0.0;
-  c.p.environment.gravity.model = GravityParams::Model::None;
-  c.p.environment.atmosphere = false;
-  c.p.initial.alt_m = 500e3;
+  c.p = test::FreeSpace();
   c.p.initial.euler = {20.0 * kDegToRad, 35.0 * kDegToRad, -15.0 * kDegToRad};
   StageParams b = DryStage("boosters", c.b_dry, Vec3(4.0, 0, 2.0), Diag(200, 4000, 4000));
   b.propellant_mass_kg = c.b_prop;
@@ -130,13 +128,7 @@ BoosterRocket BoosterRocketCase() {
   ce.isp_vac_s = c.core_isp;
   ce.gimbal_point_m = Vec3(0.0, 0, 0);
   c.p.vehicle.stages = {b, core};
-  IntegrationParams& i = c.p.integration;
-  i.rel_tol = 1e-10;
-  i.abs_tol_position_m = 1e-5;
-  i.abs_tol_velocity_m_s = 1e-8;
-  i.abs_tol_attitude = 1e-11;
-  i.abs_tol_rate_rad_s = 1e-11;
-  i.abs_tol_mass_kg = 1e-5;
+  test::TightenTolerances(&c.p, 100.0);
   return c;
 }
 

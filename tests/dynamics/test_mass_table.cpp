@@ -13,33 +13,17 @@
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
+#include "analytic_support.h"
 
 namespace rocketsim::dynamics {
 namespace {
 
-Mat3 Diag(double a, double b, double c) { return Vec3(a, b, c).asDiagonal(); }
-
-TruthParams FreeSpace() {
-  TruthParams p;
-  p.environment.earth.rotation_rate_rad_s = 0.0;
-  p.environment.gravity.model = GravityParams::Model::None;
-  p.environment.atmosphere = false;
-  p.initial.alt_m = 500e3;
-  return p;
-}
+using test::Diag;
+using test::FreeSpace;
 
 // Integrator tolerances 100x below the defaults, as in test_analytic.cpp: the errors of the
 // invariants below then scale with the tolerance and sit orders below the effects checked.
-void Tighten100(TruthParams* p) {
-  IntegrationParams& i = p->integration;
-  const IntegrationParams d;
-  i.rel_tol = d.rel_tol / 100;
-  i.abs_tol_position_m = d.abs_tol_position_m / 100;
-  i.abs_tol_velocity_m_s = d.abs_tol_velocity_m_s / 100;
-  i.abs_tol_attitude = d.abs_tol_attitude / 100;
-  i.abs_tol_rate_rad_s = d.abs_tol_rate_rad_s / 100;
-  i.abs_tol_mass_kg = d.abs_tol_mass_kg / 100;
-}
+void Tighten100(TruthParams* p) { test::TightenTolerances(p, 100.0); }
 
 // A table stage: rows given full to empty; consumed = mass drop so far.
 StageParams TableStage(const std::vector<double>& mass, const std::vector<Vec3>& cg,
