@@ -1,4 +1,4 @@
-// Monte Carlo campaigns (issue 6): a base scenario, per-run random draws (the sensors'
+// Monte Carlo campaigns: a base scenario, per-run random draws (the sensors'
 // Table 1 errors through the run's seed, fault presence, channel, sensor, type, size and
 // onset, vehicle dispersions), and the FDI configurations compared side by side as monitors
 // on the same sensor stream of the same flight (paired comparisons); one configuration

@@ -1,4 +1,4 @@
-// Flight-software micro-benchmarks (issue 5): one strapdown navigation update and one onboard
+// Flight-software micro-benchmarks: one strapdown navigation update and one onboard
 // model tick (Predict: two right-hand-side evaluations of the nominal vehicle; Correct), at a
 // mid-flight state of ascent_nominal (t = 60 s).
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// The fdi_rates campaign's throughput (issue 6). BM_FdiRatesCampaign/jobs:J flies runs
+// The fdi_rates campaign's throughput. BM_FdiRatesCampaign/jobs:J flies runs
 // 0..31 of the shipped campaign (300 s flights, both FDI channels at 100 Hz, navigation, the
 // onboard model, 4 FDI configurations on the same sensor stream) with J worker threads, no
 // files written, and reports runs per second and the projected wall time of the 1,000-run

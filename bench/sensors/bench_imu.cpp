@@ -51,7 +51,7 @@ void Run(benchmark::State& state, const rs::ImuConfig& c) {
 
 // 6 + 6 sensors, all Eq. 1 errors, noise, Gauss-Markov (the budget case: <= 0.3 us).
 void BM_ImuSample_6x6(benchmark::State& state) { Run(state, FullConfig(6, false, false)); }
-// The case: all Eq. 1 errors and noise, extras off (paper model).
+// The paper's case: all Eq. 1 errors and noise, extras off (paper model).
 void BM_ImuSample_6x6_NoGaussMarkov(benchmark::State& state) {
   Run(state, FullConfig(6, false, false, false));
 }

@@ -1,4 +1,4 @@
-# fdi_rates: FDI statistics over random faults (issue 6). Each run flies paper_no_fault for
+# fdi_rates: FDI statistics over random faults. Each run flies paper_no_fault for
 # 300 s with its own Table 1 sensor errors (drawn from the run's seed), its own vehicle
 # dispersions and, in 70 % of the runs, one fault: a step or a ramp on a random gyro or
 # accelerometer at a random time after the filters have settled. Four FDI configurations

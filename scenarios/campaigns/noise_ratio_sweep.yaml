@@ -1,4 +1,4 @@
-# noise_ratio_sweep: where does the Kalman parity compensation stop helping? (issue 6, the
+# noise_ratio_sweep: where does the Kalman parity compensation stop helping? (the
 # reference paper's "about 5x" conclusion). Both sensor types' white noise is swept
 # together as multiples of Table 1 (0.01 deg/h and 5e-6 g per sample), from a tenth to 100
 # times, so the ratio r = noise / motion-dependent parity error runs from well below to well

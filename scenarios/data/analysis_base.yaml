@@ -1,4 +1,4 @@
-# Base of the regressor-analysis scenarios (issue 5): the paper_no_fault flight, with the
+# Base of the regressor-analysis scenarios: the paper_no_fault flight, with the
 # truth dispersed from the nominal vehicle that the onboard model believes in, so that the
 # `model` regressor is not the truth. Fly each analysis scenario three times, with
 #   --set fdi.gyro.regressor=ls|model|truth   (gyro faults)

@@ -1,6 +1,6 @@
 #!/bin/bash
 # The small campaign with 2 MPI ranks (1 thread each) and threaded with 2 jobs: runs.csv must
-# be byte-identical after sorting, summary.json identical (issue 6, Reproducible).
+# be byte-identical after sorting, summary.json identical.
 # Usage: mpi_vs_threads.sh MPIEXEC "FLAGS" ROCKETSIM CAMPAIGN WORKDIR
 set -euo pipefail
 mpiexec=$1; flags=$2; bin=$3; campaign=$4; work=$5

@@ -1,4 +1,4 @@
-// Monte Carlo campaigns (issue 6): validation, per-run reproducibility, independence of the
+// Monte Carlo campaigns: validation, per-run reproducibility, independence of the
 // job count, resume after a kill, and the statistics on a file with known answers.
 #include <gtest/gtest.h>
 #include <fcntl.h>

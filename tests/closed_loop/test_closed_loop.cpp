@@ -1,4 +1,4 @@
-// The closed loop of issue 5, stepped directly (no I/O): strapdown navigation against the
+// The closed loop, stepped directly (no I/O): strapdown navigation against the
 // truth, its error growth against the INS error equations driven by the drawn sensor
 // errors, flight on estimates, FDI on and off under a large fault, and the onboard model's
 // predictions against the truth.
@@ -278,7 +278,7 @@ TEST(OnboardModel, DispersedTruthStaysInsideTheDocumentedBound) {
 
 namespace {
 
-// The regressor comparison of issue 5 on the soft (ramp) faults of the analysis scenarios
+// The regressor comparison (ls / model / truth) on the soft (ramp) faults of the analysis scenarios
 // (dispersed truth, Table 1 errors, seed 1), FDI in the loop with isolation. Measured and
 // checked here (docs/closed_loop.md discusses them):
 //  - ls and the truth oracle detect on the same tick: the least-squares regressor's error

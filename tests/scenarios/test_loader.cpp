@@ -680,7 +680,7 @@ TEST(ScenarioLoaderFile, ErrorNamesThePath) {
 namespace rocketsim::scenarios {
 namespace {
 
-// Issue 5 keys: navigation, onboard model, dispersions, FDI master switch, the model
+// Closed-loop keys: navigation, onboard model, dispersions, FDI master switch, the model
 // regressor.
 TEST(ScenarioLoaderClosedLoop, DefaultsAndValues) {
   const Scenario s = LoadScenario(Nominal(), kFile);
