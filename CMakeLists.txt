@@ -20,7 +20,26 @@ if(ROCKETSIM_SANITIZE)
 endif()
 
 # Dependencies (all from Debian 12; scripts/install_deps.sh installs them).
+# SUNDIALS: the -O2 build of Debian's own source package in .deps/sundials/ when
+# scripts/build_sundials.sh has made it (Debian's binary libraries are unoptimised and
+# CVODE's per-step work dominates a flight), else the system package. -DSUNDIALS_DIR=...
+# chooses another.
+set(_rocketsim_sundials_local "${PROJECT_SOURCE_DIR}/.deps/sundials/lib/cmake/sundials")
+if(NOT SUNDIALS_DIR AND EXISTS "${_rocketsim_sundials_local}/SUNDIALSConfig.cmake")
+  set(SUNDIALS_DIR "${_rocketsim_sundials_local}" CACHE PATH "SUNDIALS CMake package" FORCE)
+endif()
 find_package(SUNDIALS 6 REQUIRED)
+if(SUNDIALS_DIR STREQUAL _rocketsim_sundials_local OR SUNDIALS_DIR STREQUAL "${_rocketsim_sundials_local}")
+  set(ROCKETSIM_SUNDIALS_BUILD "optimised build in .deps/sundials")
+  message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: the optimised (-O2) build in .deps/sundials")
+elseif(SUNDIALS_DIR MATCHES "^/usr/")
+  set(ROCKETSIM_SUNDIALS_BUILD "system package")
+  message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: the system package (Debian's libraries are "
+                 "built without optimisation; scripts/build_sundials.sh makes a faster build)")
+else()
+  set(ROCKETSIM_SUNDIALS_BUILD "${SUNDIALS_DIR}")
+  message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: from ${SUNDIALS_DIR}")
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)

@@ -14,4 +14,5 @@ target_include_directories(rocketsim PRIVATE ${PROJECT_SOURCE_DIR})
 if(TARGET CLI11::CLI11)
   target_link_libraries(rocketsim PRIVATE CLI11::CLI11)
 endif()
-target_compile_definitions(rocketsim PRIVATE ROCKETSIM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(rocketsim PRIVATE ROCKETSIM_VERSION="${PROJECT_VERSION}"
+  ROCKETSIM_SUNDIALS="SUNDIALS ${SUNDIALS_VERSION}, ${ROCKETSIM_SUNDIALS_BUILD}")

@@ -127,7 +127,8 @@ rocketsim::scenarios::Scenario Load(const std::string& path, const std::vector<s
 int main(int argc, char** argv) {
   CLI::App app{"rocketsim: 6-DOF launch-vehicle simulation for redundant-IMU fault detection "
                "and isolation"};
-  app.set_version_flag("--version", std::string("rocketsim ") + ROCKETSIM_VERSION);
+  app.set_version_flag("--version", std::string("rocketsim ") + ROCKETSIM_VERSION + " (" +
+                                        ROCKETSIM_SUNDIALS + ")");
   app.require_subcommand(1);
 
   std::string scenario = kDefaultScenario;
