@@ -22,10 +22,12 @@ endif()
 # Dependencies (all from Debian 12; scripts/install_deps.sh installs them).
 # SUNDIALS: the -O2 build of Debian's own source package in .deps/sundials/ when
 # scripts/build_sundials.sh has made it (Debian's binary libraries are unoptimised and
-# CVODE's per-step work dominates a flight), else the system package. -DSUNDIALS_DIR=...
-# chooses another.
+# CVODE's per-step work dominates a flight), else the system package (also with
+# -DROCKETSIM_SYSTEM_SUNDIALS=ON). -DSUNDIALS_DIR=... outside /usr chooses another.
+option(ROCKETSIM_SYSTEM_SUNDIALS "Use the system SUNDIALS even if .deps/sundials exists" OFF)
 set(_rocketsim_sundials_local "${PROJECT_SOURCE_DIR}/.deps/sundials/lib/cmake/sundials")
-if(NOT SUNDIALS_DIR AND EXISTS "${_rocketsim_sundials_local}/SUNDIALSConfig.cmake")
+if(NOT ROCKETSIM_SYSTEM_SUNDIALS AND (NOT SUNDIALS_DIR OR SUNDIALS_DIR MATCHES "^/usr/")
+   AND EXISTS "${_rocketsim_sundials_local}/SUNDIALSConfig.cmake")
   set(SUNDIALS_DIR "${_rocketsim_sundials_local}" CACHE PATH "SUNDIALS CMake package" FORCE)
 endif()
 find_package(SUNDIALS 6 REQUIRED)
