@@ -225,11 +225,13 @@ TEST_F(Cli, VersionAndHelp) {
   const Result v = Run("--version");
   EXPECT_EQ(v.status, 0) << Describe(v);
   EXPECT_EQ(v.out.rfind("rocketsim ", 0), 0u) << Describe(v);
-  // "rocketsim X.Y.Z"
+  // "rocketsim X.Y.Z (SUNDIALS A.B.C, optimised build in .deps/sundials | system package)"
   const std::string ver = v.out.substr(std::string("rocketsim ").size());
   ASSERT_FALSE(ver.empty());
   EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(ver[0]))) << Describe(v);
   EXPECT_NE(ver.find('.'), std::string::npos) << Describe(v);
+  // ... "(SUNDIALS 6.x.y, <which build>)": the integrator library in use is named.
+  EXPECT_NE(ver.find("(SUNDIALS 6."), std::string::npos) << Describe(v);
 
   const Result h = Run("--help");
   EXPECT_EQ(h.status, 0) << Describe(h);
