@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
+#include "reject_support.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -56,15 +57,7 @@ AeroParams Load(const std::vector<std::string>& aero_lines) {
 }
 
 InputError Reject(const std::vector<std::string>& aero_lines) {
-  try {
-    LoadScenario(Doc(aero_lines), kFile);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw something other than InputError: " << e.what();
-  }
-  return InputError("<none>", -1, "<none>", "<none>");
+  return test::RejectScenario(Doc(aero_lines), kFile);
 }
 
 // `line` is the index into aero_lines; `key` is relative to the aero map.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
+#include "reject_support.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -98,15 +99,7 @@ std::string Compact(const std::map<int, std::string>& replace = {},
 
 // Loads and expects an InputError; returns it (a default error when none was thrown).
 InputError Reject(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    const Scenario s = LoadScenario(text, kFile, overrides);
-    ADD_FAILURE() << "accepted (scenario '" << s.name << "')";
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw something other than InputError: " << e.what();
-  }
-  return InputError("<none>", -1, "<none>", "<none>");
+  return test::RejectScenario(text, kFile, overrides);
 }
 
 // Checks every field of an error; `rule_parts` must all appear in rule() and the whole

@@ -12,6 +12,7 @@
 #include "dynamics/mass_properties.h"
 #include "dynamics/vehicle.h"
 #include "scenarios/scenario.h"
+#include "reject_support.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -70,15 +71,7 @@ std::string Doc(const std::map<int, std::string>& replace = {}) {
 }
 
 InputError Reject(const std::string& text) {
-  try {
-    LoadScenario(text, kFile, {});
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw something other than InputError: " << e.what();
-  }
-  return InputError("<none>", -1, "<none>", "<none>");
+  return test::RejectScenario(text, kFile);
 }
 
 void ExpectError(const InputError& e, int line, const std::string& key, const std::vector<std::string>& parts) {
