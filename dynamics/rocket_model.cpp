@@ -71,7 +71,12 @@ ActuatorSegment RocketModel::NextSegment(const ActuatorSegment& previous, double
 }
 
 void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d, double* ydot,
-                              ModelOutputs* out) const {
+                              ModelOutputs* out, const Vec3* gravitation_I) const {
+  Evaluate(t, y, d, ydot, out, OutputDetail::Full, gravitation_I);
+}
+
+void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, double* ydot,
+                           ModelOutputs* out, OutputDetail detail, const Vec3* gravitation_I) const {
   using L = StateLayout;
   const Vec3 p_I = Load3(y + L::kPos);
   const Vec3 v_I = Load3(y + L::kVel);
@@ -136,6 +141,37 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
     ydot[L::kProp + i] = -one.mass_flow_kg_s;  // the state is one booster's propellant
   }
 
+  const auto store_flight = [&]() {
+    out->t_s = t;
+    out->p_IB_I = p_I;
+    out->v_IB_I = v_I;
+    out->q_IB = q;
+    out->omega_IB_B = w_B;
+    out->p_IB_E = p_E;
+    out->v_IB_E = R_IE.transpose() * v_rel_I;
+    out->geodetic = geo;
+    out->v_ned_m_s = R_EN.transpose() * out->v_IB_E;
+    out->R_NB = R_EN.transpose() * R_IE.transpose() * R_IB;
+    out->mass = mp;
+    out->atmosphere = atm;
+    out->air = air;
+    out->wind_ned_m_s = wind_N;
+    out->thrust = thrust;
+    out->gimballed_thrust_N = gimballed_thrust;
+    out->gimbal_rad = Vec3(gimbal[0], gimbal[1], 0.0);
+    out->roll_torque_Nm = roll_torque;
+  };
+  if (detail == OutputDetail::Flight) {
+    store_flight();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out->euler = Euler321{nan, nan, nan};
+    out->aero = AeroOutput{};
+    out->aero.force_B_N = out->aero.moment_cg_B_Nm = Vec3::Constant(nan);
+    out->gravity_I = out->specific_force_cg_B = out->specific_force_imu_B = out->omega_dot_B =
+        Vec3::Constant(nan);
+    return;
+  }
+
   // Aerodynamics of the configuration: that of the lowest attached stage other than a
   // booster group, plus the increment of every booster group still attached. Damping acts
   // on the rate relative to the air, which rotates with the Earth.
@@ -157,7 +193,7 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   const Vec3 F_B = thrust.force_B_N + aero.force_B_N;
   const Vec3 M_B = aero.moment_cg_B_Nm + thrust_moment + Vec3(roll_torque, 0.0, 0.0);
   const Vec3 f_cg_B = F_B / mp.mass_kg;
-  const Vec3 g_I = R_IE * gravity_.GravitationEcef(p_E);
+  const Vec3 g_I = gravitation_I != nullptr ? *gravitation_I : Vec3(R_IE * gravity_.GravitationEcef(p_E));
 
   // Rotation about the current CG. Rigid: J w_dot = M - w x J w. Full (variable mass, rigid
   // propellant in a body-fixed control volume, docs/vehicle_data.md): also the rate of
@@ -206,36 +242,19 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
   Store3(ydot + L::kDeltaV, f_imu_B);
 
   if (out != nullptr) {
-    out->t_s = t;
-    out->p_IB_I = p_I;
-    out->v_IB_I = v_I;
-    out->q_IB = q;
-    out->omega_IB_B = w_B;
-    out->p_IB_E = p_E;
-    out->v_IB_E = R_IE.transpose() * v_rel_I;
-    out->geodetic = geo;
-    out->v_ned_m_s = R_EN.transpose() * out->v_IB_E;
-    out->R_NB = R_EN.transpose() * R_IE.transpose() * R_IB;
+    store_flight();
     out->euler = Euler321FromRotation(out->R_NB);
-    out->mass = mp;
-    out->atmosphere = atm;
-    out->air = air;
-    out->wind_ned_m_s = wind_N;
-    out->thrust = thrust;
-    out->gimballed_thrust_N = gimballed_thrust;
     out->aero = aero;
     out->gravity_I = g_I;
     out->specific_force_cg_B = f_cg_B;
     out->specific_force_imu_B = f_imu_B;
     out->omega_dot_B = w_dot;
-    out->gimbal_rad = Vec3(gimbal[0], gimbal[1], 0.0);
-    out->roll_torque_Nm = roll_torque;
   }
 }
 
 void RocketModel::Outputs(double t, const double* y, const DiscreteState& d, double* scratch,
-                          ModelOutputs* out) const {
-  Derivatives(t, y, d, scratch, out);
+                          ModelOutputs* out, OutputDetail detail) const {
+  Evaluate(t, y, d, scratch, out, detail, nullptr);
 }
 
 double RocketModel::Altitude(double t, const double* y) const {

@@ -74,6 +74,15 @@ struct DiscreteState {
   }
 };
 
+// How much of ModelOutputs an evaluation fills.
+//   Full: everything.
+//   Flight: what guidance, the autopilot's vehicle knowledge, navigation errors and the
+//     flight extremes read: time, position, velocity, attitude (R_NB, not the Euler angles),
+//     rate, geodetic position, NED velocity, mass properties, atmosphere, air data, wind,
+//     thrust and actuators. The rest (Euler angles, aerodynamics, gravitation, specific
+//     forces, angular acceleration) is left NaN. About half the cost of Full.
+enum class OutputDetail { Flight, Full };
+
 // Everything the model computes at one (t, y): used for logging, the IMU and guidance.
 struct ModelOutputs {
   double t_s = 0.0;
@@ -109,13 +118,15 @@ class RocketModel {
   const EnvironmentParams& environment() const { return env_; }
 
   // ydot = f(t, y) for the given discrete state. When out != nullptr the intermediate
-  // quantities are stored there too.
+  // quantities are stored there too. gravitation_I: the gravitational acceleration at the
+  // position (inertial axes) when the caller already has it; otherwise it is computed.
   void Derivatives(double t, const double* y, const DiscreteState& d, double* ydot,
-                   ModelOutputs* out = nullptr) const;
+                   ModelOutputs* out = nullptr, const Vec3* gravitation_I = nullptr) const;
 
-  // All outputs at (t, y); `scratch` receives ydot (state_size() entries).
+  // The outputs at (t, y) to the given detail; `scratch` receives ydot (state_size()
+  // entries; with Flight detail only the propellant rates are meaningful).
   void Outputs(double t, const double* y, const DiscreteState& d, double* scratch,
-               ModelOutputs* out) const;
+               ModelOutputs* out, OutputDetail detail = OutputDetail::Full) const;
 
   // Actuator positions at t within the segment: gimbal (pitch, yaw) [rad], roll torque [N m].
   void Actuators(const ActuatorSegment& a, double t, double* gimbal_rad, double* roll_Nm) const;
@@ -137,6 +148,9 @@ class RocketModel {
   struct BoosterLine {
     Vec3 direction_B, point_m, nozzle_exit_m;
   };
+  void Evaluate(double t, const double* y, const DiscreteState& d, double* ydot,
+                ModelOutputs* out, OutputDetail detail, const Vec3* gravitation_I) const;
+
   EnvironmentParams env_;
   VehicleParams vehicle_;
   std::vector<std::vector<BoosterLine>> booster_lines_;

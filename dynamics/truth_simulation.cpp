@@ -13,7 +13,9 @@ constexpr double kTimeEps = 1e-9;
 }  // namespace
 
 TruthSimulation::TruthSimulation(const TruthParams& params)
-    : params_(params), model_(params.environment, params.vehicle) {
+    : params_(params),
+      model_(params.environment, params.vehicle),
+      equatorial_radius_m_(model_.earth().equatorial_radius_m()) {
   const auto& v = params_.vehicle;
   const int n = static_cast<int>(v.stages.size());
   if (n < 1 || n > kMaxStages) {
@@ -76,6 +78,7 @@ TruthSimulation::TruthSimulation(const TruthParams& params)
   for (int i = 0; i < n; ++i) opt.abs_tol[L::kProp + i] = ip.abs_tol_mass_kg;
 
   ydot_scratch_.resize(static_cast<std::size_t>(size));
+  restart_y_.reserve(static_cast<std::size_t>(size));
   OdeProblem prob;
   prob.rhs = [this](double t, const double* y, double* ydot) { return Rhs(t, y, ydot); };
   prob.num_roots = kBurnout0 + n;
@@ -102,8 +105,15 @@ int TruthSimulation::Rhs(double t, const double* y, double* ydot) const {
 int TruthSimulation::Roots(double t, const double* y, double* g) const {
   using L = StateLayout;
   g[kScheduled] = std::isfinite(next_scheduled_) ? t - next_scheduled_ : -1.0;
-  // 1 mm below the ground, so that round-off at rest on the pad is not an impact.
-  g[kImpact] = model_.Altitude(t, y) - params_.ground_alt_m + 1e-3;
+  // 1 mm below the ground, so that round-off at rest on the pad is not an impact. Every
+  // point of the ellipsoid lies within the sphere of radius a, so the geodetic altitude is
+  // at least r - a: where that bound alone is clear of the ground the root function takes
+  // it and skips the geodetic inversion. The function then jumps between two positive
+  // values, which is no sign change, so no root is found or missed there.
+  const double r = std::sqrt(y[L::kPos] * y[L::kPos] + y[L::kPos + 1] * y[L::kPos + 1] +
+                             y[L::kPos + 2] * y[L::kPos + 2]);
+  const double above = r - equatorial_radius_m_ - params_.ground_alt_m;
+  g[kImpact] = above > 1.0 ? above + 1e-3 : model_.Altitude(t, y) - params_.ground_alt_m + 1e-3;
   g[kApogee] = model_.RadialVelocity(t, y);
   const int n = static_cast<int>(burned_out_.size());
   for (int i = 0; i < n; ++i) g[kBurnout0 + i] = discrete_.burning[i] ? y[L::kProp + i] : 1.0;
@@ -208,8 +218,8 @@ void TruthSimulation::Restart() {
   stats_before_.nonlin_iters += st.nonlin_iters;
   stats_before_.nonlin_conv_fails += st.nonlin_conv_fails;
   stats_before_.root_evals += st.root_evals;
-  std::vector<double> y(integrator_->y(), integrator_->y() + integrator_->size());
-  integrator_->Reinitialize(integrator_->t(), y);
+  restart_y_.assign(integrator_->y(), integrator_->y() + integrator_->size());
+  integrator_->Reinitialize(integrator_->t(), restart_y_);
 }
 
 void TruthSimulation::Advance(double t_next, const Command& cmd, std::vector<SimEvent>* events) {

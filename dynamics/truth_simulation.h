@@ -66,9 +66,9 @@ class TruthSimulation {
   const double* state() const { return integrator_->y(); }
   const DiscreteState& discrete() const { return discrete_; }
   const RocketModel& model() const { return model_; }
-  // Everything the model computes at the current time.
-  void Outputs(ModelOutputs* out) const {
-    model_.Outputs(t(), state(), discrete_, ydot_scratch_.data(), out);
+  // What the model computes at the current time, to the given detail.
+  void Outputs(ModelOutputs* out, OutputDetail detail = OutputDetail::Full) const {
+    model_.Outputs(t(), state(), discrete_, ydot_scratch_.data(), out, detail);
   }
 
   // Integrated body rate and IMU specific force since the previous call [rad, m/s]
@@ -95,9 +95,11 @@ class TruthSimulation {
 
   TruthParams params_;
   RocketModel model_;
+  double equatorial_radius_m_;  // of the Earth's ellipsoid
   DiscreteState discrete_;
   std::unique_ptr<CvodeIntegrator> integrator_;
   mutable std::vector<double> ydot_scratch_;
+  std::vector<double> restart_y_;  // the state copied for a restart (sized once)
   // Timed events still to come, per stage: ignition and separation times (+inf: none).
   std::vector<double> ignition_at_, separation_at_;
   std::vector<bool> burned_out_;
