@@ -1,6 +1,9 @@
 # Output writers (CSV, events, KML, JSON). The plot scripts in plots/ are embedded into the
 # command line by apps/CMakeLists.txt.
 add_library(rocketsim_output STATIC
+  csv_writer.cpp
   writers.cpp)
 target_include_directories(rocketsim_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_output PUBLIC nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(rocketsim_output PUBLIC Threads::Threads)

@@ -1,7 +1,6 @@
 #include "output/writers.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,34 +21,6 @@ std::string CsvEscape(const std::string& s) {
   return out + "\"";
 }
 }  // namespace
-
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : f_(Open(path)), n_(columns.size()), path_(path) {
-  for (std::size_t i = 0; i < n_; ++i) {
-    std::fputs(columns[i].c_str(), f_);
-    std::fputc(i + 1 < n_ ? ',' : '\n', f_);
-  }
-}
-
-CsvWriter::~CsvWriter() {
-  if (f_ != nullptr) std::fclose(f_);
-}
-
-void CsvWriter::Row(const double* values) {
-  // Shortest representation that reads back to the same double (std::to_chars without a
-  // precision): lossless, locale-independent, and several times faster than printf.
-  char buf[40];
-  for (std::size_t i = 0; i < n_; ++i) {
-    const auto r = std::to_chars(buf, buf + sizeof buf - 1, values[i]);
-    char* end = r.ptr;
-    *end++ = i + 1 < n_ ? ',' : '\n';
-    std::fwrite(buf, 1, static_cast<std::size_t>(end - buf), f_);
-  }
-}
-
-void CsvWriter::Flush() {
-  if (std::fflush(f_) != 0) throw OutputError("write to '" + path_ + "' failed");
-}
 
 EventWriter::EventWriter(const std::string& path) : f_(Open(path)) {
   std::fputs("t_s,event,detail\n", f_);

@@ -1,6 +1,7 @@
-// Streaming writers for run outputs. Rows go to disk as they are produced through a fixed
-// buffer (memory does not grow with flight length); Flush() pushes them out, and the
-// destructors close files cleanly so that whatever a run wrote before a failure is kept.
+// Streaming writers for run outputs (CsvWriter in csv_writer.h). Rows go to disk as they are
+// produced through fixed buffers (memory does not grow with flight length); Flush() pushes
+// them out, and the destructors close files cleanly so that whatever a run wrote before a
+// failure is kept.
 #pragma once
 
 #include <cstdio>
@@ -9,32 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/csv_writer.h"
+
 namespace rocketsim::output {
-
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A numeric CSV file with a header row. Values are written in the shortest form that reads
-// back to the same double (lossless); NaN as "nan", infinities as "inf"/"-inf".
-class CsvWriter {
- public:
-  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
-  ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
-  std::size_t columns() const { return n_; }
-  // Exactly columns() values.
-  void Row(const double* values);
-  void Row(const std::vector<double>& values) { Row(values.data()); }
-  void Flush();
-
- private:
-  std::FILE* f_ = nullptr;
-  std::size_t n_ = 0;
-  std::string path_;
-};
 
 // events.csv: t_s,event,detail (one row per discrete event, flushed at once).
 class EventWriter {
