@@ -77,6 +77,8 @@ class StrapdownNavigator {
   void Update(const Vec3& dtheta_rad, const Vec3& dv_m_s, double dt_s, const Vec3& lever_arm_B_m);
 
   const NavState& state() const { return x_; }
+  // Gravitation at the current position (inertial axes), as the next Update() starts from.
+  const Vec3& gravitation_I() const { return g_prev_I_; }
 
   // The navigated state as the flight software's FlightState (Earth-relative NED velocity,
   // body-to-NED attitude, geodetic altitude), with the body rate the caller supplies (e.g.

@@ -50,7 +50,8 @@ void OnboardModel::Prime(const NavState& nav, const dynamics::DiscreteState& d) 
   w_end_ = w_m_;
 }
 
-void OnboardModel::Predict(const NavState& nav, const dynamics::DiscreteState& d, double dt_s) {
+void OnboardModel::Predict(const NavState& nav, const dynamics::DiscreteState& d, double dt_s,
+                           const Vec3* gravitation_I) {
   // A staging event changes the vehicle: what the anchors learned about the previous
   // configuration's errors (thrust level, mass, CG) no longer applies.
   if (!configuration_seen_ || d.burning != last_burning_ || d.attached != last_attached_) {
@@ -71,13 +72,13 @@ void OnboardModel::Predict(const NavState& nav, const dynamics::DiscreteState& d
   y[L::kQuat + 2] = nav.q_IB.y();
   y[L::kQuat + 3] = nav.q_IB.z();
   std::copy(prop_end_.begin(), prop_end_.end(), y_.begin() + L::kProp);
-  model_.Derivatives(nav.t_s, y, d, ydot0_.data(), &out0_);
+  model_.Derivatives(nav.t_s, y, d, ydot0_.data(), &out0_, gravitation_I);
   // Euler predictor to t + dt (quaternion renormalised), then the derivative there.
   for (std::size_t i = 0; i < y_.size(); ++i) y1_[i] = y_[i] + dt_s * ydot0_[i];
   Eigen::Map<Eigen::Vector4d> q1(y1_.data() + L::kQuat);
   q1.normalize();
   for (std::size_t i = L::kProp; i < y_.size(); ++i) y1_[i] = std::max(0.0, y1_[i]);
-  model_.Derivatives(nav.t_s + dt_s, y1_.data(), d, ydot1_.data(), &out1_);
+  model_.Derivatives(nav.t_s + dt_s, y1_.data(), d, ydot1_.data(), &out1_, gravitation_I);
   const Vec3& wd0 = out0_.omega_dot_B;
   const Vec3& wd1 = out1_.omega_dot_B;
   w_pred_ = w_m_ + dt_s * (wd0 / 3.0 + wd1 / 6.0 + 0.5 * d_w_);

@@ -59,7 +59,11 @@ class OnboardModel {
   void Prime(const NavState& nav, const dynamics::DiscreteState& d);
 
   // Step 1 above. d: the staging state with the actuator segment of the tick.
-  void Predict(const NavState& nav, const dynamics::DiscreteState& d, double dt_s);
+  // gravitation_I: the gravitational acceleration at nav's position (inertial axes) when
+  // the caller has it (navigation does); it also stands in at the predicted end, where only
+  // the angular acceleration and the specific force are read and neither depends on it.
+  void Predict(const NavState& nav, const dynamics::DiscreteState& d, double dt_s,
+               const Vec3* gravitation_I = nullptr);
   const Vec3& w_pred() const { return w_pred_; }
   const Vec3& f_pred() const { return f_pred_; }
 

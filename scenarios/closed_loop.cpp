@@ -112,8 +112,10 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir)
       nav_gravity_(s.truth.environment.gravity),
       dt_(1.0 / s.tick_rate_hz),
       t0_(s.truth.initial.t0_s),
+      rate_hz_(s.tick_rate_hz),
       n_ticks_(std::lround(s.duration_s * s.tick_rate_hz)) {
   truth_.Outputs(&out_);
+  out_detail_ = 2;
   if (!s.imu) return;
   imu_ = std::make_unique<sensors::Imu>(*s.imu, ImuSeed(s.seed));
   auto csv = [&](sensors::SensorKind kind) {
@@ -155,29 +157,29 @@ std::unique_ptr<FdiMonitor> ClosedLoop::MakeMonitor(sensors::SensorKind kind, co
 }
 
 gnc::FlightState ClosedLoop::FeedbackState() const {
-  if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(outputs());
+  if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(outputs(dynamics::OutputDetail::Flight));
   return nav_->ToFlightState(w_hat_);
 }
 
 void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
   if (finished()) return;
-  const double t_k = t0_ + static_cast<double>(k_) * dt_;
+  const double t_next = TickTime(k_ + 1);
   if (s_.guidance.enabled) {
     const gnc::FlightState fs = FeedbackState();
     const gnc::GuidanceCommand gc = guidance_.Update(fs);
     const gnc::VehicleKnowledge know = s_.feedback == Feedback::Navigation && model_
                                            ? model_->knowledge()
-                                           : KnowledgeFromTruth(outputs(), truth_);
+                                           : KnowledgeFromTruth(outputs(dynamics::OutputDetail::Flight), truth_);
     cmd_ = autopilot_.Update(fs, know, dynamics::RotationFromEuler321(gc.attitude), dt_);
   }
   if (model_) {
     dynamics::DiscreteState d = truth_.discrete();
     d.actuators = truth_.model().NextSegment(d.actuators, truth_.t(), cmd_);
-    model_->Predict(nav_->state(), d, dt_);
+    model_->Predict(nav_->state(), d, dt_, &nav_->gravitation_I());
     w_model_ = model_->w_pred();
     f_model_ = model_->f_pred();
   }
-  truth_.Advance(t_k + dt_, cmd_, events);
+  truth_.Advance(t_next, cmd_, events);
   ++k_;
   has_sample_ = false;
   if (!truth_.terminated()) {
@@ -225,17 +227,17 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
     model_->Correct(w_sub ? nan : w_hat_, f_sub ? nan : f_hat_, dt_);
   }
-  out_stale_ = true;
+  out_detail_ = 0;
 }
 
 NavError ClosedLoop::nav_error() const {
   if (!nav_) return {};
-  return ComputeNavError(nav_->state(), outputs(), truth_.model().earth());
+  return ComputeNavError(nav_->state(), outputs(dynamics::OutputDetail::Flight), truth_.model().earth());
 }
 
 NavError ClosedLoop::nav_error_without_fdi() const {
   if (!nav_nofdi_) return {};
-  return ComputeNavError(nav_nofdi_->state(), outputs(), truth_.model().earth());
+  return ComputeNavError(nav_nofdi_->state(), outputs(dynamics::OutputDetail::Flight), truth_.model().earth());
 }
 
 }  // namespace rocketsim::scenarios

@@ -61,12 +61,15 @@ class ClosedLoop {
   explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "");
   ~ClosedLoop();
 
-  // The truth's outputs at the current tick (evaluated on first use after each Step(): a
-  // Monte Carlo flight needs them only at the end).
-  const dynamics::ModelOutputs& outputs() const {
-    if (out_stale_) {
-      truth_.Outputs(&out_);
-      out_stale_ = false;
+  // The truth's outputs at the current tick, evaluated on first use after each Step() and
+  // only to the detail asked for: a tick's guidance, autopilot knowledge, navigation error
+  // and flight extremes need only dynamics::OutputDetail::Flight, trajectory rows Full, and
+  // a Monte Carlo flight reads them only at its end.
+  const dynamics::ModelOutputs& outputs(dynamics::OutputDetail detail = dynamics::OutputDetail::Full) const {
+    const int need = detail == dynamics::OutputDetail::Full ? 2 : 1;
+    if (out_detail_ < need) {
+      truth_.Outputs(&out_, detail);
+      out_detail_ = need;
     }
     return out_;
   }
@@ -141,7 +144,7 @@ class ClosedLoop {
   std::unique_ptr<gnc::OnboardModel> model_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> ls_gyro_, ls_accel_;  // all-sensor LS pseudo-inverses
   mutable dynamics::ModelOutputs out_;  // see outputs()
-  mutable bool out_stale_ = false;
+  mutable int out_detail_ = 0;          // of out_: 0 stale, 1 Flight, 2 Full
   dynamics::Command cmd_;
   sensors::ImuSample sample_;
   Eigen::Vector3d w_avg_ = Eigen::Vector3d::Zero(), f_avg_ = Eigen::Vector3d::Zero();
@@ -150,7 +153,10 @@ class ClosedLoop {
   long substitutions_ = 0;
   std::vector<dynamics::SimEvent> scratch_events_;  // the extra monitors' events (dropped)
   bool has_sample_ = false;
-  double dt_, t0_;
+  // Tick k starts at t0 + k / rate (computed from k, so that times print as entered: 0.1,
+  // not the 0.09999999999999999 that repeated additions of 0.01 give).
+  double TickTime(long k) const { return t0_ + static_cast<double>(k) / rate_hz_; }
+  double dt_, t0_, rate_hz_;
   long n_ticks_;
   long k_ = 0;
 };

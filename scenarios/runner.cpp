@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "dynamics/truth_simulation.h"
@@ -189,6 +190,37 @@ json DrawnErrorsJson(const sensors::DrawnErrors& e, bool gyro) {
           {"noise_1sigma_" + u, e.noise_sigma / unit}};
 }
 
+// The largest values a flight reached, each with its time, sampled at every tick.
+struct Extreme {
+  double value = -std::numeric_limits<double>::infinity();
+  double t_s = std::numeric_limits<double>::quiet_NaN();
+  void Update(double v, double t) {
+    if (v > value) {
+      value = v;
+      t_s = t;
+    }
+  }
+};
+struct FlightExtremes {
+  Extreme qbar_Pa, mach, specific_force_g, body_rate_deg_s, alt_m;
+  // o needs only OutputDetail::Flight. The specific force is the tick's interval average at
+  // the IMU (what the accelerometers measure); f_avg is zero before the first tick.
+  void Update(const ModelOutputs& o, const Eigen::Vector3d& f_avg) {
+    qbar_Pa.Update(o.air.qbar_Pa, o.t_s);
+    mach.Update(o.air.mach, o.t_s);
+    specific_force_g.Update(f_avg.norm() / dynamics::kG0, o.t_s);
+    body_rate_deg_s.Update(o.omega_IB_B.norm() * kRadToDeg, o.t_s);
+    alt_m.Update(o.geodetic.alt_m, o.t_s);
+  }
+  json Json() const {
+    return {{"max_qbar_Pa", qbar_Pa.value}, {"t_max_qbar_s", qbar_Pa.t_s},
+            {"max_mach", mach.value}, {"t_max_mach_s", mach.t_s},
+            {"max_specific_force_g", specific_force_g.value}, {"t_max_specific_force_s", specific_force_g.t_s},
+            {"max_body_rate_deg_s", body_rate_deg_s.value}, {"t_max_body_rate_s", body_rate_deg_s.t_s},
+            {"max_alt_m", alt_m.value}, {"t_max_alt_s", alt_m.t_s}};
+  }
+};
+
 bool AllFinite(const double* y, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(y[i])) return false;
@@ -241,8 +273,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                       {"faults", faults}};
   }
   json events = json::array();
-  json extremes = {{"max_qbar_Pa", 0.0}, {"max_mach", 0.0}, {"max_specific_force_g", 0.0},
-                   {"max_body_rate_deg_s", 0.0}, {"max_alt_m", -1e300}};
+  FlightExtremes extremes;
 
   const long decimation = std::lround(s.tick_rate_hz / s.output.trajectory_rate_hz);
   std::vector<double> row;
@@ -258,15 +289,6 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     }
     if (kml) kml->Point(o.geodetic.lon_rad * kRadToDeg, o.geodetic.lat_rad * kRadToDeg, o.geodetic.alt_m);
   };
-  auto track = [&](const ModelOutputs& o) {
-    extremes["max_qbar_Pa"] = std::max(extremes["max_qbar_Pa"].get<double>(), o.air.qbar_Pa);
-    extremes["max_mach"] = std::max(extremes["max_mach"].get<double>(), o.air.mach);
-    extremes["max_specific_force_g"] = std::max(extremes["max_specific_force_g"].get<double>(),
-                                                o.specific_force_imu_B.norm() / dynamics::kG0);
-    extremes["max_body_rate_deg_s"] = std::max(extremes["max_body_rate_deg_s"].get<double>(),
-                                               o.omega_IB_B.norm() * kRadToDeg);
-    extremes["max_alt_m"] = std::max(extremes["max_alt_m"].get<double>(), o.geodetic.alt_m);
-  };
   auto write_events = [&]() {
     for (const auto& e : new_events) {
       events_out.Write(e.t_s, e.type, e.detail);
@@ -277,10 +299,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
 
   try {
     for (;;) {
-      const ModelOutputs& out = loop.outputs();
-      track(out);
+      extremes.Update(loop.outputs(dynamics::OutputDetail::Flight), loop.f_avg());
       const bool last = loop.finished();
-      if (loop.tick() % decimation == 0 || last) record(out);
+      if (loop.tick() % decimation == 0 || last) record(loop.outputs());
       if (last) break;
       loop.Step(&new_events);
       if (loop.has_sample()) {
@@ -367,7 +388,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                             {"aero_normal_scale", s.dispersions.aero_normal_scale},
                             {"aero_moment_scale", s.dispersions.aero_moment_scale}};
   summary["final_state"] = FinalState(loop.outputs());
-  summary["extremes"] = extremes;
+  summary["extremes"] = extremes.Json();
   const auto st = truth.stats();
   summary["integrator"] = {{"steps", st.steps}, {"rhs_evals", st.rhs_evals},
                            {"error_test_failures", st.err_test_fails},
