@@ -6,6 +6,10 @@
 #include <cmath>
 #include <cstring>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 namespace rocketsim::output {
 
 namespace {
@@ -71,6 +75,9 @@ void CsvWriter::WaitIdle(std::unique_lock<std::mutex>& lock) {
 }
 
 void CsvWriter::Worker() {
+  // Below the flight's priority: on a machine with no spare core, formatting yields to the
+  // simulation instead of competing with it (Linux: the nice value is per thread).
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
   std::unique_lock<std::mutex> lock(mu_);
   for (;;) {
     cv_.wait(lock, [this] { return has_pending_ || stop_; });
