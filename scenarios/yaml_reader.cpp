@@ -54,6 +54,47 @@ std::string Range::Describe() const {
 }
 
 namespace {
+// Aliases make a document a graph: a self-referential one (`a: &a [*a]`) is infinitely
+// deep, and a few of them referring to each other ("billion laughs") expand to billions of
+// values. Every traversal after this one expands aliases, so the document is first walked
+// with a depth limit and a budget of values, both far beyond any real scenario.
+constexpr int kMaxDepth = 64;
+constexpr long kMaxValues = 500000;
+
+// Lines are reported for files, not for --set values (file "--set").
+int LineOf(const YAML::Node& n, const std::string& file) {
+  return n.Mark().is_null() || file == "--set" ? 0 : n.Mark().line + 1;
+}
+
+void CheckExpandedSize(const YAML::Node& n, const std::string& file, const std::string& path,
+                       int depth, long* values) {
+  const auto fail = [&](const std::string& rule) { throw InputError(file, LineOf(n, file), path, rule); };
+  if (depth > kMaxDepth) {
+    fail("nested deeper than " + std::to_string(kMaxDepth) + " levels (a self-referential alias?)");
+  }
+  if (++*values > kMaxValues) {
+    fail("more than " + std::to_string(kMaxValues) + " values once aliases are expanded (limit of a scenario)");
+  }
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) {
+        throw InputError(file, LineOf(kv.first, file), path, "a map key must be a plain name, not a list or a map");
+      }
+      const std::string k = kv.first.Scalar();
+      CheckExpandedSize(kv.second, file, path.empty() ? k : path + "." + k, depth + 1, values);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      CheckExpandedSize(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1, values);
+    }
+  }
+}
+
+void CheckExpandedSize(const YAML::Node& n, const std::string& file, const std::string& path) {
+  long values = 0;
+  CheckExpandedSize(n, file, path, 0, &values);
+}
+
 // yaml-cpp keeps both entries of a duplicated key and lookups find the first: reject them.
 void RejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path) {
   if (n.IsMap()) {
@@ -85,6 +126,7 @@ Node Node::Parse(const std::string& text, const std::string& file) {
                      "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file, 1, "", "the document must be a map of keys");
+  CheckExpandedSize(root, file, "");
   RejectDuplicateKeys(root, file, "");
   return Node(root, file, "");
 }
@@ -299,6 +341,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
+    CheckExpandedSize(value, "--set", path);
     RejectDuplicateKeys(value, "--set", path);
     value = WithoutMarks(value);
   } catch (const YAML::Exception& e) {
@@ -322,6 +365,9 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
       const std::string num = path.substr(i + 1, close - i - 1);
       if (num.empty() || num.find_first_not_of("0123456789") != std::string::npos) {
         throw InputError("--set", 0, path, "index '" + num + "' must be a non-negative integer");
+      }
+      if (num.size() > 9) {
+        throw InputError("--set", 0, path, "index '" + num + "' must be below 1000000000");
       }
       tokens.push_back({"", std::stol(num)});
       i = close + 1;

@@ -4,5 +4,6 @@ rocketsim_test(test_scenarios
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_loader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_mass_table_loader.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_input.cpp
   LIBS rocketsim_scenarios)
 add_dependencies(test_scenarios rocketsim)

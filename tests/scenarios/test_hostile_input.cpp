@@ -1,0 +1,66 @@
+// Input built to break the loader rather than to describe a flight: self-referential
+// aliases, alias fan-out, list indices beyond any integer type, keys that are not names.
+// Each must end in an InputError (exit 2) naming file, line and key, quickly.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "reject_support.h"
+
+namespace rocketsim::scenarios {
+namespace {
+
+constexpr const char* kFile = "hostile.yaml";
+
+// Nine levels of ten aliases each: 10^9 values once expanded, 600 bytes of text.
+std::string AliasFanOut() {
+  std::string t = "name: x\na0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i) {
+    t += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) t += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    t += "]\n";
+  }
+  return t;
+}
+
+TEST(HostileInput, SelfReferentialAliasInAFile) {
+  const InputError e = test::RejectScenario("name: x\nloop: &a [*a]\n", kFile);
+  EXPECT_EQ(e.file(), kFile);
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.key().rfind("loop[0][0]", 0), 0u) << e.key();
+  EXPECT_NE(e.rule().find("nested deeper than 64 levels"), std::string::npos) << e.rule();
+}
+
+TEST(HostileInput, SelfReferentialAliasInASetValue) {
+  const InputError e = test::RejectScenario("name: x\n", kFile, {"x=&a [*a]"});
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_EQ(e.line(), 0);
+  EXPECT_NE(e.rule().find("self-referential alias"), std::string::npos) << e.rule();
+}
+
+TEST(HostileInput, AliasFanOutIsRefusedQuickly) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const InputError e = test::RejectScenario(AliasFanOut(), kFile);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(e.rule().find("more than 500000 values once aliases are expanded"), std::string::npos) << e.rule();
+  EXPECT_LT(s, 10.0);  // a budget of 500,000 values, not 10^9 (about 0.1 s in Release)
+  const InputError set = test::RejectScenario("name: x\n", kFile, {"x=" + AliasFanOut().substr(8)});
+  EXPECT_EQ(set.file(), "--set");
+}
+
+TEST(HostileInput, ListIndexBeyondAnyInteger) {
+  const InputError e = test::RejectScenario("name: x\n", kFile, {"a[99999999999999999999]=1"});
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_EQ(e.key(), "a[99999999999999999999]");
+  EXPECT_NE(e.rule().find("must be below 1000000000"), std::string::npos) << e.rule();
+}
+
+TEST(HostileInput, MapKeyThatIsAList) {
+  const InputError e = test::RejectScenario("name: x\n? [a, b]\n: 1\n", kFile);
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(e.rule().find("a map key must be a plain name"), std::string::npos) << e.rule();
+}
+
+}  // namespace
+}  // namespace rocketsim::scenarios
