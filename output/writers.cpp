@@ -14,6 +14,20 @@ std::FILE* Open(const std::string& path) {
   std::setvbuf(f, nullptr, _IOFBF, 1 << 16);
   return f;
 }
+std::string XmlEscape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 std::string CsvEscape(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -44,7 +58,7 @@ KmlWriter::KmlWriter(const std::string& path, const std::string& name) : f_(Open
                "</Style>\n<Placemark>\n<name>%s trajectory</name>\n<styleUrl>#track</styleUrl>\n"
                "<LineString>\n<extrude>1</extrude>\n<tessellate>1</tessellate>\n"
                "<altitudeMode>absolute</altitudeMode>\n<coordinates>\n",
-               name.c_str(), name.c_str());
+               XmlEscape(name).c_str(), XmlEscape(name).c_str());
 }
 
 KmlWriter::~KmlWriter() { Close(); }
@@ -65,12 +79,33 @@ void WriteJsonFile(const std::string& path, const nlohmann::json& j) {
   {
     std::ofstream out(tmp);
     if (!out) throw OutputError("cannot write '" + tmp + "'");
-    out << j.dump(2) << '\n';
+    // Text that is not UTF-8 (a file path, say) is written with U+FFFD in its place rather
+    // than failing the whole file.
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     if (!out) throw OutputError("write to '" + tmp + "' failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw OutputError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+std::vector<std::string> RemoveRunFiles(const std::string& dir) {
+  static const char* const kFiles[] = {
+      "trajectory.csv", "events.csv", "summary.json", "summary.json.tmp", "trajectory.kml",
+      "navigation.csv", "imu.csv", "fdi_gyro.csv", "fdi_accel.csv", "plots/trajectory.png",
+      "plots/fdi_gyro_detection.png", "plots/fdi_gyro_isolation.png", "plots/fdi_gyro_parity.png",
+      "plots/fdi_accel_detection.png", "plots/fdi_accel_isolation.png", "plots/fdi_accel_parity.png"};
+  std::vector<std::string> removed;
+  for (const char* f : kFiles) {
+    const std::filesystem::path p = std::filesystem::path(dir) / f;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec)) continue;
+    if (!std::filesystem::remove(p, ec) || ec) {
+      throw OutputError("cannot remove '" + p.string() + "' left by an earlier run: " + ec.message());
+    }
+    removed.push_back(f);
+  }
+  return removed;
 }
 
 void CreateDirectories(const std::string& dir) {

@@ -44,6 +44,11 @@ class KmlWriter {
 // Writes JSON to path atomically (temporary file, then rename).
 void WriteJsonFile(const std::string& path, const nlohmann::json& j);
 
+// Removes the files a run or `rocketsim plot` writes (trajectory.csv, summary.json,
+// plots/trajectory.png, ...) from dir, so that a run into a reused directory never leaves an
+// earlier run's files beside its own. Other files are left alone. Returns the names removed.
+std::vector<std::string> RemoveRunFiles(const std::string& dir);
+
 // Creates the directory (and parents). Throws OutputError.
 void CreateDirectories(const std::string& dir);
 

@@ -112,6 +112,7 @@ Campaign LoadCampaign(const std::string& path, long runs) {
   Campaign c;
   c.file = file;
   c.name = root.String("name");
+  if (const std::string rule = NameRule(c.name); !rule.empty()) root.Child("name").Fail(rule);
   c.description = root.StringOr("description", "");
   c.scenario = root.String("scenario");
   if (root.Has("set")) c.scenario_set = Strings(root, "set", {});

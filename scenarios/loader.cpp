@@ -552,6 +552,7 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
   Scenario s;
   s.source = file;
   s.name = root.String("name");
+  if (const std::string rule = NameRule(s.name); !rule.empty()) root.Child("name").Fail(rule);
   s.description = root.StringOr("description", "");
   s.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, Range::Closed(0, 2e9)));
   s.duration_s = root.Number("duration_s", Range::Open(0.0, 1e6));

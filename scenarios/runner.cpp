@@ -234,6 +234,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   output::CreateDirectories(options.out_dir);
+  output::RemoveRunFiles(options.out_dir);
   const std::string dir = options.out_dir + "/";
   ClosedLoop loop(s, options.out_dir);
   const dynamics::TruthSimulation& truth = loop.truth();

@@ -217,10 +217,58 @@ bool Node::BoolOr(const std::string& key, bool fallback) const {
   return Has(key) ? Bool(key) : fallback;
 }
 
+bool IsValidUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    unsigned long cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    if ((c & 0xE0) == 0xC0) {
+      n = 1;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3;
+      cp = c & 0x07;
+    } else {
+      return false;
+    }
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return false;
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    // Overlong forms, UTF-16 surrogates and values beyond U+10FFFF are not UTF-8.
+    static const unsigned long kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) return false;
+    i += n + 1;
+  }
+  return true;
+}
+
 std::string Node::String(const std::string& key) const {
   const Node c = RequireChild(key);
   if (!c.node_.IsScalar()) c.Fail("must be a string, found " + ScalarText(c.node_));
+  if (!IsValidUtf8(c.node_.Scalar())) c.Fail("must be UTF-8 text (found bytes that are not)");
   return c.node_.Scalar();
+}
+
+std::string NameRule(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name == "." || name == "..") return "must not be '.' or '..' (it names the output directory)";
+  for (const char ch : name) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '/' || c == '\\') return "must not contain '/' or '\\' (it names the output directory runs/<name>/)";
+    if (c < 0x20 || c == 0x7F) return "must not contain control characters";
+  }
+  return "";
 }
 
 std::string Node::StringOr(const std::string& key, const std::string& fallback) const {

@@ -78,6 +78,7 @@ class Node {
   int IntegerOr(const std::string& key, int fallback, Range r = Range::Any()) const;
   bool Bool(const std::string& key) const;
   bool BoolOr(const std::string& key, bool fallback) const;
+  // Scalar text; must be valid UTF-8 (it reaches JSON and KML outputs).
   std::string String(const std::string& key) const;
   std::string StringOr(const std::string& key, const std::string& fallback) const;
   std::string Choice(const std::string& key, const std::vector<std::string>& allowed) const;
@@ -123,5 +124,12 @@ YAML::Node WithoutMarks(const YAML::Node& n);
 // Merges `over` into `base` in place: maps merge key by key (recursively); any other value
 // (scalar or list) in `over` replaces the base's.
 void DeepMerge(YAML::Node& base, const YAML::Node& over);
+
+// UTF-8 validity (no overlong forms, surrogates or values beyond U+10FFFF).
+bool IsValidUtf8(const std::string& s);
+
+// Why a scenario or campaign name cannot name its output directory runs/<name>/ (path
+// separators, '.', '..', control characters); empty when it can.
+std::string NameRule(const std::string& name);
 
 }  // namespace rocketsim::scenarios

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -115,6 +116,34 @@ TEST(RunOutputs, FlightDetailEqualsFullWhereItIsFilled) {
   EXPECT_TRUE(flight.specific_force_imu_B.array().isNaN().all());
   EXPECT_TRUE(flight.gravity_I.array().isNaN().all());
   EXPECT_TRUE(full.specific_force_imu_B.allFinite());
+}
+
+// A run into a directory that holds an earlier run's files removes those (whatever this run
+// writes or not) and leaves other files alone; the KML name is XML-escaped.
+TEST(RunOutputs, ReusedDirectoryHoldsOnlyThisRunsFiles) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "rocketsim_test_run_reused";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "plots");
+  for (const char* f : {"imu.csv", "fdi_gyro.csv", "plots/trajectory.png", "notes.txt"}) {
+    std::ofstream(dir / f) << "old\n";
+  }
+  Scenario s = LoadScenarioFile("ascent_nominal", {"name=a<b&\"c"});
+  s.imu.reset();
+  s.duration_s = 1.0;
+  rocketsim::scenarios::RunOptions opt;
+  opt.out_dir = dir.string();
+  ASSERT_TRUE(rocketsim::scenarios::RunScenario(s, opt).ok);
+  EXPECT_FALSE(fs::exists(dir / "imu.csv"));
+  EXPECT_FALSE(fs::exists(dir / "fdi_gyro.csv"));
+  EXPECT_FALSE(fs::exists(dir / "plots/trajectory.png"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  EXPECT_TRUE(fs::exists(dir / "trajectory.csv"));
+  std::ifstream kml(dir / "trajectory.kml");
+  const std::string text((std::istreambuf_iterator<char>(kml)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<name>a&lt;b&amp;&quot;c</name>"), std::string::npos);
+  EXPECT_EQ(text.find("a<b"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -62,5 +62,29 @@ TEST(HostileInput, MapKeyThatIsAList) {
   EXPECT_NE(e.rule().find("a map key must be a plain name"), std::string::npos) << e.rule();
 }
 
+TEST(HostileInput, NameThatIsNotUtf8) {
+  const InputError e = test::RejectScenario("name: x\n", kFile, {"name=\xfe"});
+  EXPECT_EQ(e.key(), "name");
+  EXPECT_NE(e.rule().find("must be UTF-8 text"), std::string::npos) << e.rule();
+}
+
+TEST(HostileInput, NameThatLeavesTheRunsDirectory) {
+  for (const char* name : {"../..", "a/b", "..", "a\\b"}) {
+    const InputError e = test::RejectScenario("name: x\n", kFile, {std::string("name=") + name});
+    EXPECT_EQ(e.key(), "name") << name;
+    EXPECT_NE(e.rule().find("output directory"), std::string::npos) << name << ": " << e.rule();
+  }
+}
+
+TEST(HostileInput, Utf8Validation) {
+  EXPECT_TRUE(IsValidUtf8("plain ascii"));
+  EXPECT_TRUE(IsValidUtf8("\xc3\xa9t\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x80"));  // été € rocket
+  EXPECT_FALSE(IsValidUtf8("\xfe"));
+  EXPECT_FALSE(IsValidUtf8("\xc3"));              // truncated
+  EXPECT_FALSE(IsValidUtf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(IsValidUtf8("\xed\xa0\x80"));      // UTF-16 surrogate
+  EXPECT_FALSE(IsValidUtf8("\xf4\x90\x80\x80"));  // beyond U+10FFFF
+}
+
 }  // namespace
 }  // namespace rocketsim::scenarios
