@@ -224,6 +224,10 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       std::cerr << "rocketsim: error: " << check_scenario << ": " << e.what() << "\n";
       return kExitInput;
+    } catch (const std::exception& e) {  // e.g. GeographicLib refusing an Earth or gravity model
+      std::cerr << "rocketsim: error: " << check_scenario
+                << ": the environment or vehicle cannot be built from these values: " << e.what() << "\n";
+      return kExitInput;
     }
   }
 
@@ -248,6 +252,10 @@ int main(int argc, char** argv) {
     return kExitInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "rocketsim: error: " << scenario << ": " << e.what() << "\n";
+    return kExitInput;
+  } catch (const std::exception& e) {  // e.g. GeographicLib refusing an Earth or gravity model
+    std::cerr << "rocketsim: error: " << scenario << ": the environment or vehicle cannot be built from these values: "
+              << e.what() << "\n";
     return kExitInput;
   }
   if (out_dir.empty()) out_dir = "runs/" + s.name;

@@ -161,6 +161,14 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     output::WriteJsonFile((fs::path(dir) / "summary.json").string(), summary);
     std::cout << scenarios::CampaignTable(summary);
     std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
+    // Runs whose flight failed are kept (status column) but count in no rate: a campaign
+    // with any of them did not measure what it was asked to.
+    const long failed = summary["configurations"].empty() ? 0 : summary["configurations"][0]["failed_runs"].get<long>();
+    if (failed > 0) {
+      std::cerr << "rocketsim: " << failed << " of " << summary["runs_completed"].get<long>()
+                << " flights failed (status in runs.csv); their rates are left out\n";
+      return 3;
+    }
   } catch (const std::exception& e) {
     std::cerr << "rocketsim: error: " << e.what() << "\n";
     return 3;

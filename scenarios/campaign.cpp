@@ -514,8 +514,8 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
 std::string CampaignTable(const json& summary) {
   std::ostringstream o;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-12s %6s %6s %5s %12s %12s %12s %12s %10s %10s\n", "config", "runs", "faulty",
-                "excl", "missed", "correct_iso", "mission_FA", "sample_FA", "delay_med", "delay_p95");
+  std::snprintf(buf, sizeof buf, "%-12s %6s %6s %6s %5s %12s %12s %12s %12s %10s %10s\n", "config", "runs", "failed",
+                "faulty", "excl", "missed", "correct_iso", "mission_FA", "sample_FA", "delay_med", "delay_p95");
   o << buf;
   auto rate = [](const json& r) {
     char b[32];
@@ -530,16 +530,17 @@ std::string CampaignTable(const json& summary) {
       std::snprintf(dm, sizeof dm, "%.2f", d["median"].get<double>());
       std::snprintf(dp, sizeof dp, "%.2f", d["p95"].get<double>());
     }
-    std::snprintf(buf, sizeof buf, "%-12s %6ld %6ld %5ld %12s %12s %12s %12s %10s %10s\n",
+    std::snprintf(buf, sizeof buf, "%-12s %6ld %6ld %6ld %5ld %12s %12s %12s %12s %10s %10s\n",
                   (c["name"].get<std::string>() + (c["flies"].get<bool>() ? "*" : "")).c_str(),
-                  c["runs"].get<long>(), c["faulty_runs"].get<long>(), c["excluded_at_onset"]["k"].get<long>(),
+                  c["runs"].get<long>(), c["failed_runs"].get<long>(), c["faulty_runs"].get<long>(), c["excluded_at_onset"]["k"].get<long>(),
                   rate(c["missed_detection"]).c_str(),
                   rate(c["correct_isolation"]).c_str(), rate(c["per_mission_false_alarm"]).c_str(),
                   rate(c["per_sample_false_alarm"]).c_str(), dm, dp);
     o << buf;
   }
-  o << "(* flies the vehicle; excl: faults on a sensor that configuration had already excluded at the\n"
-       "onset, left out of missed and isolation rates; rates as fractions, 95 % Wilson intervals in\n"
+  o << "(* flies the vehicle; failed: flights that ended in an error (runs.csv status), left out of\n"
+       "every rate; excl: faults on a sensor that configuration had already excluded at the onset,\n"
+       "left out of missed and isolation rates; rates as fractions, 95 % Wilson intervals in\n"
        "summary.json)\n";
   if (!summary["sweep"].is_null()) {
     o << "\nby " << summary["sweep"]["name"].get<std::string>() << ":\n";

@@ -28,11 +28,13 @@ dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
     env.earth.shape = shape == "wgs84" ? dynamics::EarthParams::Shape::Wgs84
                                        : dynamics::EarthParams::Shape::Sphere;
     if (shape == "sphere") {
-      env.earth.sphere_radius_m = e->NumberOr("radius_m", env.earth.sphere_radius_m, Range::Positive());
+      // Bodies from a small moon (100 km) to a gas giant (100,000 km).
+      env.earth.sphere_radius_m = e->NumberOr("radius_m", env.earth.sphere_radius_m, Range::Closed(1e5, 1e8));
     }
     const bool rotating = e->BoolOr("rotating", true);
     env.earth.rotation_rate_rad_s =
-        rotating ? e->NumberOr("rotation_rate_rad_s", 7.292115e-5, Range::NonNegative()) : 0.0;
+        // Up to 14 times the Earth's rate (a 1.7 h day; Jupiter's is 9.9 h).
+        rotating ? e->NumberOr("rotation_rate_rad_s", 7.292115e-5, Range::Closed(0.0, 1e-3)) : 0.0;
     e->Finish();
   }
   if (auto g = n.OptionalChild("gravity")) {
@@ -42,10 +44,11 @@ dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
                         : m == "j2"           ? dynamics::GravityParams::Model::J2
                         : m == "point_mass"   ? dynamics::GravityParams::Model::PointMass
                                               : dynamics::GravityParams::Model::None;
-    env.gravity.gm_m3_s2 = g->NumberOr("gm_m3_s2", env.gravity.gm_m3_s2, Range::Positive());
+    // From a small moon's (1e9) to beyond Jupiter's (1.27e17) gravitational parameter.
+    env.gravity.gm_m3_s2 = g->NumberOr("gm_m3_s2", env.gravity.gm_m3_s2, Range::Closed(1e9, 1e18));
     env.gravity.j2 = g->NumberOr("j2", env.gravity.j2, Range::Closed(-0.1, 0.1));
     env.gravity.reference_radius_m =
-        g->NumberOr("reference_radius_m", env.gravity.reference_radius_m, Range::Positive());
+        g->NumberOr("reference_radius_m", env.gravity.reference_radius_m, Range::Closed(1e5, 1e8));
     g->Finish();
   }
   env.atmosphere = n.ChoiceOr("atmosphere", "us1976", {"us1976", "none"}) == "us1976";
@@ -83,13 +86,20 @@ dynamics::IntegrationParams ReadIntegrator(const Node& n) {
   p.method = n.ChoiceOr("method", "adams", {"adams", "bdf"}) == "adams"
                  ? dynamics::IntegratorOptions::Method::Adams
                  : dynamics::IntegratorOptions::Method::Bdf;
-  p.rel_tol = n.NumberOr("rel_tol", p.rel_tol, Range::Open(0.0, 1e-2));
-  p.abs_tol_position_m = n.NumberOr("abs_tol_position_m", p.abs_tol_position_m, Range::Positive());
-  p.abs_tol_velocity_m_s = n.NumberOr("abs_tol_velocity_m_s", p.abs_tol_velocity_m_s, Range::Positive());
-  p.abs_tol_attitude = n.NumberOr("abs_tol_attitude", p.abs_tol_attitude, Range::Positive());
-  p.abs_tol_rate_rad_s = n.NumberOr("abs_tol_rate_rad_s", p.abs_tol_rate_rad_s, Range::Positive());
-  p.abs_tol_mass_kg = n.NumberOr("abs_tol_mass_kg", p.abs_tol_mass_kg, Range::Positive());
-  p.max_step_s = n.NumberOr("max_step_s", 0.0, Range::NonNegative());
+  // Tolerances: below 1e-14 relative the local error test asks for less than double
+  // precision resolves in an orbital radius (CVODE then fails or crawls); above 1e-2 the
+  // solution is not a trajectory. The absolute tolerances span the same 12 decades around
+  // their defaults (they matter where a component passes through zero).
+  p.rel_tol = n.NumberOr("rel_tol", p.rel_tol, Range::Closed(1e-14, 1e-2));
+  p.abs_tol_position_m = n.NumberOr("abs_tol_position_m", p.abs_tol_position_m, Range::Closed(1e-9, 1e3));
+  p.abs_tol_velocity_m_s = n.NumberOr("abs_tol_velocity_m_s", p.abs_tol_velocity_m_s, Range::Closed(1e-12, 1.0));
+  p.abs_tol_attitude = n.NumberOr("abs_tol_attitude", p.abs_tol_attitude, Range::Closed(1e-15, 1e-3));
+  p.abs_tol_rate_rad_s = n.NumberOr("abs_tol_rate_rad_s", p.abs_tol_rate_rad_s, Range::Closed(1e-15, 1e-3));
+  p.abs_tol_mass_kg = n.NumberOr("abs_tol_mass_kg", p.abs_tol_mass_kg, Range::Closed(1e-9, 1e3));
+  // 0: no limit; otherwise at least 1 us (a limit below that makes a flight crawl: 0.2 us
+  // steps flew 0.5 s in 11 s).
+  p.max_step_s = n.NumberOr("max_step_s", 0.0, Range::Closed(0.0, 1e6));
+  if (p.max_step_s > 0.0 && p.max_step_s < 1e-6) n.Child("max_step_s").Fail("must be 0 (no limit) or >= 1e-06");
   p.max_order = n.IntegerOr("max_order", 0, Range::Closed(0, 12));
   if (p.method == dynamics::IntegratorOptions::Method::Bdf && p.max_order > 5) {
     n.Child("max_order").Fail("must be <= 5 for bdf");

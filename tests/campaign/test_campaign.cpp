@@ -319,3 +319,31 @@ TEST(FdiMonitorScoring, FaultOnASensorIsolatedBeforeItsOnsetIsExcludedAtOnset) {
 }
 
 }  // namespace
+
+namespace {
+
+// A campaign whose every flight fails (the compensation filter cannot work with sensors
+// of practically no noise; the loader cannot see that): the failures are counted in the
+// table and the command exits 3, with every run kept in runs.csv.
+TEST(CampaignRuns, FailedFlightsAreReportedAndTheExitStatusSaysSo) {
+  std::string text = Read(kSmall);
+  text.replace(text.find("\"fdi.accel.settle_s=2\""), std::string("\"fdi.accel.settle_s=2\"").size(),
+               "\"fdi.accel.settle_s=2\", \"imu.gyro.noise_1sigma_deg_h=1e-12\"");
+  text.replace(text.find("runs: 8"), 7, "runs: 3");
+  const std::string file = WriteFile("all_fail", text);
+  const std::string out = Tmp("all_fail_out");
+  const std::string log = Tmp("all_fail_log");
+  const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + file + " --out " + out + " > " + log + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 3);
+  const std::string printed = Read(log);
+  EXPECT_NE(printed.find("3 of 3 flights failed"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("failed"), std::string::npos);
+  const nlohmann::json s = nlohmann::json::parse(Read(out + "/summary.json"));
+  for (const auto& c : s["configurations"]) EXPECT_EQ(c["failed_runs"].get<long>(), 3) << c["name"];
+  const std::string runs = Read(out + "/runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 3 * 3);  // header + 3 runs x 3 configurations
+}
+
+}  // namespace

@@ -62,6 +62,13 @@ TEST(HostileInput, MapKeyThatIsAList) {
   EXPECT_NE(e.rule().find("a map key must be a plain name"), std::string::npos) << e.rule();
 }
 
+// A maximum step that makes a flight crawl (0.2 us steps flew 0.5 s in 11 s).
+TEST(HostileInput, MaximumStepBelowAMicrosecond) {
+  const InputError e = test::RejectScenario("base: nesc_01\nname: x\n", kFile, {"integrator.max_step_s=2e-7"});
+  EXPECT_EQ(e.key(), "integrator.max_step_s");
+  EXPECT_NE(e.rule().find("must be 0 (no limit) or >= 1e-06"), std::string::npos) << e.rule();
+}
+
 TEST(HostileInput, NameThatIsNotUtf8) {
   const InputError e = test::RejectScenario("name: x\n", kFile, {"name=\xfe"});
   EXPECT_EQ(e.key(), "name");
