@@ -23,6 +23,7 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "apps/montecarlo_cmd.h"
+#include "apps/stop_signals.h"
 #include "scenarios/campaign.h"
 #include "scenarios/yaml_reader.h"
 
@@ -262,8 +263,15 @@ int main(int argc, char** argv) {
   rocketsim::scenarios::RunOptions opt;
   opt.out_dir = out_dir;
   opt.progress = isatty(fileno(stderr)) != 0;
+  rocketsim::apps::InstallStopHandlers();
+  opt.stop = &rocketsim::apps::StopRequested();
   try {
     const auto r = rocketsim::scenarios::RunScenario(s, opt);
+    if (r.interrupted) {
+      std::cerr << "rocketsim: interrupted at t = " << r.sim_time_s << " s (outputs kept in " << out_dir
+                << ", summary.json status \"interrupted\")\n";
+      return 128 + rocketsim::apps::StopSignal();
+    }
     if (!r.ok) {
       std::cerr << "rocketsim: run failed at t = " << r.sim_time_s << " s: " << r.reason
                 << " (outputs kept in " << out_dir << ")\n";

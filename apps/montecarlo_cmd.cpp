@@ -1,5 +1,7 @@
 #include "apps/montecarlo_cmd.h"
 
+#include "apps/stop_signals.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -137,6 +139,9 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     if (root) std::cerr << "rocketsim: error: " << error << "\n";
     return 3;
   }
+  // SIGINT / SIGTERM: no new flight starts, the ones in flight finish and are written, the
+  // summary covers what is done, and --resume continues.
+  InstallStopHandlers();
   try {
     montecarlo::RunIndicesDistributed(
         mpi, todo, o.jobs, [&](long i) { return scenarios::FlyCampaignRun(c, i); },
@@ -145,7 +150,8 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
           out.flush();
           if (!out) throw std::runtime_error("cannot write " + runs_csv.string());
           progress->Tick();
-        });
+        },
+        &StopRequested());
   } catch (const std::exception& e) {
     if (root) {
       out.close();
@@ -161,6 +167,11 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     output::WriteJsonFile((fs::path(dir) / "summary.json").string(), summary);
     std::cout << scenarios::CampaignTable(summary);
     std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
+    if (StopRequested().load()) {
+      std::cerr << "rocketsim: interrupted after " << summary["runs_completed"].get<long>() << " of " << c.runs
+                << " runs (runs.csv is whole; --resume continues)\n";
+      return 128 + StopSignal();
+    }
     // Runs whose flight failed are kept (status column) but count in no rate: a campaign
     // with any of them did not measure what it was asked to.
     const long failed = summary["configurations"].empty() ? 0 : summary["configurations"][0]["failed_runs"].get<long>();

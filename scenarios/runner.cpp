@@ -304,6 +304,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       const bool last = loop.finished();
       if (loop.tick() % decimation == 0 || last) record(loop.outputs());
       if (last) break;
+      if (options.stop != nullptr && options.stop->load()) {
+        result.interrupted = true;
+        break;
+      }
       loop.Step(&new_events);
       if (loop.has_sample()) {
         const sensors::ImuSample& sample = loop.sample();
@@ -349,14 +353,18 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   result.ticks = loop.tick();
   result.rhs_evals = truth.num_rhs_evals();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  summary["status"] = failed ? "failed" : "ok";
+  summary["status"] = failed ? "failed" : result.interrupted ? "interrupted" : "ok";
   if (failed) {
     summary["failure"] = {{"t_s", truth.t()}, {"reason", result.reason}};
   }
+  if (result.interrupted) summary["interrupted_at_s"] = truth.t();
   summary["sim_time_s"] = result.sim_time_s;
   summary["wall_time_s"] = result.wall_time_s;
   summary["real_time_factor"] = result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0;
-  summary["terminated_by"] = truth.terminated() ? "impact" : (failed ? "failure" : "duration");
+  summary["terminated_by"] = truth.terminated() ? "impact"
+                             : failed              ? "failure"
+                             : result.interrupted  ? "interrupt"
+                                                   : "duration";
   summary["events"] = events;
   if (fdi_gyro || fdi_accel) {
     json faults = json::array(), fa = json::object(), fin = json::object();

@@ -2,6 +2,7 @@
 // closed-loop tick"), streaming its outputs into a run directory.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "scenarios/scenario.h"
@@ -11,10 +12,14 @@ namespace rocketsim::scenarios {
 struct RunOptions {
   std::string out_dir;     // created if needed
   bool progress = false;   // one-line progress on stderr
+  // When set and it becomes true (a signal handler may set it), the flight stops at the
+  // next tick and its files are closed on whole rows, summary.json "interrupted".
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunResult {
   bool ok = false;
+  bool interrupted = false;  // stopped through RunOptions::stop (ok stays true)
   std::string reason;      // when !ok
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
