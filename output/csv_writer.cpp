@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstring>
 
+#include <stdio_ext.h>
+#include <sys/stat.h>
+
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -20,7 +23,7 @@ constexpr std::size_t kMaxChars = 32;
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns,
                      std::size_t rows_per_block)
     : n_(columns.size()), rows_per_block_(std::max<std::size_t>(rows_per_block, 1)), path_(path) {
-  f_ = std::fopen(path.c_str(), "w");
+  f_ = std::fopen(path.c_str(), "w+");  // readable too: a failure cuts it back to its last row
   if (f_ == nullptr) throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
   std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);
   for (std::size_t i = 0; i < n_; ++i) {
@@ -50,6 +53,8 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::Row(const double* values) {
+  // A failed write stops the caller at its next row, not only at the next block or Flush().
+  if (failed_.load(std::memory_order_relaxed)) ThrowIfFailed();
   if (n_ == 0) return;
   filling_.insert(filling_.end(), values, values + n_);
   if (filling_.size() >= rows_per_block_ * n_) Submit();
@@ -98,8 +103,9 @@ void CsvWriter::Write(const std::vector<double>& block) {
   // would be 1e+05.
   constexpr double kExactInteger = 9007199254740992.0;  // 2^53
   const std::size_t rows = n_ == 0 ? 0 : block.size() / n_;
+  if (failed_.load()) return;  // nothing after a gap
   bool ok = true;
-  for (std::size_t r = 0; r < rows; ++r) {
+  for (std::size_t r = 0; r < rows && ok; ++r) {
     char* p = text_.data();
     char* const end = text_.data() + text_.size();
     const double* values = block.data() + r * n_;
@@ -116,10 +122,13 @@ void CsvWriter::Write(const std::vector<double>& block) {
     const auto len = static_cast<std::size_t>(p - text_.data());
     ok = ok && std::fwrite(text_.data(), 1, len, f_) == len;
   }
-  if (!ok) {
-    const std::lock_guard<std::mutex> lock(mu_);
-    if (error_.empty()) error_ = "write to '" + path_ + "' failed: " + std::strerror(errno);
-  }
+  if (!ok) Fail(std::strerror(errno));
+}
+
+void CsvWriter::Fail(const std::string& why) {
+  const std::lock_guard<std::mutex> lock(mu_);
+  if (error_.empty()) error_ = "write to '" + path_ + "' failed: " + why;
+  failed_ = true;
 }
 
 void CsvWriter::ThrowIfFailed() {
@@ -141,8 +150,37 @@ void CsvWriter::Flush() {
     Write(filling_);
     filling_.clear();
   }
-  ThrowIfFailed();
-  if (std::fflush(f_) != 0) throw OutputError("write to '" + path_ + "' failed");
+  if (!failed_.load() && std::fflush(f_) != 0) Fail(std::strerror(errno));
+  if (failed_.load()) {
+    TrimToWholeRows();
+    ThrowIfFailed();
+  }
+}
+
+void CsvWriter::TrimToWholeRows() {
+  if (trimmed_) return;
+  trimmed_ = true;
+  // Drop what stdio still holds (it could not be written), then cut the file after its
+  // last complete row: a full disk leaves a partial one.
+  __fpurge(f_);
+  const int fd = fileno(f_);
+  struct stat st {};
+  if (fstat(fd, &st) != 0) return;
+  off_t end = st.st_size;
+  char buf[4096];
+  while (end > 0) {
+    const off_t start = end > static_cast<off_t>(sizeof buf) ? end - static_cast<off_t>(sizeof buf) : 0;
+    const ssize_t got = pread(fd, buf, static_cast<std::size_t>(end - start), start);
+    if (got <= 0) return;
+    for (ssize_t i = got - 1; i >= 0; --i) {
+      if (buf[i] == '\n') {
+        if (ftruncate(fd, start + i + 1) != 0) return;
+        return;
+      }
+    }
+    end = start;
+  }
+  if (ftruncate(fd, 0) != 0) return;
 }
 
 }  // namespace rocketsim::output

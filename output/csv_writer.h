@@ -8,11 +8,13 @@
 // waits. A file that never fills a block is formatted by the caller and never starts a
 // thread. The bytes written are the same whatever the threads' timing.
 //
-// Flush() writes everything given so far and reports any write failure as OutputError
-// (so does a later Row() after the background writer failed). The destructor writes what is
-// pending and closes the file, so the rows a run produced before a failure are kept.
+// Flush() writes everything given so far and reports any write failure as OutputError (so
+// does the next Row() after a failed write). After a failure nothing more is written and
+// the file is cut after its last whole row. The destructor writes what is pending and
+// closes the file, so the rows a run produced before a failure are kept.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -47,6 +49,8 @@ class CsvWriter {
   void Write(const std::vector<double>& block);  // formats and writes whole rows
   void WaitIdle(std::unique_lock<std::mutex>& lock);
   void ThrowIfFailed();
+  void Fail(const std::string& why);  // records the first failure (any thread)
+  void TrimToWholeRows();             // after a failure: the file ends on its last whole row
   void Worker();
 
   std::FILE* f_ = nullptr;
@@ -63,6 +67,8 @@ class CsvWriter {
   bool has_pending_ = false;           // guarded by mu_
   bool stop_ = false;                  // guarded by mu_
   std::string error_;                  // guarded by mu_: the first write failure
+  std::atomic<bool> failed_{false};    // error_ is set
+  bool trimmed_ = false;
 };
 
 }  // namespace rocketsim::output

@@ -1,5 +1,7 @@
 #include "output/writers.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -46,8 +48,10 @@ EventWriter::~EventWriter() {
 }
 
 void EventWriter::Write(double t_s, const std::string& event, const std::string& detail) {
-  std::fprintf(f_, "%.9g,%s,%s\n", t_s, CsvEscape(event).c_str(), CsvEscape(detail).c_str());
-  std::fflush(f_);
+  if (std::fprintf(f_, "%.9g,%s,%s\n", t_s, CsvEscape(event).c_str(), CsvEscape(detail).c_str()) < 0 ||
+      std::fflush(f_) != 0) {
+    throw OutputError(std::string("write to events.csv failed: ") + std::strerror(errno));
+  }
 }
 
 KmlWriter::KmlWriter(const std::string& path, const std::string& name) : f_(Open(path)) {
@@ -61,17 +65,63 @@ KmlWriter::KmlWriter(const std::string& path, const std::string& name) : f_(Open
                XmlEscape(name).c_str(), XmlEscape(name).c_str());
 }
 
-KmlWriter::~KmlWriter() { Close(); }
+KmlWriter::~KmlWriter() {
+  try {
+    Close();
+  } catch (const OutputError&) {  // NOLINT(bugprone-empty-catch): reported by Close() callers
+  }
+}
 
 void KmlWriter::Point(double lon_deg, double lat_deg, double alt_m) {
-  std::fprintf(f_, "%.9f,%.9f,%.3f\n", lon_deg, lat_deg, alt_m);
+  if (std::fprintf(f_, "%.9f,%.9f,%.3f\n", lon_deg, lat_deg, alt_m) < 0) {
+    throw OutputError(std::string("write to trajectory.kml failed: ") + std::strerror(errno));
+  }
 }
 
 void KmlWriter::Close() {
   if (f_ == nullptr) return;
-  std::fputs("</coordinates>\n</LineString>\n</Placemark>\n</Document>\n</kml>\n", f_);
-  std::fclose(f_);
+  const bool ok = std::fputs("</coordinates>\n</LineString>\n</Placemark>\n</Document>\n</kml>\n", f_) >= 0;
+  const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
+  if (!ok || !closed) throw OutputError(std::string("write to trajectory.kml failed: ") + std::strerror(errno));
+}
+
+ReservedJsonFile::ReservedJsonFile(const std::string& path, std::size_t reserve_bytes)
+    : path_(path), tmp_(path + ".tmp"), f_(std::fopen(tmp_.c_str(), "w")) {
+  if (f_ == nullptr) throw OutputError("cannot write '" + tmp_ + "': " + std::strerror(errno));
+  const std::string spaces(4096, ' ');
+  bool ok = true;
+  for (std::size_t done = 0; done < reserve_bytes && ok; done += spaces.size()) {
+    ok = std::fwrite(spaces.data(), 1, spaces.size(), f_) == spaces.size();
+  }
+  if (!ok || std::fflush(f_) != 0) {
+    const std::string why = std::strerror(errno);
+    std::fclose(f_);
+    f_ = nullptr;
+    std::remove(tmp_.c_str());
+    throw OutputError("cannot reserve space for '" + path_ + "': " + why);
+  }
+}
+
+ReservedJsonFile::~ReservedJsonFile() {
+  if (f_ == nullptr) return;
+  std::fclose(f_);
+  std::remove(tmp_.c_str());
+}
+
+void ReservedJsonFile::Write(const nlohmann::json& j) {
+  if (f_ == nullptr) throw OutputError("'" + path_ + "' was written already");
+  const std::string text = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  // Over the reserved spaces from the start (no new blocks while the text fits), then cut.
+  bool ok = std::fseek(f_, 0, SEEK_SET) == 0 && std::fwrite(text.data(), 1, text.size(), f_) == text.size() &&
+            std::fflush(f_) == 0 && ftruncate(fileno(f_), static_cast<off_t>(text.size())) == 0;
+  const std::string why = ok ? "" : std::strerror(errno);
+  ok = std::fclose(f_) == 0 && ok;
+  f_ = nullptr;
+  if (!ok) throw OutputError("write to '" + tmp_ + "' failed: " + why);
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw OutputError("cannot rename '" + tmp_ + "' to '" + path_ + "': " + ec.message());
 }
 
 void WriteJsonFile(const std::string& path, const nlohmann::json& j) {

@@ -41,6 +41,23 @@ class KmlWriter {
   std::FILE* f_ = nullptr;
 };
 
+// A JSON file whose disk space is taken when it is created, so that it can still be written
+// after the disk has filled up (a run's summary.json after a failed write). The text goes
+// into path.tmp, which is then renamed to path; until Write() the reservation is path.tmp,
+// removed again by the destructor.
+class ReservedJsonFile {
+ public:
+  ReservedJsonFile(const std::string& path, std::size_t reserve_bytes);
+  ~ReservedJsonFile();
+  ReservedJsonFile(const ReservedJsonFile&) = delete;
+  ReservedJsonFile& operator=(const ReservedJsonFile&) = delete;
+  void Write(const nlohmann::json& j);  // once; throws OutputError
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+};
+
 // Writes JSON to path atomically (temporary file, then rename).
 void WriteJsonFile(const std::string& path, const nlohmann::json& j);
 

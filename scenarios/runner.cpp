@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -235,6 +236,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   RunResult result;
   output::CreateDirectories(options.out_dir);
   output::RemoveRunFiles(options.out_dir);
+  // Taken first, so that a run that fills the disk can still say so (summaries are about
+  // 10 kB; a larger one is written without the reservation's guarantee).
+  output::ReservedJsonFile summary_file(options.out_dir + "/summary.json", 128 * 1024);
   const std::string dir = options.out_dir + "/";
   ClosedLoop loop(s, options.out_dir);
   const dynamics::TruthSimulation& truth = loop.truth();
@@ -333,20 +337,35 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         std::fprintf(stderr, "\r  t = %8.2f s / %.0f s", truth.t(), s.duration_s);
       }
     }
-  } catch (const output::OutputError&) {
-    throw;
+  } catch (const output::OutputError& e) {
+    // A failed write (a full disk): the flight stops here; the other files are closed on
+    // whole rows and summary.json still goes into its reserved space.
+    failed = true;
+    result.reason = e.what();
   } catch (const std::exception& e) {
     failed = true;
     result.reason = e.what();
-    write_events();
+    try {
+      write_events();
+    } catch (const output::OutputError& w) {
+      result.reason += std::string("; then ") + w.what();
+    }
   }
   if (options.progress) std::fprintf(stderr, "\r%60s\r", "");
-  traj.Flush();
-  if (nav_csv) nav_csv->Flush();
-  if (imu_csv) imu_csv->Flush();
-  if (fdi_gyro) fdi_gyro->Flush();
-  if (fdi_accel) fdi_accel->Flush();
-  if (kml) kml->Close();
+  const auto flush = [&](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const output::OutputError& e) {
+      if (!failed) result.reason = e.what();
+      failed = true;
+    }
+  };
+  flush([&] { traj.Flush(); });
+  if (nav_csv) flush([&] { nav_csv->Flush(); });
+  if (imu_csv) flush([&] { imu_csv->Flush(); });
+  if (fdi_gyro) flush([&] { fdi_gyro->Flush(); });
+  if (fdi_accel) flush([&] { fdi_accel->Flush(); });
+  if (kml) flush([&] { kml->Close(); });
 
   result.ok = !failed;
   result.sim_time_s = truth.t() - s.truth.initial.t0_s;
@@ -404,7 +423,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                            {"nonlinear_iterations", st.nonlin_iters},
                            {"nonlinear_convergence_failures", st.nonlin_conv_fails},
                            {"root_function_evals", st.root_evals}};
-  output::WriteJsonFile(dir + "summary.json", summary);
+  summary_file.Write(summary);
   return result;
 }
 

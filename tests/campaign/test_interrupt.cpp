@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -74,6 +75,28 @@ int InterruptWhen(const std::vector<std::string>& args, const std::string& file,
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Runs the binary with a 1 MiB limit on the size of any file it writes (RLIMIT_FSIZE, with
+// SIGXFSZ ignored, so a write beyond it fails as on a full disk) and returns its exit status.
+int RunWithFileSizeLimit(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    signal(SIGXFSZ, SIG_IGN);
+    const rlimit lim{1 << 20, 1 << 20};
+    setrlimit(RLIMIT_FSIZE, &lim);
+    std::vector<char*> argv{const_cast<char*>(ROCKETSIM_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(ROCKETSIM_BINARY, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 std::string Tmp(const std::string& tag) {
   const fs::path p = fs::temp_directory_path() / ("rocketsim_interrupt_" + std::to_string(::getpid()) + "_" + tag);
   fs::remove_all(p);
@@ -116,6 +139,28 @@ TEST(Interrupt, CampaignStopsBetweenFlightsAndResumes) {
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 0);
   EXPECT_EQ(Lines(out + "/runs.csv"), 1 + 3 * 40);
+  fs::remove_all(out);
+}
+
+// A write that fails (here: fdi_gyro.csv reaches the size limit after about 20 s) stops the
+// flight at once; every file ends on a whole row, the KML is closed, and summary.json, in
+// the space reserved at the start, says why.
+TEST(WriteFailure, FlightStopsAndSummarySaysWhy) {
+  const std::string out = Tmp("fsize");
+  EXPECT_EQ(RunWithFileSizeLimit({"run", "paper_no_fault", "--set", "duration_s=300", "--out", out}), 3);
+  const nlohmann::json s = nlohmann::json::parse(Read(out + "/summary.json"));
+  EXPECT_EQ(s["status"], "failed");
+  const std::string reason = s["failure"]["reason"].get<std::string>();
+  EXPECT_NE(reason.find("fdi_"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("failed"), std::string::npos) << reason;
+  EXPECT_LT(s["failure"]["t_s"].get<double>(), 60.0);  // stopped at the failure, not at 300 s
+  for (const char* f : {"trajectory.csv", "fdi_gyro.csv", "fdi_accel.csv", "navigation.csv", "events.csv"}) {
+    ExpectWholeRows(out + "/" + f);
+    EXPECT_LE(fs::file_size(out + "/" + f), 1u << 20) << f;
+  }
+  const std::string kml = Read(out + "/trajectory.kml");
+  EXPECT_NE(kml.rfind("</kml>\n"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/summary.json.tmp"));
   fs::remove_all(out);
 }
 
