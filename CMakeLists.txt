@@ -12,11 +12,16 @@ endif()
 option(ROCKETSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKETSIM_BUILD_TESTS "Build the tests" ON)
 option(ROCKETSIM_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer build of the input fuzzer (clang only; scripts/fuzz.sh sets it up).
+option(ROCKETSIM_FUZZ "Build the libFuzzer target fuzz/fuzz_input (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ROCKETSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ROCKETSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer everywhere
 endif()
 
 # Dependencies (all from Debian 12; scripts/install_deps.sh installs them).
@@ -89,6 +94,7 @@ if(ROCKETSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 if(ROCKETSIM_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

@@ -98,17 +98,54 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   if (root) {
     std::error_code ec;
     std::set<long> done;
-    if (!o.resume && fs::exists(runs_csv, ec)) {
+    // The directory's identity: what the campaign and its scenario say, and the program.
+    const fs::path id_path = fs::path(dir) / "campaign.json";
+    nlohmann::json identity;
+    try {
+      identity = scenarios::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
+    } catch (const std::exception& e) {
+      error = e.what();
+      status = 2;
+    }
+    const bool have_runs = fs::exists(runs_csv, ec);
+    if (status != 0) {
+    } else if (!o.resume && have_runs) {
       error = runs_csv.string() + " exists: finish it with --resume, or choose another --out (nothing was changed)";
       status = 2;
-    } else {
+    } else if (have_runs) {
+      std::ifstream in(id_path);
+      nlohmann::json was;
+      try {
+        if (in) in >> was;
+      } catch (const nlohmann::json::exception&) {
+        was = nullptr;
+      }
+      if (was.is_null()) {
+        error = dir + " has runs.csv but no readable campaign.json (made by an older rocketsim, or not a campaign "
+                      "directory): cannot tell which campaign it holds, so it is not resumed (nothing was changed)";
+        status = 2;
+      } else if (const auto diffs = scenarios::IdentityDifferences(was, identity); !diffs.empty()) {
+        error = dir + " holds another campaign, or this one with other settings, so it is not resumed (nothing was "
+                      "changed); it differs at:";
+        for (const auto& d : diffs) error += "\n  " + d;
+        status = 2;
+      }
+    }
+    if (status == 0) {
       try {
         output::CreateDirectories(dir);
+        if (!have_runs) output::WriteJsonFile(id_path.string(), identity);
         done = montecarlo::PrepareRunsFile(runs_csv, scenarios::CampaignRunsHeader(), static_cast<int>(c.configs.size()));
       } catch (const std::exception& e) {
         error = e.what();
         status = o.resume ? 2 : 3;
       }
+    }
+    if (status == 0 && !done.empty() && *done.rbegin() >= c.runs) {
+      error = dir + " already holds runs up to index " + std::to_string(*done.rbegin()) + "; " + std::to_string(c.runs) +
+              " runs would leave some of them out of the summary (give --runs " + std::to_string(*done.rbegin() + 1) +
+              " or more; nothing was changed)";
+      status = 2;
     }
     for (long i = 0; i < c.runs; ++i) {
       if (done.count(i)) ++already;

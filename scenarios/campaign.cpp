@@ -108,15 +108,24 @@ Campaign LoadCampaign(const std::string& path, long runs) {
     }
     file = "embedded:campaigns/" + name + ".yaml";
   }
+  return ParseCampaign(text, file, runs);
+}
+
+Campaign ParseCampaign(const std::string& text, const std::string& file, long runs) {
   const Node root = Node::Parse(text, file);
   Campaign c;
+  c.document = YamlToJson(root.raw());
   c.file = file;
   c.name = root.String("name");
   if (const std::string rule = NameRule(c.name); !rule.empty()) root.Child("name").Fail(rule);
   c.description = root.StringOr("description", "");
   c.scenario = root.String("scenario");
   if (root.Has("set")) c.scenario_set = Strings(root, "set", {});
-  c.runs = root.Integer("runs", Range::Closed(1, 10000000));
+  // At most a million flights (at 10 flights/s, 28 hours on this machine's two cores; the
+  // list of runs to do is made before the first one flies).
+  constexpr long kMaxRuns = 1000000;
+  c.runs = root.Integer("runs", Range::Closed(1, kMaxRuns));
+  if (runs > kMaxRuns) throw InputError("--runs", 0, "runs", "must be in [1, 1000000], found " + std::to_string(runs));
   if (runs > 0) c.runs = runs;
   c.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, Range::Closed(0, 2e9)));
 
@@ -178,7 +187,7 @@ Campaign LoadCampaign(const std::string& path, long runs) {
   if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
   std::vector<std::string> base_set = c.scenario_set;
   base_set.push_back("output.kml=false");
-  const std::string scenario_path = ResolveScenario(path, c.scenario);
+  const std::string scenario_path = ResolveScenario(file, c.scenario);
   for (std::size_t i = 0; i < cfgs.size(); ++i) {
     const Node n = cfgs.Element(i);
     if (!n.IsMap()) n.Fail("must be a map with a name and FDI channel keys");
@@ -293,6 +302,51 @@ Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw) {
   }
   if (draw) *draw = d;
   return s;
+}
+
+nlohmann::json CampaignIdentity(const Campaign& c, const std::string& program) {
+  nlohmann::json doc = c.document;
+  doc.erase("runs");
+  std::vector<std::string> set = c.scenario_set;
+  set.push_back("output.kml=false");
+  return {{"campaign", doc},
+          {"scenario", ResolvedScenarioDocument(ResolveScenario(c.file, c.scenario), set)},
+          {"program", program}};
+}
+
+namespace {
+std::string Short(const nlohmann::json& j) {
+  if (j.is_null()) return "(absent)";
+  std::string s = j.is_string() ? j.get<std::string>() : j.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+void Diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
+          std::vector<std::string>* out, std::size_t max) {
+  if (out->size() >= max || a == b) return;
+  if (a.is_object() && b.is_object()) {
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a.items()) keys.insert(k);
+    for (const auto& [k, v] : b.items()) keys.insert(k);
+    for (const auto& k : keys) {
+      Diff(a.contains(k) ? a[k] : nlohmann::json(), b.contains(k) ? b[k] : nlohmann::json(),
+           path.empty() ? k : path + "." + k, out, max);
+    }
+    return;
+  }
+  if (a.is_array() && b.is_array() && a.size() == b.size()) {
+    for (std::size_t i = 0; i < a.size(); ++i) Diff(a[i], b[i], path + "[" + std::to_string(i) + "]", out, max);
+    return;
+  }
+  out->push_back(path + ": " + Short(a) + " -> " + Short(b));
+}
+}  // namespace
+
+std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nlohmann::json& now, std::size_t max) {
+  std::vector<std::string> out;
+  Diff(was, now, "", &out, max);
+  return out;
 }
 
 std::string CampaignRunsHeader() {

@@ -62,6 +62,7 @@ struct Campaign {
   std::vector<CampaignConfig> configs;
   int fly = 0;                             // index of the configuration that flies
   CampaignSweep sweep;                     // values empty: no sweep
+  nlohmann::json document;                 // the campaign file as canonical JSON (YamlToJson)
   std::size_t SweepIndex(long run) const {
     return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();
   }
@@ -70,6 +71,17 @@ struct Campaign {
 // Parses and validates a campaign (InputError naming file, line, key and rule). `runs`
 // > 0 overrides the file's run count.
 Campaign LoadCampaign(const std::string& path, long runs = 0);
+// The same from the campaign's text; `file` names it in errors and resolves its scenario.
+Campaign ParseCampaign(const std::string& text, const std::string& file, long runs = 0);
+
+// What makes a campaign directory's runs what they are: the campaign document without its
+// run count (a campaign may be extended), the scenario it flies after base: and set:, and
+// the program that flies it (`program`: its version string). Kept in campaign.json.
+nlohmann::json CampaignIdentity(const Campaign& c, const std::string& program);
+
+// The places where two identities differ, as "key: old -> new" (at most `max` of them).
+std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nlohmann::json& now,
+                                             std::size_t max = 8);
 
 struct RunDraw {
   std::uint64_t seed = 0;    // the run's scenario seed (sensor errors and noise)

@@ -640,6 +640,27 @@ Scenario LoadScenario(const std::string& text, const std::string& file,
   }
 }
 
+nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
+                                        const std::vector<std::string>& overrides) {
+  std::string text, file = path_or_name;
+  if (std::filesystem::is_regular_file(path_or_name)) {
+    std::ifstream in(path_or_name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  } else {
+    std::string name = path_or_name;
+    if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
+    text = EmbeddedScenarioText(name);
+    file = "embedded:" + name + ".yaml";
+    if (text.empty()) throw InputError(path_or_name, 0, "", "no such file, and no shipped scenario of that name");
+  }
+  const Node root = Node::Parse(text, file);
+  YAML::Node raw = ResolveBase(root, file, 0);
+  for (const auto& o : overrides) ApplyOverride(raw, o);
+  return YamlToJson(raw);
+}
+
 Scenario LoadScenarioFile(const std::string& path_or_name, const std::vector<std::string>& overrides) {
   // A regular file of that name wins; otherwise a shipped scenario (so a folder called
   // like a scenario, e.g. a previous run's output, does not shadow it).

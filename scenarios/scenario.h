@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "dynamics/dispersions.h"
@@ -72,6 +74,11 @@ Scenario LoadScenario(const std::string& text, const std::string& file,
 
 // Loads a scenario by path, or by the name of a shipped scenario (embedded in the binary,
 // e.g. "ascent_nominal" or "ascent_nominal.yaml") when no such file exists.
+// The scenario document after base: and the overrides, as canonical JSON (yaml_reader.h
+// YamlToJson): what a campaign directory's identity records of its scenario.
+nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
+                                        const std::vector<std::string>& overrides);
+
 Scenario LoadScenarioFile(const std::string& path_or_name,
                           const std::vector<std::string>& overrides = {});
 

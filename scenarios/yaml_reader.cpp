@@ -455,4 +455,23 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
   }
 }
 
+nlohmann::json YamlToJson(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar:
+      return n.Scalar();
+    case YAML::NodeType::Sequence: {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& e : n) a.push_back(YamlToJson(e));
+      return a;
+    }
+    case YAML::NodeType::Map: {
+      nlohmann::json m = nlohmann::json::object();
+      for (const auto& kv : n) m[kv.first.Scalar()] = YamlToJson(kv.second);
+      return m;
+    }
+    default:
+      return nullptr;
+  }
+}
+
 }  // namespace rocketsim::scenarios

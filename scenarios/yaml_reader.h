@@ -9,6 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <nlohmann/json.hpp>
+
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
@@ -131,5 +133,9 @@ bool IsValidUtf8(const std::string& s);
 // Why a scenario or campaign name cannot name its output directory runs/<name>/ (path
 // separators, '.', '..', control characters); empty when it can.
 std::string NameRule(const std::string& name);
+
+// A YAML document as JSON (scalars as strings, maps with sorted keys): a canonical form in
+// which two documents that say the same compare equal.
+nlohmann::json YamlToJson(const YAML::Node& n);
 
 }  // namespace rocketsim::scenarios

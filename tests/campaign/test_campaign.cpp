@@ -347,3 +347,68 @@ TEST(CampaignRuns, FailedFlightsAreReportedAndTheExitStatusSaysSo) {
 }
 
 }  // namespace
+
+namespace {
+
+// A campaign directory has an identity (campaign.json): --resume refuses another campaign
+// or changed settings with exit 2, says what differs, and leaves runs.csv as it was.
+TEST(CampaignResume, RefusesAnotherCampaignOrChangedSettings) {
+  const std::string out = Tmp("identity");
+  ASSERT_EQ(RunCli("montecarlo " + kSmall + " --runs 4 --out " + out), 0);
+  ASSERT_TRUE(fs::exists(out + "/campaign.json"));
+  const std::string before = Read(out + "/runs.csv");
+  const std::string text = Read(kSmall);
+  const auto variant = [&](const std::string& from, const std::string& to, const std::string& tag) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return WriteFile(tag, t);
+  };
+  struct Case {
+    std::string file, differs_at;
+  };
+  const std::vector<Case> cases = {
+      {variant("seed: 3", "seed: 4", "seed"), "campaign.seed: 3 -> 4"},
+      {variant("\"duration_s=40\"", "\"duration_s=41\"", "set"), "scenario.duration_s: 40 -> 41"},
+      {variant("  - {name: truth, regressor: truth}", "  - {name: truth, regressor: truth}\n  - {name: model, regressor: model}",
+               "more_configs"),
+       "campaign.configurations"},
+      {variant("onset_s: [8, 30]", "onset_s: [8, 31]", "onsets"), "campaign.faults.onset_s[1]: 30 -> 31"},
+  };
+  for (const auto& c : cases) {
+    const std::string log = Tmp("identity_log");
+    const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + c.file + " --runs 4 --resume --out " +
+                            out + " > " + log + " 2>&1";
+    const int st = std::system(cmd.c_str());
+    EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 2) << c.differs_at;
+    const std::string msg = Read(log);
+    EXPECT_NE(msg.find("holds another campaign"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.differs_at), std::string::npos) << msg;
+    EXPECT_EQ(Read(out + "/runs.csv"), before) << c.differs_at;
+  }
+  // Fewer runs than the directory holds: refused, nothing changed.
+  EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 2 --resume --out " + out), 2);
+  EXPECT_EQ(Read(out + "/runs.csv"), before);
+  // The same campaign extended: accepted.
+  EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 5 --resume --out " + out), 0);
+  EXPECT_EQ(Read(out + "/runs.csv").substr(0, before.size()), before);
+  // A directory without its identity (an older rocketsim's): refused.
+  fs::remove(out + "/campaign.json");
+  EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 5 --resume --out " + out), 2);
+}
+
+// --runs beyond a million is refused before anything is planned or written (it once built a
+// 1.7 GB to-do list before the first flight).
+TEST(CampaignLoad, RunCountHasAnUpperBound) {
+  const std::string out = Tmp("too_many");
+  EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 100000000 --out " + out), 2);
+  EXPECT_FALSE(fs::exists(out));
+  try {
+    LoadCampaign(kSmall, 100000000);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "runs");
+    EXPECT_NE(e.rule().find("[1, 1000000]"), std::string::npos) << e.rule();
+  }
+}
+
+}  // namespace
