@@ -545,8 +545,12 @@ YAML::Node ResolveBase(const Node& root, const std::string& file, int depth) {
   const std::string base_text = ReadBaseText(root, file, &base_file);
   const Node base_root = Node::Parse(base_text, base_file);
   YAML::Node merged = WithoutMarks(ResolveBase(base_root, base_file, depth + 1));
-  YAML::Node over = YAML::Clone(root.raw());
-  over.remove("base");
+  // This document's own nodes go in as they are (YAML::Clone would drop their marks, and
+  // errors on this file's keys would lose their lines).
+  YAML::Node over(YAML::NodeType::Map);
+  for (const auto& kv : root.raw()) {
+    if (kv.first.Scalar() != "base") over[kv.first] = kv.second;
+  }
   DeepMerge(merged, over);
   return merged;
 }

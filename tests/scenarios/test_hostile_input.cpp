@@ -69,6 +69,20 @@ TEST(HostileInput, MaximumStepBelowAMicrosecond) {
   EXPECT_NE(e.rule().find("must be 0 (no limit) or >= 1e-06"), std::string::npos) << e.rule();
 }
 
+// In a file with base:, an error on a key of the file itself names the file's own line (it
+// was reported at line 1 or without a line); keys inherited from the base have none.
+TEST(HostileInput, ErrorsInAFileWithBaseCarryTheirLine) {
+  const InputError e = test::RejectScenario(
+      "base: nesc_01\nname: mine\n\n\n\n\n\n\n\nintegrator: {rel_tol: 5}\n", kFile);
+  EXPECT_EQ(e.file(), kFile);
+  EXPECT_EQ(e.line(), 10);
+  EXPECT_EQ(e.key(), "integrator.rel_tol");
+  const InputError nested = test::RejectScenario(
+      "base: paper_no_fault\nname: mine\nimu:\n  gyro:\n    noise_1sigma_deg_h: -3\n", kFile);
+  EXPECT_EQ(nested.line(), 5);
+  EXPECT_EQ(nested.key(), "imu.gyro.noise_1sigma_deg_h");
+}
+
 TEST(HostileInput, NameThatIsNotUtf8) {
   const InputError e = test::RejectScenario("name: x\n", kFile, {"name=\xfe"});
   EXPECT_EQ(e.key(), "name");
