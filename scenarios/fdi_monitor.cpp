@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace rocketsim::scenarios {
@@ -110,11 +111,31 @@ void FdiMonitor::AttachToNewDetections(const json& navigation_error) {
   }
 }
 
+const fdi::ChannelOutput& FdiMonitor::UpdateChannel(double t_s, const sensors::VecN& z,
+                                                    const Eigen::Vector3d* regressor) {
+  try {
+    return channel_.Update(z, regressor);
+  } catch (const std::runtime_error& e) {
+    // Only a run can tell (the filter's conditioning depends on the flight's rates): say
+    // which keys decide it.
+    const bool gyro = kind_ == sensors::SensorKind::Gyro;
+    const std::string imu = gyro ? "imu.gyro" : "imu.accel";
+    char t[32];
+    std::snprintf(t, sizeof t, "%.9g", t_s);
+    throw std::runtime_error(std::string(e.what()) + " at t = " + t + " s in the " + (gyro ? "gyro" : "accelerometer") +
+                             " FDI channel: its sensor noise is too small against the errors its compensation "
+                             "filter estimates; raise " + imu + (gyro ? ".noise_1sigma_deg_h" : ".noise_1sigma_g") +
+                             ", lower " + imu + (gyro ? ".bias_1sigma_deg_h" : ".bias_1sigma_g") + ", " + imu +
+                             ".scale_factor_3sigma or " + imu + ".misalignment_3sigma_arcsec, "
+                             "or set fdi." + (gyro ? "gyro" : "accel") + ".decide: raw (no compensation filter)");
+  }
+}
+
 const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
                                              const Eigen::Vector3d* regressor,
                                              std::vector<dynamics::SimEvent>* events) {
   const uint32_t trusted_before = channel_.trusted_mask();  // the set this tick's data meets
-  const fdi::ChannelOutput& o = channel_.Update(z, regressor);
+  const fdi::ChannelOutput& o = UpdateChannel(t_s, z, regressor);
   const fdi::ChannelConfig& cfg = channel_.config();
 
   // Scoring, each statistic with the channel's persistence rule on its own. The

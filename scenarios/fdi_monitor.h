@@ -105,6 +105,7 @@ class FdiMonitor {
     bool Push(bool exceed, int m, int n);
   };
 
+  const fdi::ChannelOutput& UpdateChannel(double t_s, const sensors::VecN& z, const Eigen::Vector3d* regressor);
   sensors::SensorKind kind_;
   std::string name_;
   fdi::Channel channel_;

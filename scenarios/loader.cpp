@@ -473,6 +473,16 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
     n.Fail(std::string("FDI needs white noise on the ") + (gyro ? "gyros" : "accelerometers") +
            " (R = sigma^2 I): set imu." + (gyro ? "gyro" : "accel") + " noise > 0");
   }
+  // The compensation filter's covariance loses positivity in double precision when the
+  // noise is many decades below the sensor errors it estimates (a gyro noise of 1e-10 deg/h
+  // fails at the first tick, 1e-8 deg/h flies): a floor two decades above that, far below
+  // any real sensor (the paper's low-noise case is 1e-3 deg/h).
+  const double floor = gyro ? 1e-6 * sensors::kDegPerHourToRadPerS : 1e-9 * sensors::kG0;
+  if (spec.enabled && sigma < floor) {
+    n.Fail(std::string("FDI needs a sensor noise of at least ") + (gyro ? "1e-06 deg/h" : "1e-09 g") +
+           " per sample (the compensation filter is not positive in double precision below it): raise imu." +
+           (gyro ? "gyro.noise_1sigma_deg_h" : "accel.noise_1sigma_g") + " or disable fdi." + (gyro ? "gyro" : "accel"));
+  }
   n.Finish();
   return spec;
 }

@@ -322,13 +322,13 @@ TEST(FdiMonitorScoring, FaultOnASensorIsolatedBeforeItsOnsetIsExcludedAtOnset) {
 
 namespace {
 
-// A campaign whose every flight fails (the compensation filter cannot work with sensors
-// of practically no noise; the loader cannot see that): the failures are counted in the
-// table and the command exits 3, with every run kept in runs.csv.
+// A campaign whose every flight fails (the compensation filter loses positivity with a
+// gyro noise eleven decades below the gyro bias; only a flight can tell): the failures are
+// counted in the table and the command exits 3, with every run kept in runs.csv.
 TEST(CampaignRuns, FailedFlightsAreReportedAndTheExitStatusSaysSo) {
   std::string text = Read(kSmall);
   text.replace(text.find("\"fdi.accel.settle_s=2\""), std::string("\"fdi.accel.settle_s=2\"").size(),
-               "\"fdi.accel.settle_s=2\", \"imu.gyro.noise_1sigma_deg_h=1e-12\"");
+               "\"fdi.accel.settle_s=2\", \"imu.gyro.noise_1sigma_deg_h=1e-6\", \"imu.gyro.bias_1sigma_deg_h=1e4\"");
   text.replace(text.find("runs: 8"), 7, "runs: 3");
   const std::string file = WriteFile("all_fail", text);
   const std::string out = Tmp("all_fail_out");

@@ -83,6 +83,15 @@ TEST(HostileInput, ErrorsInAFileWithBaseCarryTheirLine) {
   EXPECT_EQ(nested.key(), "imu.gyro.noise_1sigma_deg_h");
 }
 
+// A gyro noise of 1e-12 deg/h passed check and failed the run at 0.05 s (the compensation
+// filter's covariance is not positive in double precision): check refuses it now.
+TEST(HostileInput, SensorNoiseBelowWhatTheCompensationFilterResolves) {
+  const InputError e = test::RejectScenario("base: paper_no_fault\nname: x\n", kFile, {"imu.gyro.noise_1sigma_deg_h=1e-12"});
+  EXPECT_EQ(e.key(), "fdi.gyro");
+  EXPECT_NE(e.rule().find("at least 1e-06 deg/h"), std::string::npos) << e.rule();
+  EXPECT_NE(e.rule().find("imu.gyro.noise_1sigma_deg_h"), std::string::npos) << e.rule();
+}
+
 TEST(HostileInput, NameThatIsNotUtf8) {
   const InputError e = test::RejectScenario("name: x\n", kFile, {"name=\xfe"});
   EXPECT_EQ(e.key(), "name");
