@@ -2,6 +2,9 @@
 // optional third angle, damping.
 #include "scenarios/aero_loader.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include <string>
 #include <vector>
 
@@ -27,10 +30,28 @@ std::string Per(const Axis& a) {
 // rows (one per Mach breakpoint) of values per angle breakpoint, or a list (per Mach) of lists
 // (per angle) of values per third-axis breakpoint. The nesting depth is that of the first
 // entry; every other entry must follow it. 0 to 2 levels fill `t2`, 3 levels fill `t3`.
+// Every number of a coefficient's table within +-100: the coefficients of a launch vehicle
+// are of order 1 (a normal-force slope of 2 to 30 per radian, an axial force of 0.1 to 1.5),
+// so 100 bounds any data book's while it catches a unit or sign slip (CD: -1000).
+void CheckCoefficientValues(const Node& n) {
+  if (n.IsScalar()) {
+    const double v = n.AsNumber();
+    if (std::abs(v) > 100.0) {
+      char msg[96];
+      std::snprintf(msg, sizeof msg, "an aerodynamic coefficient must be within [-100, 100], found %g", v);
+      n.Fail(msg);
+    }
+    return;
+  }
+  if (!n.IsSequence()) return;  // the table reader reports the shape
+  for (std::size_t i = 0; i < n.size(); ++i) CheckCoefficientValues(n.Element(i));
+}
+
 void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mach,
                      const Axis& angle, const Axis& third, std::optional<dynamics::Table2D>* t2,
                      std::optional<dynamics::Table3D>* t3) {
   const Node n = parent.Child(key);
+  CheckCoefficientValues(n);
   if (n.IsScalar()) {
     const double v = n.AsNumber();
     t2->emplace(std::vector<double>{0.0}, std::vector<double>{0.0},

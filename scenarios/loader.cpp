@@ -124,6 +124,10 @@ dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
   if (deg && rad) n.Fail("give at most one of body_rates_deg_s and body_rates_rad_s");
   if (deg) ic.omega_IB_B_rad_s = n.Vector3("body_rates_deg_s") * kDegToRad;
   if (rad) ic.omega_IB_B_rad_s = n.Vector3("body_rates_rad_s");
+  // One turn per second about any axis bounds a vehicle that is still in one piece.
+  if ((deg || rad) && ic.omega_IB_B_rad_s.cwiseAbs().maxCoeff() > 2.0 * M_PI) {
+    n.Child(deg ? "body_rates_deg_s" : "body_rates_rad_s").Fail("each component must be within one turn per second (360 deg/s)");
+  }
   ic.rates_relative_to_earth = n.ChoiceOr("rates_relative_to", "inertial", {"inertial", "earth"}) == "earth";
   *ground_alt_m = n.NumberOr("ground_alt_m", std::min(0.0, ic.alt_m), Range::Closed(-1e4, 1e5));
   if (*ground_alt_m > ic.alt_m) n.Child("ground_alt_m").Fail("must not be above alt_m");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -115,17 +116,26 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
   return g;
 }
 
+// Positions on the vehicle (body axes from its reference point) within 1 km: no launch
+// vehicle is longer than about 120 m, so this catches a unit slip (mm for m, 1e12).
+void CheckPosition(const Node& n, const std::string& key, const Eigen::Vector3d& p) {
+  if (!(p.cwiseAbs().maxCoeff() <= 1000.0)) n.Child(key).Fail("each component must be within [-1000, 1000] m of the reference point");
+}
+
 // The dry element and the (optional) draining propellant, then the engine.
 void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
   const Node dry = n.Child("dry");
   s->dry.mass_kg = dry.Number("mass_kg", Range::Positive());
   s->dry.cg_m = dry.Vector3("cg_m");
+  CheckPosition(dry, "cg_m", s->dry.cg_m);
   s->dry.inertia_kg_m2 = ReadInertia(dry, "inertia_kg_m2", false);
   dry.Finish();
   if (auto p = n.OptionalChild("propellant")) {
     s->propellant_mass_kg = p->Number("mass_kg", Range::NonNegative());
     s->propellant_cg_full_m = p->Vector3("cg_full_m");
+    CheckPosition(*p, "cg_full_m", s->propellant_cg_full_m);
     s->propellant_cg_empty_m = p->Vector3Or("cg_empty_m", s->propellant_cg_full_m);
+    if (p->Has("cg_empty_m")) CheckPosition(*p, "cg_empty_m", s->propellant_cg_empty_m);
     if (p->Has("inertia_full_kg_m2")) {
       s->propellant_inertia_full_kg_m2 = ReadInertia(*p, "inertia_full_kg_m2", true);
     }
@@ -263,6 +273,35 @@ void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) 
   }
 }
 
+// Each engine's largest vacuum thrust against the weight of everything it can be pushing
+// when it ignites (its stage and those above it, full): at most 100 g. Launch-vehicle
+// stages ignite at 1.2 to 5 g and burn out below 10 g, missiles reach a few tens of g;
+// a thrust of 1e15 N (6.8e8 g) is a unit slip.
+void CheckThrustToWeight(const Node& stages, const dynamics::VehicleParams& v) {
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    const dynamics::StageParams& s = v.stages[i];
+    if (!s.engine) continue;
+    double mass = 0.0;
+    for (std::size_t j = i; j < v.stages.size(); ++j) {
+      const dynamics::StageParams& sj = v.stages[j];
+      const double each = dynamics::StageMass(sj, sj.propellant_mass_kg).mass_kg;
+      mass += each * (sj.boosters ? sj.boosters->count() : 1);
+    }
+    double thrust = s.engine->thrust_vac_N;
+    if (s.engine->thrust_vac_table) {
+      for (double x : s.engine->thrust_vac_table->y()) thrust = std::max(thrust, x);
+    }
+    thrust *= s.boosters ? s.boosters->count() : 1;
+    const double g = thrust / (mass * dynamics::kG0);
+    if (g > 100.0) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "vacuum thrust %.4g N on %.4g kg is %.4g g at ignition: more than 100 g (check the units)",
+                    thrust, mass, g);
+      stages.Element(i).Child("engine").Fail(msg);
+    }
+  }
+}
+
 }  // namespace
 
 dynamics::VehicleParams ReadVehicle(const Node& n) {
@@ -298,6 +337,7 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
     }
   }
   CheckStagingSequence(stages, v);
+  CheckThrustToWeight(stages, v);
   if (auto t = n.OptionalChild("tvc")) {
     v.tvc.max_gimbal_rad = t->NumberOr("max_gimbal_deg", 5.0, Range::Closed(0.0, 30.0)) * kDegToRad;
     v.tvc.max_gimbal_rate_rad_s =

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "reject_support.h"
 
@@ -90,6 +91,25 @@ TEST(HostileInput, SensorNoiseBelowWhatTheCompensationFilterResolves) {
   EXPECT_EQ(e.key(), "fdi.gyro");
   EXPECT_NE(e.rule().find("at least 1e-06 deg/h"), std::string::npos) << e.rule();
   EXPECT_NE(e.rule().find("imu.gyro.noise_1sigma_deg_h"), std::string::npos) << e.rule();
+}
+
+// Physically meaningless values that once flew to exit 0.
+TEST(HostileInput, PhysicallyMeaninglessVehicleAndInitialValues) {
+  struct Case {
+    std::string set, key, rule;
+  };
+  const std::vector<Case> cases = {
+      {"vehicle.stages[0].engine.thrust_vac_N=1e15", "vehicle.stages[0].engine", "more than 100 g"},
+      {"vehicle.stages[0].dry.cg_m=[1e12, 0, 0]", "vehicle.stages[0].dry.cg_m", "within [-1000, 1000] m"},
+      {"vehicle.stages[1].aero.CA=-1000", "vehicle.stages[1].aero.CA", "within [-100, 100]"},
+      {"initial.body_rates_deg_s=[1e6, 0, 0]", "initial.body_rates_deg_s", "one turn per second"},
+      {"environment.earth={shape: sphere, radius_m: 1}", "environment.earth.radius_m", "[100000, 100000000]"},
+  };
+  for (const auto& c : cases) {
+    const InputError e = test::RejectScenario("base: ascent_nominal\nname: x\n", kFile, {c.set});
+    EXPECT_EQ(e.key(), c.key) << c.set;
+    EXPECT_NE(e.rule().find(c.rule), std::string::npos) << c.set << ": " << e.rule();
+  }
 }
 
 TEST(HostileInput, NameThatIsNotUtf8) {
