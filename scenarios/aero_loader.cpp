@@ -122,13 +122,14 @@ AeroParams ReadAero(const Node& n) {
   const std::string mode = n.ChoiceOr("angle_mode", "total", {"total", "alpha_beta"});
   const bool total = mode == "total";
   a.angle_mode = total ? AeroParams::AngleMode::Total : AeroParams::AngleMode::AlphaBeta;
-  a.reference_area_m2 = n.Number("reference_area_m2", Range::Positive());
-  a.reference_length_m = n.NumberOr("reference_length_m", 1.0, Range::Positive());
-  a.reference_span_m = n.NumberOr("reference_span_m", a.reference_length_m, Range::Positive());
-  a.reference_chord_m = n.NumberOr("reference_chord_m", a.reference_length_m, Range::Positive());
+  // Reference area and lengths of a launch vehicle: up to 1,000 m^2 (a 35 m diameter) and 1 km.
+  a.reference_area_m2 = n.Number("reference_area_m2", Range::OpenClosed(0.0, 1000.0));
+  a.reference_length_m = n.NumberOr("reference_length_m", 1.0, Range::OpenClosed(0.0, 1000.0));
+  a.reference_span_m = n.NumberOr("reference_span_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
+  a.reference_chord_m = n.NumberOr("reference_chord_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
   a.moment_reference_m = n.Vector3Or("moment_reference_m", Vec3::Zero());
   Axis mach{"mach", {0.0}};
-  if (n.Has("mach")) mach.values = n.Numbers("mach", 1, true, Range::NonNegative());
+  if (n.Has("mach")) mach.values = n.Numbers("mach", 1, true, Range::Closed(0.0, 50.0));  // beyond orbital speed in air
   const Axis angle = ReadAngleAxis(n, "angle_deg", 180.0);
   // The third axis: sideslip (asin, so within +-90 deg) in alpha_beta mode, the aerodynamic
   // roll angle (atan2, +-180 deg) in total mode.

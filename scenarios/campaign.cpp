@@ -144,7 +144,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     for (const auto& s : Strings(*f, "types", {"step", "ramp"})) {
       cf.types.push_back(s == "step" ? sensors::FaultType::Step : sensors::FaultType::Ramp);
     }
-    cf.onset_s = ReadRange(*f, "onset_s", Range::NonNegative());
+    cf.onset_s = ReadRange(*f, "onset_s", Range::Closed(0.0, 1e6));
     const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
     const bool a = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
     auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr, UniformRange* ar) {
@@ -153,8 +153,9 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
                                                                : sensors::FaultType::Ramp) > 0;
       if (!used) return;
       const Node s = f->Child(type);
-      if (g) *gr = ReadRange(s, gkey, Range::NonNegative());
-      if (a) *ar = ReadRange(s, akey, Range::NonNegative());
+      // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
+      if (g) *gr = ReadRange(s, gkey, Range::Closed(0.0, 1e6));
+      if (a) *ar = ReadRange(s, akey, Range::Closed(0.0, 1e6));
       s.Finish();
     };
     sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);

@@ -150,7 +150,7 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
     const Node p = phases.Element(i);
     gnc::GuidancePhase ph;
     const std::string type = p.Choice("type", {"vertical", "kick", "pitch_rate", "gravity_turn", "table"});
-    ph.end_s = p.Number("end_s", Range::Positive());
+    ph.end_s = p.Number("end_s", Range::OpenClosed(0.0, 1e6));  // times: within a flight of at most 1e6 s
     if (!(ph.end_s > prev_end)) {
       p.Child("end_s").Fail("phase end times must be strictly increasing (previous end " +
                             std::to_string(prev_end) + " s)");
@@ -166,7 +166,7 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
       ph.pitch_rate_rad_s = p.Number("pitch_rate_deg_s", Range::Closed(-20.0, 20.0)) * kDegToRad;
     } else if (type == "gravity_turn") {
       ph.type = gnc::GuidancePhase::Type::GravityTurn;
-      ph.blend_time_constant_s = p.NumberOr("blend_time_constant_s", 5.0, Range::Positive());
+      ph.blend_time_constant_s = p.NumberOr("blend_time_constant_s", 5.0, Range::OpenClosed(0.0, 1e4));
     } else {
       ph.type = gnc::GuidancePhase::Type::Table;
       const auto time = p.Numbers("time_s", 1, true);
@@ -192,8 +192,8 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
   }
   if (auto r = n.OptionalChild("roll_program")) {
     gnc::RollProgram rp;
-    rp.start_s = r->Number("start_s", Range::NonNegative());
-    rp.end_s = r->Number("end_s", Range::Positive());
+    rp.start_s = r->Number("start_s", Range::Closed(0.0, 1e6));
+    rp.end_s = r->Number("end_s", Range::OpenClosed(0.0, 1e6));
     if (!(rp.end_s > rp.start_s)) r->Child("end_s").Fail("must be > start_s");
     rp.pad_azimuth_rad = r->Number("pad_azimuth_deg", Range::Closed(-360.0, 360.0)) * kDegToRad;
     if (g.phases.front().type != gnc::GuidancePhase::Type::Vertical ||
@@ -212,9 +212,9 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
       wv.axis = axis == "roll" ? gnc::Weave::Axis::Roll
                 : axis == "pitch" ? gnc::Weave::Axis::Pitch : gnc::Weave::Axis::Yaw;
       wv.amplitude_rad = e.Number("amplitude_deg", Range::Closed(0.0, 45.0)) * kDegToRad;
-      wv.frequency_hz = e.Number("frequency_hz", Range::Positive());
-      wv.start_s = e.Number("start_s", Range::NonNegative());
-      wv.end_s = e.Number("end_s", Range::Positive());
+      wv.frequency_hz = e.Number("frequency_hz", Range::OpenClosed(0.0, 50.0));  // below a 100 Hz loop's Nyquist rate
+      wv.start_s = e.Number("start_s", Range::Closed(0.0, 1e6));
+      wv.end_s = e.Number("end_s", Range::OpenClosed(0.0, 1e6));
       if (!(wv.end_s > wv.start_s)) e.Child("end_s").Fail("must be > start_s");
       e.Finish();
       g.weaves.push_back(wv);
@@ -230,8 +230,8 @@ gnc::AutopilotParams ReadAutopilot(const Node& n) {
   a.rate_feedforward = n.BoolOr("rate_feedforward", true);
   auto axis = [&](const char* key, gnc::AxisGains* g) {
     if (auto c = n.OptionalChild(key)) {
-      g->natural_frequency_rad_s = c->Number("natural_frequency_rad_s", Range::Positive());
-      g->damping_ratio = c->Number("damping_ratio", Range::Positive());
+      g->natural_frequency_rad_s = c->Number("natural_frequency_rad_s", Range::OpenClosed(0.0, 1000.0));
+      g->damping_ratio = c->Number("damping_ratio", Range::OpenClosed(0.0, 10.0));
       c->Finish();
     }
   };
@@ -257,7 +257,9 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
   const char* bias_key = gyro ? "bias_1sigma_deg_h" : "bias_1sigma_g";
   const char* noise_key = gyro ? "noise_1sigma_deg_h" : "noise_1sigma_g";
   const char* density_key = gyro ? "arw_deg_sqrt_h" : "vrw_m_s_sqrt_h";
-  p.bias_sigma = n.NumberOr(bias_key, p.bias_sigma / unit, Range::NonNegative()) * unit;
+  // Error sizes up to 1e4 deg/h or 1 g: beyond the worst MEMS sensor (about 1e3 deg/h, 50 mg).
+  const Range error_range = Range::Closed(0.0, gyro ? 1e4 : 1.0);
+  p.bias_sigma = n.NumberOr(bias_key, p.bias_sigma / unit, error_range) * unit;
   p.scale_factor_sigma =
       n.NumberOr("scale_factor_3sigma", 3.0 * p.scale_factor_sigma, Range::Closed(0.0, 0.1)) / 3.0;
   p.misalignment_sigma_rad =
@@ -266,9 +268,9 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
   if (n.Has(noise_key) && n.Has(density_key)) {
     n.Child(density_key).Fail(std::string("give at most one of ") + noise_key + " and " + density_key);
   }
-  if (n.Has(noise_key)) p.noise_sigma = n.Number(noise_key, Range::NonNegative()) * unit;
+  if (n.Has(noise_key)) p.noise_sigma = n.Number(noise_key, error_range) * unit;
   if (n.Has(density_key)) {
-    const double d = n.Number(density_key, Range::NonNegative());
+    const double d = n.Number(density_key, Range::Closed(0.0, gyro ? 100.0 : 10.0));  // deg/sqrt(h), m/s/sqrt(h)
     p.noise_sigma = 0.0;
     p.noise_density_per_sqrt_s = gyro ? sensors::ArwDegPerSqrtHourToRadPerSqrtS(d)
                                       : sensors::VrwMPerSPerSqrtHourToMPerSPerSqrtS(d);
@@ -300,13 +302,14 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
     f->Finish();
   }
   if (auto gm = n.OptionalChild("gauss_markov")) {
-    p.gm_sigma = gm->Number(gyro ? "sigma_deg_h" : "sigma_g", Range::NonNegative()) * unit;
-    p.gm_tau_s = gm->Number("tau_s", Range::Positive());
+    p.gm_sigma = gm->Number(gyro ? "sigma_deg_h" : "sigma_g", Range::Closed(0.0, gyro ? 1e4 : 1.0)) * unit;
+    p.gm_tau_s = gm->Number("tau_s", Range::OpenClosed(0.0, 1e7));
     gm->Finish();
   }
-  p.quantum = n.NumberOr(gyro ? "quantum_rad" : "quantum_m_s", 0.0, Range::NonNegative());
+  // Output quantum: at most 0.1 rad or 0.1 m/s per count (real sensors: 1e-7 to 1e-4).
+  p.quantum = n.NumberOr(gyro ? "quantum_rad" : "quantum_m_s", 0.0, Range::Closed(0.0, 0.1));
   if (gyro) {
-    p.saturation = n.NumberOr("saturation_deg_s", kInf, Range::Positive()) * kDegToRad;
+    p.saturation = n.NumberOr("saturation_deg_s", kInf, Range::Open(0.0, kInf)) * kDegToRad;
   } else {
     p.saturation = n.NumberOr("saturation_g", kInf, Range::Positive()) * kG0;
   }
@@ -345,7 +348,7 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
   f.sensor_index = n.Integer("sensor", Range::Closed(1, count)) - 1;
   const std::string type = n.Choice("type", {"step", "ramp", "stuck", "zero", "noise", "scale_factor"});
-  f.onset_s = n.Number("onset_s", Range::NonNegative());
+  f.onset_s = n.Number("onset_s", Range::Closed(0.0, 1e6));
   f.end_s = n.NumberOr("end_s", kInf, Range::Positive());
   if (!(f.end_s > f.onset_s)) n.Child("end_s").Fail("must be > onset_s");
   const double g0 = sensors::kG0;
@@ -383,7 +386,7 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
                        : one_of({{"rate_mg_per_s", 1e-3 * g0}, {"rate_m_s2_per_s", 1.0}}, Range::Any());
   } else if (type == "noise") {
     f.type = sensors::FaultType::NoiseScale;
-    f.magnitude = n.Number("factor", Range::NonNegative());
+    f.magnitude = n.Number("factor", Range::Closed(0.0, 100.0));  // a scale-factor fault of up to 100x
   } else if (type == "scale_factor") {
     f.type = sensors::FaultType::ScaleFactor;
     f.magnitude = one_of({{"delta", 1.0}, {"delta_ppm", 1e-6}}, Range::Open(-1.0, 1.0));
@@ -396,7 +399,7 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
 
 sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv) {
   sensors::ImuConfig c;
-  c.rate_hz = n.NumberOr("rate_hz", tick_rate_hz, Range::Positive());
+  c.rate_hz = n.NumberOr("rate_hz", tick_rate_hz, Range::OpenClosed(0.0, 1e5));
   if (std::fabs(c.rate_hz - tick_rate_hz) > 1e-9 * tick_rate_hz) {
     n.Child("rate_hz").Fail("must equal tick_rate_hz (" + std::to_string(tick_rate_hz) +
                             "): the IMU is sampled once per simulation tick");
@@ -442,7 +445,8 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
   const bool has_pfa = n.Has("pfa"), has_thr = n.Has("threshold");
   if (has_pfa && has_thr) n.Child("threshold").Fail("give at most one of pfa and threshold");
   c.pfa = n.NumberOr("pfa", 1e-6, Range::Open(0.0, 1.0));
-  if (has_thr) c.threshold = n.Number("threshold", Range::Positive());
+  // A chi-square threshold of up to 1e6 (pfa 1e-15 on 6 sensors is about 90).
+  if (has_thr) c.threshold = n.Number("threshold", Range::OpenClosed(0.0, 1e6));
   if (auto p = n.OptionalChild("persistence")) {
     c.persistence_m = p->Integer("m", Range::Closed(1, 64));
     c.persistence_n = p->Integer("n", Range::Closed(1, 64));
@@ -464,7 +468,7 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
     const bool gp = g->Has("pfa"), gt = g->Has("threshold");
     if (gp && gt) g->Child("threshold").Fail("give at most one of pfa and threshold");
     c.guard_pfa = g->NumberOr("pfa", 1e-3, Range::Open(0.0, 1.0));
-    if (gt) c.guard_threshold = g->Number("threshold", Range::Positive());
+    if (gt) c.guard_threshold = g->Number("threshold", Range::OpenClosed(0.0, 1e6));
     g->Finish();
   }
   c.reset_on_reconfiguration =
@@ -586,7 +590,7 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
   s.duration_s = root.Number("duration_s", Range::Open(0.0, 1e6));
   s.tick_rate_hz = root.NumberOr("tick_rate_hz", 100.0, Range::Closed(1.0, 10000.0));
   if (auto o = root.OptionalChild("output")) {
-    s.output.trajectory_rate_hz = o->NumberOr("trajectory_rate_hz", 10.0, Range::Positive());
+    s.output.trajectory_rate_hz = o->NumberOr("trajectory_rate_hz", 10.0, Range::OpenClosed(0.0, 1e5));
     if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
       o->Child("trajectory_rate_hz").Fail("must divide tick_rate_hz (" + std::to_string(s.tick_rate_hz) + ") evenly");
     }

@@ -70,13 +70,13 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
   if (!fraction && bp.front() != 0.0) {
     bp_node.Element(0).Fail("must start at 0 (the full stage at ignition), found " + Num(bp.front()));
   }
-  const std::vector<double> mass = Column(t, "mass_kg", n, true, Range::Positive());
+  const std::vector<double> mass = Column(t, "mass_kg", n, true, Range::OpenClosed(0.0, 1e7));  // as stage masses
   const std::vector<double> cx = Column(t, "cg_x_m", n, true);
   const std::vector<double> cy = Column(t, "cg_y_m", n, false);
   const std::vector<double> cz = Column(t, "cg_z_m", n, false);
-  const std::vector<double> ixx = Column(t, "Ixx_kg_m2", n, true, Range::NonNegative());
-  const std::vector<double> iyy = Column(t, "Iyy_kg_m2", n, true, Range::NonNegative());
-  const std::vector<double> izz = Column(t, "Izz_kg_m2", n, true, Range::NonNegative());
+  const std::vector<double> ixx = Column(t, "Ixx_kg_m2", n, true, Range::Closed(0.0, 1e12));
+  const std::vector<double> iyy = Column(t, "Iyy_kg_m2", n, true, Range::Closed(0.0, 1e12));
+  const std::vector<double> izz = Column(t, "Izz_kg_m2", n, true, Range::Closed(0.0, 1e12));
   const std::vector<double> ixy = Column(t, "Ixy_kg_m2", n, false);
   const std::vector<double> ixz = Column(t, "Ixz_kg_m2", n, false);
   const std::vector<double> iyz = Column(t, "Iyz_kg_m2", n, false);

@@ -23,9 +23,10 @@ using dynamics::Vec3;
 
 Mat3 ReadInertia(const Node& parent, const std::string& key, bool allow_zero) {
   const Node n = parent.Child(key);
-  const double xx = n.Number("xx", Range::NonNegative());
-  const double yy = n.Number("yy", Range::NonNegative());
-  const double zz = n.Number("zz", Range::NonNegative());
+  // Up to 1e12 kg m^2 (a Saturn V at lift-off: about 1e10).
+  const double xx = n.Number("xx", Range::Closed(0.0, 1e12));
+  const double yy = n.Number("yy", Range::Closed(0.0, 1e12));
+  const double zz = n.Number("zz", Range::Closed(0.0, 1e12));
   const double xy = n.NumberOr("xy", 0.0), xz = n.NumberOr("xz", 0.0), yz = n.NumberOr("yz", 0.0);
   n.Finish();
   Mat3 J;
@@ -56,12 +57,13 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   if (has_const == has_table) n.Fail("give exactly one of thrust_vac_N and thrust_table");
   if (has_const) {
     e.mode = dynamics::EngineParams::ThrustMode::Vacuum;
-    e.thrust_vac_N = n.Number("thrust_vac_N", Range::Positive());
+    // Up to 1 GN (ten times the largest first stage flown).
+    e.thrust_vac_N = n.Number("thrust_vac_N", Range::OpenClosed(0.0, 1e9));
   } else {
     const Node t = n.Child("thrust_table");
     e.mode = dynamics::EngineParams::ThrustMode::Table;
-    const auto time = t.Numbers("time_s", 2, true, Range::NonNegative());
-    const auto thrust = t.Numbers("thrust_vac_N", 2, false, Range::NonNegative());
+    const auto time = t.Numbers("time_s", 2, true, Range::Closed(0.0, 1e5));
+    const auto thrust = t.Numbers("thrust_vac_N", 2, false, Range::Closed(0.0, 1e9));
     if (thrust.size() != time.size()) {
       t.Child("thrust_vac_N").Fail("must have as many entries as time_s (" + std::to_string(time.size()) + ")");
     }
@@ -70,18 +72,19 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   }
   const bool has_isp = n.Has("isp_vac_s"), has_mdot = n.Has("mass_flow_kg_s");
   if (has_isp == has_mdot) n.Fail("give exactly one of isp_vac_s and mass_flow_kg_s");
-  if (has_isp) e.isp_vac_s = n.Number("isp_vac_s", Range::Positive());
-  if (has_mdot) e.mass_flow_kg_s = n.Number("mass_flow_kg_s", Range::Positive());
-  e.nozzle_exit_area_m2 = n.NumberOr("nozzle_exit_area_m2", 0.0, Range::NonNegative());
+  // Specific impulse up to 10,000 s (electric propulsion; chemical engines stay below 470 s).
+  if (has_isp) e.isp_vac_s = n.Number("isp_vac_s", Range::OpenClosed(0.0, 1e4));
+  if (has_mdot) e.mass_flow_kg_s = n.Number("mass_flow_kg_s", Range::OpenClosed(0.0, 1e5));  // 8x a Saturn V first stage
+  e.nozzle_exit_area_m2 = n.NumberOr("nozzle_exit_area_m2", 0.0, Range::Closed(0.0, 100.0));
   e.gimbal_point_m = n.Vector3("gimbal_point_m");
   if (n.Has("nozzle_exit_m")) e.nozzle_exit_m = n.Vector3("nozzle_exit_m");
   const Node ign = n.Child("ignition");
   const bool at = ign.Has("time_s"), after = ign.Has("after_separation_s");
   if (at == after) ign.Fail("give exactly one of time_s and after_separation_s");
-  if (at) stage->ignition_time_s = ign.Number("time_s", Range::NonNegative());
+  if (at) stage->ignition_time_s = ign.Number("time_s", Range::Closed(0.0, 1e6));  // a flight lasts at most 1e6 s
   if (after) {
     stage->ignition_after_separation = true;
-    stage->ignition_time_s = ign.Number("after_separation_s", Range::NonNegative());
+    stage->ignition_time_s = ign.Number("after_separation_s", Range::Closed(0.0, 1e6));
   }
   ign.Finish();
   n.Finish();
@@ -125,13 +128,14 @@ void CheckPosition(const Node& n, const std::string& key, const Eigen::Vector3d&
 // The dry element and the (optional) draining propellant, then the engine.
 void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
   const Node dry = n.Child("dry");
-  s->dry.mass_kg = dry.Number("mass_kg", Range::Positive());
+  // Masses up to 1e7 kg (three times a Saturn V).
+  s->dry.mass_kg = dry.Number("mass_kg", Range::OpenClosed(0.0, 1e7));
   s->dry.cg_m = dry.Vector3("cg_m");
   CheckPosition(dry, "cg_m", s->dry.cg_m);
   s->dry.inertia_kg_m2 = ReadInertia(dry, "inertia_kg_m2", false);
   dry.Finish();
   if (auto p = n.OptionalChild("propellant")) {
-    s->propellant_mass_kg = p->Number("mass_kg", Range::NonNegative());
+    s->propellant_mass_kg = p->Number("mass_kg", Range::Closed(0.0, 1e7));
     s->propellant_cg_full_m = p->Vector3("cg_full_m");
     CheckPosition(*p, "cg_full_m", s->propellant_cg_full_m);
     s->propellant_cg_empty_m = p->Vector3Or("cg_empty_m", s->propellant_cg_full_m);
@@ -172,10 +176,10 @@ dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
     if (at == after) sep->Fail("give exactly one of time_s and after_burnout_s");
     if (at) {
       s.separation = dynamics::StageParams::Separation::AtTime;
-      s.separation_time_s = sep->Number("time_s", Range::NonNegative());
+      s.separation_time_s = sep->Number("time_s", Range::Closed(0.0, 1e6));
     } else {
       s.separation = dynamics::StageParams::Separation::AtBurnout;
-      s.separation_time_s = sep->Number("after_burnout_s", Range::NonNegative());
+      s.separation_time_s = sep->Number("after_burnout_s", Range::Closed(0.0, 1e6));
       if (!s.engine) sep->Fail("after_burnout_s needs an engine on this stage");
     }
     sep->Finish();
@@ -341,10 +345,10 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
   if (auto t = n.OptionalChild("tvc")) {
     v.tvc.max_gimbal_rad = t->NumberOr("max_gimbal_deg", 5.0, Range::Closed(0.0, 30.0)) * kDegToRad;
     v.tvc.max_gimbal_rate_rad_s =
-        t->NumberOr("max_gimbal_rate_deg_s", 20.0, Range::Positive()) * kDegToRad;
-    v.tvc.time_constant_s = t->NumberOr("time_constant_s", 0.05, Range::Positive());
-    v.tvc.max_roll_torque_Nm = t->NumberOr("max_roll_torque_Nm", 0.0, Range::NonNegative());
-    v.tvc.roll_time_constant_s = t->NumberOr("roll_time_constant_s", 0.05, Range::Positive());
+        t->NumberOr("max_gimbal_rate_deg_s", 20.0, Range::OpenClosed(0.0, 1000.0)) * kDegToRad;  // TVC actuators: 5-60 deg/s
+    v.tvc.time_constant_s = t->NumberOr("time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
+    v.tvc.max_roll_torque_Nm = t->NumberOr("max_roll_torque_Nm", 0.0, Range::Closed(0.0, 1e8));
+    v.tvc.roll_time_constant_s = t->NumberOr("roll_time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
     t->Finish();
   }
   n.Finish();

@@ -48,6 +48,7 @@ struct Range {
   static Range NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
   static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range Open(double lo, double hi) { return {lo, hi, true, true}; }
+  static Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
   bool Contains(double v) const;
   std::string Describe() const;
 };

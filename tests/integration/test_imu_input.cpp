@@ -33,7 +33,7 @@ TEST(ImuInput, UnknownKeyInErrorModel) {
 TEST(ImuInput, NegativeSigma) {
   const auto e = Reject({"imu.accel.bias_1sigma_g=-1e-5"});
   EXPECT_EQ(e.key(), "imu.accel.bias_1sigma_g");
-  EXPECT_NE(e.rule().find(">= 0"), std::string::npos);
+  EXPECT_NE(e.rule().find("must be in [0, 1]"), std::string::npos) << e.rule();
 }
 
 TEST(ImuInput, NoiseGivenTwice) {

@@ -192,9 +192,11 @@ TEST(AeroLoader, RejectsSideForceCoefficientInTotalMode) {
 
 TEST(AeroLoader, RejectsBadReferenceLengths) {
   ExpectError(Reject({"reference_area_m2: 0.5", "reference_span_m: 0"}), 1, "reference_span_m",
-              {"must be > 0"});
+              {"must be in (0, 1000]"});
   ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: -0.3"}), 1,
-              "reference_chord_m", {"must be > 0"});
+              "reference_chord_m", {"must be in (0, 1000]"});
+  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: 5000"}), 1,
+              "reference_chord_m", {"must be in (0, 1000]"});
   ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: [1]"}), 1,
               "reference_chord_m", {"number"});
 }

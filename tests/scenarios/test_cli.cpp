@@ -120,7 +120,7 @@ TEST_F(Cli, BadScenarioFileExits2AndWritesNothing) {
   EXPECT_EQ(r.status, 2) << Describe(r);
   EXPECT_NE(r.err.find(file.string() + ":12:"), std::string::npos) << Describe(r);
   EXPECT_NE(r.err.find("vehicle.stages[0].dry.mass_kg"), std::string::npos) << Describe(r);
-  EXPECT_NE(r.err.find("must be > 0"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.err.find("must be in (0, 10000000]"), std::string::npos) << Describe(r);
   EXPECT_NE(r.err.find("-3"), std::string::npos) << Describe(r);
   EXPECT_FALSE(fs::exists(out)) << "the --out directory was created for bad input";
   // check reports the same.

@@ -99,7 +99,10 @@ TEST(HostileInput, PhysicallyMeaninglessVehicleAndInitialValues) {
     std::string set, key, rule;
   };
   const std::vector<Case> cases = {
-      {"vehicle.stages[0].engine.thrust_vac_N=1e15", "vehicle.stages[0].engine", "more than 100 g"},
+      {"vehicle.stages[0].engine.thrust_vac_N=1e15", "vehicle.stages[0].engine.thrust_vac_N", "(0, 1000000000]"},
+      // Within the thrust range, but 2,000 g on this 150 t vehicle.
+      {"vehicle.stages[0].engine.thrust_vac_N=3e9", "vehicle.stages[0].engine.thrust_vac_N", "(0, 1000000000]"},
+      {"vehicle.stages[0].engine.thrust_vac_N=9e8", "vehicle.stages[0].engine", "more than 100 g"},
       {"vehicle.stages[0].dry.cg_m=[1e12, 0, 0]", "vehicle.stages[0].dry.cg_m", "within [-1000, 1000] m"},
       {"vehicle.stages[1].aero.CA=-1000", "vehicle.stages[1].aero.CA", "within [-100, 100]"},
       {"initial.body_rates_deg_s=[1e6, 0, 0]", "initial.body_rates_deg_s", "one turn per second"},

@@ -377,14 +377,14 @@ TEST(ScenarioLoaderMissingKey, ExactlyOneOf) {
 
 TEST(ScenarioLoaderRange, InFile) {
   ExpectError(Reject(Compact({{12, "        mass_kg: -5"}})), kFile, 12, "vehicle.stages[0].dry.mass_kg",
-              {"must be > 0", "-5"});
+              {"must be in (0, 10000000]", "-5"});
   ExpectError(Reject(Compact({{7, "  euler_deg: {yaw: 0, pitch: 95, roll: 0}"}})), kFile, 7,
               "initial.euler_deg.pitch", {"must be in [-90, 90]", "95"});
   ExpectError(Reject(Compact({{4, "  lat_deg: -91"}})), kFile, 4, "initial.lat_deg",
               {"must be in [-90, 90]", "-91"});
   ExpectError(Reject(Compact({{2, "duration_s: 0"}})), kFile, 2, "duration_s", {"must be in (0, ", "0"});
   ExpectError(Reject(Compact({{17, "        thrust_vac_N: 0"}})), kFile, 17,
-              "vehicle.stages[0].engine.thrust_vac_N", {"must be > 0"});
+              "vehicle.stages[0].engine.thrust_vac_N", {"must be in (0, 1000000000]"});
 }
 
 TEST(ScenarioLoaderRange, BySetOnShippedText) {
@@ -393,8 +393,9 @@ TEST(ScenarioLoaderRange, BySetOnShippedText) {
     std::string set, key, rule;
   };
   const std::vector<Case> cases = {
-      {"vehicle.stages[0].dry.mass_kg=-14000", "vehicle.stages[0].dry.mass_kg", "must be > 0"},
-      {"vehicle.stages[1].propellant.mass_kg=-1", "vehicle.stages[1].propellant.mass_kg", "must be >= 0"},
+      {"vehicle.stages[0].dry.mass_kg=-14000", "vehicle.stages[0].dry.mass_kg", "must be in (0, 10000000]"},
+      {"vehicle.stages[0].dry.mass_kg=20000000", "vehicle.stages[0].dry.mass_kg", "must be in (0, 10000000]"},
+      {"vehicle.stages[1].propellant.mass_kg=-1", "vehicle.stages[1].propellant.mass_kg", "must be in [0, 10000000]"},
       {"initial.euler_deg.pitch=90.5", "initial.euler_deg.pitch", "must be in [-90, 90]"},
       {"initial.lon_deg=400", "initial.lon_deg", "must be in [-180, 360]"},
       {"integrator.rel_tol=0.5", "integrator.rel_tol", "must be in [1e-14, 0.01]"},
@@ -408,7 +409,7 @@ TEST(ScenarioLoaderRange, BySetOnShippedText) {
       {"guidance.weaves[0].amplitude_deg=50", "guidance.weaves[0].amplitude_deg", "must be in [0, 45]"},
       {"seed=-1", "seed", "must be in [0, 2000000000]"},
       {"tick_rate_hz=0.5", "tick_rate_hz", "must be in [1, 10000]"},
-      {"vehicle.stages[0].aero.reference_area_m2=0", "vehicle.stages[0].aero.reference_area_m2", "must be > 0"},
+      {"vehicle.stages[0].aero.reference_area_m2=0", "vehicle.stages[0].aero.reference_area_m2", "must be in (0, 1000]"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.set);
@@ -667,7 +668,7 @@ TEST(ScenarioLoaderFile, ErrorNamesThePath) {
     LoadScenarioFile(path);
     FAIL() << "accepted";
   } catch (const InputError& e) {
-    ExpectError(e, path, 12, "vehicle.stages[0].dry.mass_kg", {"must be > 0", "-5"});
+    ExpectError(e, path, 12, "vehicle.stages[0].dry.mass_kg", {"must be in (0, 10000000]", "-5"});
   }
   std::remove(path.c_str());
 }

@@ -225,7 +225,7 @@ TEST(MassTableLoaderReject, ColumnLengthMismatch) {
 }
 
 TEST(MassTableLoaderReject, NonPositiveMass) {
-  ExpectError(Reject(Doc({{14, "        mass_kg: [150, 125, 0]"}})), 14, kTable + ".mass_kg[2]", {"must be > 0"});
+  ExpectError(Reject(Doc({{14, "        mass_kg: [150, 125, 0]"}})), 14, kTable + ".mass_kg[2]", {"must be in (0, 10000000]"});
 }
 
 TEST(MassTableLoaderReject, MassIncreasingAsPropellantIsConsumed) {
