@@ -140,6 +140,8 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario,
                   "Scenario file, or the name of a shipped scenario (default: paper_accel_step)");
   run->add_option("--out", out_dir, "Output directory (default: runs/<scenario name>/)");
+  bool quiet = false;
+  run->add_flag("--quiet", quiet, "Print only the one-line result, not the run digest");
   run->add_option("--seed", seed, "Random seed (overrides the scenario's)")->check(CLI::Range(0LL, 2000000000LL));
   run->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
       ->allow_extra_args(false)
@@ -186,7 +188,7 @@ int main(int argc, char** argv) {
   auto* montecarlo = app.add_subcommand(
       "montecarlo", "Run a Monte Carlo campaign: many flights, FDI configurations compared side by side");
   montecarlo->add_option("campaign", mc.campaign, "Campaign file (YAML)")->required();
-  montecarlo->add_option("--runs", mc.runs, "Number of runs (default: the campaign's)")->check(CLI::PositiveNumber);
+  montecarlo->add_option("--runs", mc.runs, "Number of runs (default: the campaign's)")->check(CLI::Range(1L, 1000000L));
   montecarlo->add_option("--jobs", mc.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   montecarlo->add_option("--out", mc.out_dir, "Output directory (default: runs/<campaign name>/)");
   montecarlo->add_flag("--resume", mc.resume, "Complete an interrupted campaign in --out");
@@ -280,6 +282,7 @@ int main(int argc, char** argv) {
     std::printf("%s: %.1f s flown in %.3f s wall (%.0fx real time); outputs in %s\n",
                 s.name.c_str(), r.sim_time_s, r.wall_time_s,
                 r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, out_dir.c_str());
+    if (!quiet) std::fputs(r.digest.c_str(), stdout);
     return 0;
   } catch (const rocketsim::output::OutputError& e) {
     std::cerr << "rocketsim: error: " << e.what() << "\n";

@@ -576,9 +576,14 @@ YAML::Node ResolveBase(const Node& root, const std::string& file, int depth) {
 Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
                                const std::vector<std::string>& overrides) {
   Node root = Node::Parse(text, file);
+  // A file with base: but no name of its own is named after itself (its file stem), not
+  // after its base: otherwise it would write into the base's runs/<name>/ directory.
+  bool named_here = root.Has("name") || !root.Has("base") || file.rfind("embedded:", 0) == 0;
+  for (const auto& o : overrides) named_here = named_here || o.rfind("name=", 0) == 0;
   if (root.Has("base") || !overrides.empty()) {
     YAML::Node raw = ResolveBase(root, file, 0);
     for (const auto& o : overrides) ApplyOverride(raw, o);
+    if (!named_here) raw["name"] = std::filesystem::path(file).stem().string();
     root = Node(raw, file, "");
   }
   Scenario s;

@@ -222,6 +222,40 @@ struct FlightExtremes {
   }
 };
 
+// The run digest (RunResult::digest) from the summary.
+std::string Digest(const json& s) {
+  std::string d;
+  char line[256];
+  const json& f = s["final_state"];
+  const std::string by = s["terminated_by"].get<std::string>();
+  std::snprintf(line, sizeof line, "  ended: %s at t = %.2f s, altitude %.1f km, speed %.1f m/s (inertial %.1f m/s)\n",
+                by == "impact" ? "ground impact" : by == "duration" ? "end of the flight time" : by.c_str(),
+                f["t_s"].get<double>(), f["alt_m"].get<double>() / 1000.0, f["speed_m_s"].get<double>(),
+                f["inertial_speed_m_s"].get<double>());
+  d += line;
+  std::string staging, fdi;
+  for (const auto& e : s["events"]) {
+    const std::string type = e["event"].get<std::string>();
+    const std::string detail = e["detail"].get<std::string>();
+    std::snprintf(line, sizeof line, "%s%s%s at %.2f s", type.c_str(), detail.empty() ? "" : " ", detail.c_str(),
+                  e["t_s"].get<double>());
+    if (type == "ignition" || type == "burnout" || type == "separation" || type == "apogee") {
+      staging += (staging.empty() ? "" : ", ") + std::string(line);
+    } else if (type.rfind("fdi_", 0) == 0 || type.rfind("fault_", 0) == 0) {
+      fdi += "    " + std::string(line) + "\n";
+    }
+  }
+  if (!staging.empty()) d += "  events: " + staging + "\n";
+  if (!fdi.empty()) d += "  faults and FDI:\n" + fdi;
+  if (s.contains("navigation")) {
+    const json& e = s["navigation"]["end_error"];
+    std::snprintf(line, sizeof line, "  navigation error at the end: %.2f m, %.4f m/s, %.5f deg\n",
+                  e["position_m"].get<double>(), e["velocity_m_s"].get<double>(), e["attitude_deg"].get<double>());
+    d += line;
+  }
+  return d;
+}
+
 bool AllFinite(const double* y, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(y[i])) return false;
@@ -423,6 +457,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                            {"nonlinear_iterations", st.nonlin_iters},
                            {"nonlinear_convergence_failures", st.nonlin_conv_fails},
                            {"root_function_evals", st.root_evals}};
+  result.digest = Digest(summary);
   summary_file.Write(summary);
   return result;
 }

@@ -25,6 +25,9 @@ struct RunResult {
   double wall_time_s = 0.0;
   long ticks = 0;
   long rhs_evals = 0;
+  // A few lines on what happened: how the flight ended, the staging events, FDI alarms and
+  // isolations with times and sensors, the navigation error at the end.
+  std::string digest;
 };
 
 // Runs the flight. Input errors are expected to have been caught by the loader; a runtime

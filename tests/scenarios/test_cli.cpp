@@ -387,3 +387,40 @@ TEST_F(Cli, RuntimeFailureExits3AndKeepsOutputs) {
 }
 
 }  // namespace
+
+namespace {
+
+// The run digest: how the flight ended, its events, the faults and FDI decisions with times
+// and sensors, the navigation error; --quiet leaves only the one-line result.
+TEST_F(Cli, RunPrintsADigestUnlessQuiet) {
+  const Result r = Run("run paper_accel_step --set duration_s=40 --set fdi.csv=false --out d");
+  ASSERT_EQ(r.status, 0) << Describe(r);
+  EXPECT_NE(r.out.find("  ended: end of the flight time at t = 40.00 s"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.out.find("  events: ignition stage1 at 0.00 s"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.out.find("fault_start accel 1 step at 30.00 s"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.out.find("fdi_isolation accel sensor 1 at 30.00 s"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.out.find("  navigation error at the end: "), std::string::npos) << Describe(r);
+  const Result q = Run("run paper_accel_step --set duration_s=2 --set fdi.csv=false --out q --quiet");
+  ASSERT_EQ(q.status, 0) << Describe(q);
+  EXPECT_EQ(Lines(q.out).size(), 1u) << Describe(q);
+}
+
+// A file with base: and no name of its own is named after itself, so it does not write into
+// the base's runs/<name>/; a name given by --set still wins.
+TEST_F(Cli, BaseFileWithoutNameTakesItsStem) {
+  Write("my_variant.yaml", "base: nesc_01\nduration_s: 1\n");
+  const Result r = Run("run my_variant.yaml");
+  ASSERT_EQ(r.status, 0) << Describe(r);
+  EXPECT_TRUE(fs::exists(dir_ / "runs" / "my_variant" / "summary.json")) << Describe(r);
+  EXPECT_FALSE(fs::exists(dir_ / "runs" / "nesc_01"));
+  const Result c = Run("check my_variant.yaml --set name=other");
+  EXPECT_NE(c.out.find("scenario 'other'"), std::string::npos) << Describe(c);
+}
+
+TEST_F(Cli, RunCountOutOfRangeSaysTheRange) {
+  const Result r = Run("montecarlo fdi_rates --runs 0");
+  EXPECT_EQ(r.status, 2) << Describe(r);
+  EXPECT_NE(r.err.find("not in range 1 to 1000000"), std::string::npos) << Describe(r);
+}
+
+}  // namespace
