@@ -21,11 +21,16 @@ constexpr std::size_t kMaxChars = 32;
 }  // namespace
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns,
-                     std::size_t rows_per_block)
+                     std::size_t rows_per_block, const std::string& comment)
     : n_(columns.size()), rows_per_block_(std::max<std::size_t>(rows_per_block, 1)), path_(path) {
   f_ = std::fopen(path.c_str(), "w+");  // readable too: a failure cuts it back to its last row
   if (f_ == nullptr) throw OutputError("cannot write '" + path + "': " + std::strerror(errno));
   std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);
+  if (!comment.empty()) {
+    std::fputs("# ", f_);
+    std::fputs(comment.c_str(), f_);
+    std::fputc('\n', f_);
+  }
   for (std::size_t i = 0; i < n_; ++i) {
     std::fputs(columns[i].c_str(), f_);
     std::fputc(i + 1 < n_ ? ',' : '\n', f_);

@@ -1,4 +1,5 @@
-// A numeric CSV file with a header row, written in the background.
+// A numeric CSV file with a header row (after an optional '#' comment line), written in the
+// background.
 //
 // Row() only copies the values into a block of rows; a full block goes to a writer thread
 // that formats it (the shortest text that reads back to the same double, std::to_chars;
@@ -32,9 +33,10 @@ class OutputError : public std::runtime_error {
 
 class CsvWriter {
  public:
-  // rows_per_block: rows handed to the writer thread at a time.
+  // rows_per_block: rows handed to the writer thread at a time. A non-empty comment is
+  // written as the first line, after "# " (the run id, output/run_id.h), before the header.
   CsvWriter(const std::string& path, const std::vector<std::string>& columns,
-            std::size_t rows_per_block = 512);
+            std::size_t rows_per_block = 512, const std::string& comment = "");
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -38,7 +39,8 @@ std::string CsvEscape(const std::string& s) {
 }
 }  // namespace
 
-EventWriter::EventWriter(const std::string& path) : f_(Open(path)) {
+EventWriter::EventWriter(const std::string& path, const std::string& comment) : f_(Open(path)) {
+  if (!comment.empty()) std::fprintf(f_, "# %s\n", comment.c_str());
   std::fputs("t_s,event,detail\n", f_);
   std::fflush(f_);
 }
@@ -54,9 +56,14 @@ void EventWriter::Write(double t_s, const std::string& event, const std::string&
   }
 }
 
-KmlWriter::KmlWriter(const std::string& path, const std::string& name) : f_(Open(path)) {
+KmlWriter::KmlWriter(const std::string& path, const std::string& name, const std::string& comment)
+    : f_(Open(path)) {
+  std::fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", f_);
+  // "--" cannot occur inside an XML comment; the run id line never holds it but a name might.
+  std::string c = comment;
+  for (std::size_t i; (i = c.find("--")) != std::string::npos;) c.replace(i, 2, "- -");
+  if (!c.empty()) std::fprintf(f_, "<!-- %s -->\n", XmlEscape(c).c_str());
   std::fprintf(f_,
-               "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>%s</name>\n"
                "<Style id=\"track\"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle>"
                "</Style>\n<Placemark>\n<name>%s trajectory</name>\n<styleUrl>#track</styleUrl>\n"
@@ -109,9 +116,27 @@ ReservedJsonFile::~ReservedJsonFile() {
   std::remove(tmp_.c_str());
 }
 
-void ReservedJsonFile::Write(const nlohmann::json& j) {
+namespace {
+std::string DumpWithKeysFirst(const nlohmann::json& j, const std::vector<std::string>& first) {
+  constexpr auto kReplace = nlohmann::json::error_handler_t::replace;
+  if (first.empty() || !j.is_object()) return j.dump(2, ' ', false, kReplace);
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  const auto put = [&](const std::string& k, const nlohmann::json& v) {
+    o[k] = nlohmann::ordered_json::parse(v.dump(-1, ' ', false, kReplace));
+  };
+  for (const auto& k : first) {
+    if (j.contains(k)) put(k, j.at(k));
+  }
+  for (const auto& [k, v] : j.items()) {
+    if (std::find(first.begin(), first.end(), k) == first.end()) put(k, v);
+  }
+  return o.dump(2, ' ', false, kReplace);
+}
+}  // namespace
+
+void ReservedJsonFile::Write(const nlohmann::json& j, const std::vector<std::string>& first_keys) {
   if (f_ == nullptr) throw OutputError("'" + path_ + "' was written already");
-  const std::string text = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  const std::string text = DumpWithKeysFirst(j, first_keys) + "\n";
   // Over the reserved spaces from the start (no new blocks while the text fits), then cut.
   bool ok = std::fseek(f_, 0, SEEK_SET) == 0 && std::fwrite(text.data(), 1, text.size(), f_) == text.size() &&
             std::fflush(f_) == 0 && ftruncate(fileno(f_), static_cast<off_t>(text.size())) == 0;
@@ -140,15 +165,25 @@ void WriteJsonFile(const std::string& path, const nlohmann::json& j) {
 }
 
 std::vector<std::string> RemoveRunFiles(const std::string& dir) {
-  static const char* const kFiles[] = {
-      "trajectory.csv", "events.csv", "summary.json", "summary.json.tmp", "trajectory.kml",
-      "navigation.csv", "imu.csv", "fdi_gyro.csv", "fdi_accel.csv", "plots/trajectory.png",
-      "plots/fdi_gyro_detection.png", "plots/fdi_gyro_isolation.png", "plots/fdi_gyro_parity.png",
-      "plots/fdi_accel_detection.png", "plots/fdi_accel_isolation.png", "plots/fdi_accel_parity.png"};
+  std::vector<std::string> files = {"trajectory.csv", "events.csv",  "summary.json",  "summary.json.tmp",
+                                    "trajectory.kml", "navigation.csv", "imu.csv", "fdi_gyro.csv",
+                                    "fdi_accel.csv"};
+  // The plot scripts' figures: plots/trajectory*.png and plots/fdi_*.png.
+  std::error_code ec;
+  const std::filesystem::path plots = std::filesystem::path(dir) / "plots";
+  if (std::filesystem::is_directory(plots, ec)) {
+    std::vector<std::string> figures;
+    for (const auto& e : std::filesystem::directory_iterator(plots, ec)) {
+      const std::string n = e.path().filename().string();
+      const bool png = n.size() > 4 && n.compare(n.size() - 4, 4, ".png") == 0;
+      if (png && (n.rfind("trajectory", 0) == 0 || n.rfind("fdi_", 0) == 0)) figures.push_back("plots/" + n);
+    }
+    std::sort(figures.begin(), figures.end());
+    files.insert(files.end(), figures.begin(), figures.end());
+  }
   std::vector<std::string> removed;
-  for (const char* f : kFiles) {
+  for (const std::string& f : files) {
     const std::filesystem::path p = std::filesystem::path(dir) / f;
-    std::error_code ec;
     if (!std::filesystem::is_regular_file(p, ec)) continue;
     if (!std::filesystem::remove(p, ec) || ec) {
       throw OutputError("cannot remove '" + p.string() + "' left by an earlier run: " + ec.message());

@@ -14,10 +14,11 @@
 
 namespace rocketsim::output {
 
-// events.csv: t_s,event,detail (one row per discrete event, flushed at once).
+// events.csv: t_s,event,detail (one row per discrete event, flushed at once), after a
+// "# " comment line when `comment` is not empty.
 class EventWriter {
  public:
-  explicit EventWriter(const std::string& path);
+  explicit EventWriter(const std::string& path, const std::string& comment = "");
   ~EventWriter();
   EventWriter(const EventWriter&) = delete;
   EventWriter& operator=(const EventWriter&) = delete;
@@ -27,10 +28,11 @@ class EventWriter {
   std::FILE* f_ = nullptr;
 };
 
-// A KML document with the trajectory as one absolute-altitude LineString for Google Earth.
+// A KML document with the trajectory as one absolute-altitude LineString for Google Earth;
+// a non-empty `comment` goes into an XML comment after the declaration.
 class KmlWriter {
  public:
-  KmlWriter(const std::string& path, const std::string& name);
+  KmlWriter(const std::string& path, const std::string& name, const std::string& comment = "");
   ~KmlWriter();  // closes the document
   KmlWriter(const KmlWriter&) = delete;
   KmlWriter& operator=(const KmlWriter&) = delete;
@@ -51,7 +53,9 @@ class ReservedJsonFile {
   ~ReservedJsonFile();
   ReservedJsonFile(const ReservedJsonFile&) = delete;
   ReservedJsonFile& operator=(const ReservedJsonFile&) = delete;
-  void Write(const nlohmann::json& j);  // once; throws OutputError
+  // Once; throws OutputError. The keys in first_keys (those present) come first, in that
+  // order, the others after them in sorted order.
+  void Write(const nlohmann::json& j, const std::vector<std::string>& first_keys = {});
 
  private:
   std::string path_, tmp_;
@@ -62,8 +66,9 @@ class ReservedJsonFile {
 void WriteJsonFile(const std::string& path, const nlohmann::json& j);
 
 // Removes the files a run or `rocketsim plot` writes (trajectory.csv, summary.json,
-// plots/trajectory.png, ...) from dir, so that a run into a reused directory never leaves an
-// earlier run's files beside its own. Other files are left alone. Returns the names removed.
+// plots/trajectory.png, plots/fdi_*.png, ...) from dir, so that a run into a reused directory
+// never leaves an earlier run's files beside its own. Other files are left alone (in plots/,
+// only trajectory*.png and fdi_*.png go). Returns the names removed, relative to dir.
 std::vector<std::string> RemoveRunFiles(const std::string& dir);
 
 // Creates the directory (and parents). Throws OutputError.

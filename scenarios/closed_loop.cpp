@@ -104,7 +104,7 @@ nlohmann::json NavErrorJson(const NavError& e) {
           {"attitude_body_deg", v(e.attitude_rad, dynamics::kRadToDeg)}};
 }
 
-ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir)
+ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir, const std::string& file_comment)
     : s_(s),
       truth_(s.truth),
       guidance_(s.guidance),
@@ -121,8 +121,8 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir)
   auto csv = [&](sensors::SensorKind kind) {
     return s.fdi_csv && !fdi_csv_dir.empty() ? fdi_csv_dir + "/fdi_" + sensors::ToString(kind) + ".csv" : "";
   };
-  fdi_gyro_ = MakeMonitor(sensors::SensorKind::Gyro, s.fdi_gyro, csv(sensors::SensorKind::Gyro));
-  fdi_accel_ = MakeMonitor(sensors::SensorKind::Accel, s.fdi_accel, csv(sensors::SensorKind::Accel));
+  fdi_gyro_ = MakeMonitor(sensors::SensorKind::Gyro, s.fdi_gyro, csv(sensors::SensorKind::Gyro), file_comment);
+  fdi_accel_ = MakeMonitor(sensors::SensorKind::Accel, s.fdi_accel, csv(sensors::SensorKind::Accel), file_comment);
   ls_gyro_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Gyro));
   ls_accel_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Accel));
 
@@ -150,10 +150,11 @@ void ClosedLoop::AddMonitors(const std::vector<Scenario::FdiChannelSpec>& gyro,
 }
 
 std::unique_ptr<FdiMonitor> ClosedLoop::MakeMonitor(sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec,
-                                                    const std::string& csv_path) const {
+                                                    const std::string& csv_path,
+                                                    const std::string& csv_comment) const {
   if (!spec.enabled) return nullptr;
   return std::make_unique<FdiMonitor>(kind, MakeChannelConfig(spec.config, kind, *imu_, *s_.imu), s_.imu->faults,
-                                      csv_path);
+                                      csv_path, csv_comment);
 }
 
 gnc::FlightState ClosedLoop::FeedbackState() const {

@@ -58,7 +58,8 @@ nlohmann::json NavErrorJson(const NavError& e);
 class ClosedLoop {
  public:
   // fdi_csv_dir: where the FDI monitors write fdi_<channel>.csv (empty: no CSV).
-  explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "");
+  // file_comment: the first line of those files, after "# " (the run id; empty: none).
+  explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "", const std::string& file_comment = "");
   ~ClosedLoop();
 
   // The truth's outputs at the current tick, evaluated on first use after each Step() and
@@ -130,7 +131,7 @@ class ClosedLoop {
   gnc::FlightState FeedbackState() const;
   // An FDI monitor of the IMU's channel `kind` (null when the spec is disabled).
   std::unique_ptr<FdiMonitor> MakeMonitor(sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec,
-                                          const std::string& csv_path) const;
+                                          const std::string& csv_path, const std::string& csv_comment = "") const;
 
   const Scenario& s_;
   dynamics::TruthSimulation truth_;

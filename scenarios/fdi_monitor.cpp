@@ -44,7 +44,8 @@ bool FdiMonitor::Persistence::Push(bool exceed, int m, int n) {
 }
 
 FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& config,
-                       const std::vector<sensors::FaultSpec>& faults, const std::string& csv_path)
+                       const std::vector<sensors::FaultSpec>& faults, const std::string& csv_path,
+                       const std::string& csv_comment)
     : kind_(kind), name_(sensors::ToString(kind)), channel_(config),
       first_onset_s_(std::numeric_limits<double>::infinity()) {
   for (std::size_t i = 0; i < faults.size(); ++i) {
@@ -68,7 +69,7 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
                           "w_ls_x", "w_ls_y", "w_ls_z"}) {
       cols.emplace_back(c);
     }
-    csv_ = std::make_unique<output::CsvWriter>(csv_path, cols);
+    csv_ = std::make_unique<output::CsvWriter>(csv_path, cols, 512, csv_comment);
     row_.reserve(cols.size());
   }
 }

@@ -25,9 +25,10 @@ namespace rocketsim::scenarios {
 class FdiMonitor {
  public:
   // faults: all faults of the run (those of other channels are ignored); csv_path empty:
-  // no CSV.
+  // no CSV; csv_comment: the CSV's first line, after "# " (empty: none).
   FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& config,
-             const std::vector<sensors::FaultSpec>& faults, const std::string& csv_path);
+             const std::vector<sensors::FaultSpec>& faults, const std::string& csv_path,
+             const std::string& csv_comment = "");
 
   // One tick: z the sensor outputs, regressor the external w_hat / f_hat when the channel's
   // source is truth or model (ignored, may be null, for ls).

@@ -269,29 +269,36 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   output::CreateDirectories(options.out_dir);
-  output::RemoveRunFiles(options.out_dir);
+  result.removed_files = output::RemoveRunFiles(options.out_dir);
+  result.run_id = output::RunId::Start(s.name, s.seed, s.resolved_json);
+  const std::string id_line = result.run_id.Line();
   // Taken first, so that a run that fills the disk can still say so (summaries are about
   // 10 kB; a larger one is written without the reservation's guarantee).
   output::ReservedJsonFile summary_file(options.out_dir + "/summary.json", 128 * 1024);
   const std::string dir = options.out_dir + "/";
-  ClosedLoop loop(s, options.out_dir);
+  ClosedLoop loop(s, options.out_dir, id_line);
   const dynamics::TruthSimulation& truth = loop.truth();
-  output::CsvWriter traj(dir + "trajectory.csv", TrajectoryColumns());
-  output::EventWriter events_out(dir + "events.csv");
+  std::unique_ptr<output::CsvWriter> traj;
+  if (s.output.trajectory) {
+    traj = std::make_unique<output::CsvWriter>(dir + "trajectory.csv", TrajectoryColumns(), 512, id_line);
+  }
+  std::unique_ptr<output::EventWriter> events_out;
+  if (s.output.events) events_out = std::make_unique<output::EventWriter>(dir + "events.csv", id_line);
   std::unique_ptr<output::KmlWriter> kml;
-  if (s.output.kml) kml = std::make_unique<output::KmlWriter>(dir + "trajectory.kml", s.name);
+  if (s.output.kml) kml = std::make_unique<output::KmlWriter>(dir + "trajectory.kml", s.name, id_line);
   const sensors::Imu* imu = loop.imu();
   std::unique_ptr<output::CsvWriter> imu_csv;
   std::vector<double> imu_row;
-  if (imu && s.imu_csv) imu_csv = std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu));
+  if (imu && s.imu_csv) imu_csv = std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu), 512, id_line);
   FdiMonitor* fdi_gyro = loop.fdi_gyro();
   FdiMonitor* fdi_accel = loop.fdi_accel();
   std::unique_ptr<output::CsvWriter> nav_csv;
   std::vector<double> nav_row;
   if (loop.navigator() && s.navigation_csv) {
-    nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns());
+    nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns(), 512, id_line);
   }
   json summary;
+  summary["run"] = result.run_id.Json();
   summary["scenario"] = s.name;
   summary["source"] = s.source;
   summary["seed"] = s.seed;
@@ -320,8 +327,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   bool failed = false;
 
   auto record = [&](const ModelOutputs& o) {
-    TrajectoryRow(o, &row);
-    traj.Row(row);
+    if (traj) {
+      TrajectoryRow(o, &row);
+      traj->Row(row);
+    }
     if (nav_csv) {
       NavigationRow(loop, &nav_row);
       nav_csv->Row(nav_row);
@@ -330,7 +339,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   };
   auto write_events = [&]() {
     for (const auto& e : new_events) {
-      events_out.Write(e.t_s, e.type, e.detail);
+      if (events_out) events_out->Write(e.t_s, e.type, e.detail);
       events.push_back({{"t_s", e.t_s}, {"event", e.type}, {"detail", e.detail}});
     }
     new_events.clear();
@@ -394,7 +403,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       failed = true;
     }
   };
-  flush([&] { traj.Flush(); });
+  if (traj) flush([&] { traj->Flush(); });
   if (nav_csv) flush([&] { nav_csv->Flush(); });
   if (imu_csv) flush([&] { imu_csv->Flush(); });
   if (fdi_gyro) flush([&] { fdi_gyro->Flush(); });
@@ -458,7 +467,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                            {"nonlinear_convergence_failures", st.nonlin_conv_fails},
                            {"root_function_evals", st.root_evals}};
   result.digest = Digest(summary);
-  summary_file.Write(summary);
+  summary_file.Write(summary, {"run", "status", "failure", "interrupted_at_s", "scenario", "source", "seed",
+                               "terminated_by", "duration_s", "sim_time_s", "final_state"});
   return result;
 }
 

@@ -5,6 +5,9 @@
 #include <atomic>
 #include <string>
 
+#include <vector>
+
+#include "output/run_id.h"
 #include "scenarios/scenario.h"
 
 namespace rocketsim::scenarios {
@@ -28,6 +31,10 @@ struct RunResult {
   // A few lines on what happened: how the flight ended, the staging events, FDI alarms and
   // isolations with times and sensors, the navigation error at the end.
   std::string digest;
+  output::RunId run_id;
+  // rocketsim's own files of an earlier run that were removed from the output directory
+  // before this run wrote its own (relative to it).
+  std::vector<std::string> removed_files;
 };
 
 // Runs the flight. Input errors are expected to have been caught by the loader; a runtime

@@ -30,12 +30,14 @@ and prints a table to stdout, one row per run, channel and fault of that channel
 A channel without a fault gets one row with "-" in the fault columns. After the table,
 after one blank line, the paths of the PNGs written, one a line.
 
-Every RUN_DIR must exist and hold summary.json (what `rocketsim run` writes).
+Every RUN_DIR must exist and hold summary.json (what `rocketsim run` writes), and every
+file in it must carry the run id of that summary.json (the run_id= of its first comment
+line): a directory that mixes files of different runs is refused.
 Standard library + numpy + matplotlib (Agg) only.
 
 Exit status: 0 all figures written; 1 some figure could not be written (reason on
-stderr); 2 bad arguments, a missing run directory or summary.json, no FDI file in any run,
-or matplotlib/numpy unavailable (one line on stderr, nothing written).
+stderr); 2 bad arguments, a missing run directory or summary.json, files of different runs in one
+directory, no FDI file in any run, or matplotlib/numpy unavailable (one line on stderr, nothing written).
 """
 
 import argparse
@@ -88,12 +90,53 @@ def _to_float(s):
         return math.nan
 
 
+RUN_FILES = ("trajectory.csv", "events.csv", "navigation.csv", "imu.csv", "fdi_gyro.csv",
+             "fdi_accel.csv", "trajectory.kml")
+
+
+def file_run_id(path):
+    """The run_id= of a file's comment line (the first line, or the second of a KML file),
+    or None when it has none."""
+    with open(path, "rb") as f:
+        head = [f.readline(4096).decode("utf-8", "replace") for _ in range(2)]
+    for line in head:
+        if line.startswith("#") or line.startswith("<!--"):
+            for tok in line.split():
+                if tok.startswith("run_id="):
+                    return tok[len("run_id="):]
+    return None
+
+
+def check_run_ids(run_dir, summary):
+    """Fails (exit 2) when a file of run_dir comes from another run than its summary.json."""
+    run = summary.get("run") if isinstance(summary.get("run"), dict) else {}
+    expected = run.get("id")
+    for name in RUN_FILES:
+        path = os.path.join(run_dir, name)
+        if not os.path.isfile(path):
+            continue
+        rid = file_run_id(path)
+        if rid != expected:
+            fail("%s: run id %s, but summary.json has %s: %s mixes files of different runs "
+                 "(fly the run again into an empty directory)"
+                 % (path, rid or "(none)", expected or "(none)", run_dir))
+
+
+def next_row(reader):
+    """The next row that is not a '#' comment line."""
+    for r in reader:
+        if not (r and r[0].startswith("#")):
+            return r
+    raise StopIteration
+
+
 def read_numeric_csv(path, np):
-    """{column: numpy array}; 'nan'/empty -> NaN; rows with a wrong field count dropped."""
+    """{column: numpy array}; 'nan'/empty -> NaN; rows with a wrong field count dropped;
+    '#' comment lines (the run id) skipped."""
     with open(path, newline="") as f:
         reader = csv.reader(f)
         try:
-            header = [h.strip() for h in next(reader)]
+            header = [h.strip() for h in next_row(reader)]
         except StopIteration:
             raise RunError("%s is empty" % path)
         n = len(header)
@@ -107,7 +150,7 @@ def read_numeric_csv(path, np):
             pass
         f.seek(0)
         reader = csv.reader(f)
-        next(reader)
+        next_row(reader)
         rows = [r for r in reader if len(r) == n]
     if not rows:
         data = np.empty((0, n))
@@ -122,8 +165,11 @@ def read_events(path):
         return events
     with open(path, newline="") as f:
         reader = csv.reader(f)
-        next(reader, None)
         for r in reader:
+            if r and r[0].startswith("#"):
+                continue
+            if r[:1] == ["t_s"]:
+                continue
             if len(r) >= 2:
                 t = _to_float(r[0])
                 if math.isfinite(t):
@@ -501,6 +547,8 @@ def main(argv=None):
         if not os.path.isfile(os.path.join(d, "summary.json")):
             fail("no summary.json in %s (not a rocketsim run directory?)" % d)
     summaries = [read_summary(os.path.join(d, "summary.json")) for d in args.run_dirs]
+    for d, s in zip(args.run_dirs, summaries):
+        check_run_ids(d, s)
     present = [c for c in CHANNELS
                if any(os.path.isfile(os.path.join(d, "fdi_%s.csv" % c)) for d in args.run_dirs)]
     if not present:

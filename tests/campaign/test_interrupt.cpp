@@ -41,7 +41,8 @@ void ExpectWholeRows(const std::string& path) {
   EXPECT_EQ(t.back(), '\n') << path << " ends mid-row";
   std::istringstream in(t);
   std::string line;
-  std::getline(in, line);
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {  // the run id comment line
+  }
   const auto fields = std::count(line.begin(), line.end(), ',');
   long n = 0;
   while (std::getline(in, line)) {

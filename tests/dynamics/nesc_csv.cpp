@@ -34,13 +34,18 @@ CsvColumns ReadCsv(const std::string& path) {
   csv.path = path;
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file");
+  std::size_t line_no = 1;
+  // rocketsim's own files start with a "# rocketsim run_id=..." comment line.
+  while (line.rfind('#', 0) == 0) {
+    if (!std::getline(in, line)) throw std::runtime_error(path + ": no header after the comment lines");
+    ++line_no;
+  }
   const std::vector<std::string> names = Split(line);
   std::vector<std::vector<double>*> slots;  // nullptr for a repeated name (ignored)
   for (const auto& n : names) {
     auto [it, inserted] = csv.columns.try_emplace(n);
     slots.push_back(inserted ? &it->second : nullptr);
   }
-  std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line == "\r") continue;

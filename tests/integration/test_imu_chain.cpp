@@ -28,7 +28,8 @@ std::string ReadFile(const std::string& path) {
 std::vector<std::vector<double>> ReadCsv(const std::string& path, std::vector<std::string>* header) {
   std::ifstream in(path);
   std::string line;
-  std::getline(in, line);
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {  // the run id comment line
+  }
   header->clear();
   std::stringstream hs(line);
   for (std::string c; std::getline(hs, c, ',');) header->push_back(c);
@@ -64,8 +65,11 @@ TEST(ImuChain, SameSeedByteIdenticalOtherSeedDiffers) {
   const std::string b = ReadFile(RunFlight(with_seed(7), "b") + "/imu.csv");
   const std::string c = ReadFile(RunFlight(with_seed(8), "c") + "/imu.csv");
   ASSERT_GT(a.size(), 10000u);
-  EXPECT_EQ(a, b);
-  EXPECT_NE(a, c);
+  // Byte-identical after the first line, the run id (which holds the start time).
+  const auto body = [](const std::string& t) { return t.substr(t.find('\n') + 1); };
+  ASSERT_EQ(a.rfind("# rocketsim run_id=", 0), 0u);
+  EXPECT_EQ(body(a), body(b));
+  EXPECT_NE(body(a), body(c));
 }
 
 TEST(ImuChain, IdealSensorsReproduceHTimesTruth) {

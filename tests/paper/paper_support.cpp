@@ -35,7 +35,8 @@ Csv ReadCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) return c;
   std::string line;
-  std::getline(in, line);
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {  // the run id comment line
+  }
   std::stringstream hs(line);
   for (std::string h; std::getline(hs, h, ',');) {
     c.index[h] = static_cast<int>(c.header.size());

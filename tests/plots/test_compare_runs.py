@@ -283,6 +283,32 @@ class CompareRunsTest(unittest.TestCase):
         self.assert_one_line_error(r, "fdi_gyro.csv")
         self.assertFalse(os.path.exists(os.path.join(d, "compare")))
 
+    def test_files_of_another_run_are_refused(self):
+        d, _, _ = self.make_run("mixed", detected=30.0)
+        with open(os.path.join(d, "summary.json")) as f:
+            s = json.load(f)
+        s["run"] = {"id": "0123456789abcdef"}
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(s, f)
+        for name in ("events.csv",):
+            p = os.path.join(d, name)
+            with open(p) as f:
+                t = f.read()
+            with open(p, "w") as f:
+                f.write("# rocketsim run_id=0123456789abcdef\n" + t)
+        path = os.path.join(d, "fdi_accel.csv")
+        with open(path) as f:
+            text = f.read()
+        with open(path, "w") as f:
+            f.write("# rocketsim run_id=fedcba9876543210 scenario=synthetic_step seed=1\n" + text)
+        r = run_script([d])
+        self.assert_one_line_error(r, "fdi_accel.csv: run id fedcba9876543210, but summary.json has 0123456789abcdef")
+        # The same id everywhere: accepted, and the comment line is not read as the header.
+        with open(path, "w") as f:
+            f.write("# rocketsim run_id=0123456789abcdef scenario=synthetic_step seed=1\n" + text)
+        r = run_script([d, "--out", os.path.join(self.tmp, "mixed_ok")])
+        self.assertEqual(r.returncode, 0, r.stderr)
+
     def test_missing_matplotlib(self):
         d, _, _ = self.make_run("nompl", ONSET + 0.1)
         fake = os.path.join(self.tmp, "fake_site")
