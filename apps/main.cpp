@@ -1,16 +1,16 @@
 // rocketsim command line.
-//   rocketsim run [SCENARIO] [--out DIR] [--seed N] [--set key.path=value ...]
-//   rocketsim check SCENARIO [--set ...]
+//   rocketsim run [SCENARIO] [--out DIR] [--seed N] [--set key.path=value ...] [--outputs LIST] [--quiet]
+//   rocketsim check SCENARIO|CAMPAIGN [--set ...] [--print]
 //   rocketsim list
+//   rocketsim reference
 //   rocketsim plot RUN_DIR [--out DIR]
 //   rocketsim compare RUN_DIR... [--out DIR] [--raw] [--tmin T] [--tmax T]
 //   rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]
-//   rocketsim run --campaign CAMPAIGN --index I [--out DIR]
+//   rocketsim run --campaign CAMPAIGN --index I [--set ...] [--out DIR]
 // Exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure (outputs kept,
 // summary.json marked failed).
 #include <CLI/CLI.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -22,95 +22,14 @@
 #include "output/writers.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "apps/check_cmd.h"
 #include "apps/montecarlo_cmd.h"
+#include "apps/python_scripts.h"
 #include "apps/stop_signals.h"
 #include "scenarios/campaign.h"
 #include "scenarios/yaml_reader.h"
 
-extern const char* const kPlotScript;  // output/plots/plot_run.py, embedded at build time
-extern const char* const kCompareScript;  // output/plots/compare_runs.py, embedded at build time
-extern const char* const kMonteCarloPlotScript;  // output/plots/plot_montecarlo.py, embedded
-
 namespace {
-
-// Runs the embedded plot script with Debian's own interpreter (the python3 first on PATH may
-// be another one that cannot see Debian's python3-matplotlib).
-// A run directory of `rocketsim montecarlo` (it has runs.csv) gets the campaign plots.
-int Plot(const std::string& run_dir, const std::string& out) {
-  const bool campaign = std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "runs.csv");
-  const char* python = "/usr/bin/python3";
-  if (access(python, X_OK) != 0) {
-    std::cerr << "rocketsim plot: " << python << " not found: apt-get install python3 python3-matplotlib\n";
-    return 2;
-  }
-  auto quote = [](const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
-  std::string cmd = std::string(python) + " - " + quote(run_dir);
-  if (!out.empty()) cmd += " --out " + quote(out);
-  FILE* p = popen(cmd.c_str(), "w");
-  if (p == nullptr) {
-    std::cerr << "rocketsim plot: cannot start " << python << "\n";
-    return 2;
-  }
-  std::fputs(campaign ? kMonteCarloPlotScript : kPlotScript, p);
-  const int status = pclose(p);
-  if (status == -1 || !WIFEXITED(status)) return 2;
-  return WEXITSTATUS(status);
-}
-
-// `rocketsim compare`: checks the run directories, then runs the embedded compare script
-// with Debian's /usr/bin/python3 (as Plot does). Returns the exit status.
-int Compare(const std::vector<std::string>& run_dirs, const std::string& out, bool raw,
-            const CLI::Option* tmin_opt, double tmin, const CLI::Option* tmax_opt, double tmax) {
-  namespace fs = std::filesystem;
-  for (const auto& d : run_dirs) {
-    std::error_code ec;
-    if (!fs::is_directory(d, ec)) {
-      std::cerr << "rocketsim compare: run directory not found: " << d << "\n";
-      return 2;
-    }
-    if (!fs::is_regular_file(fs::path(d) / "summary.json", ec)) {
-      std::cerr << "rocketsim compare: no summary.json in " << d
-                << " (not a rocketsim run directory?)\n";
-      return 2;
-    }
-  }
-  const char* python = "/usr/bin/python3";
-  if (access(python, X_OK) != 0) {
-    std::cerr << "rocketsim compare: " << python
-              << " not found: apt-get install python3 python3-matplotlib\n";
-    return 2;
-  }
-  auto quote = [](const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
-  auto number = [](double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return std::string(buf);
-  };
-  std::string cmd = std::string(python) + " -";
-  if (!out.empty()) cmd += " --out " + quote(out);
-  if (raw) cmd += " --raw";
-  if (tmin_opt->count() > 0) cmd += " --tmin " + number(tmin);
-  if (tmax_opt->count() > 0) cmd += " --tmax " + number(tmax);
-  cmd += " --";  // run directories may start with '-'
-  for (const auto& d : run_dirs) cmd += " " + quote(d);
-  FILE* p = popen(cmd.c_str(), "w");
-  if (p == nullptr) {
-    std::cerr << "rocketsim compare: cannot start " << python << "\n";
-    return 2;
-  }
-  std::fputs(kCompareScript, p);
-  const int status = pclose(p);
-  if (status == -1 || !WIFEXITED(status)) return 2;
-  return WEXITSTATUS(status);
-}
 
 constexpr const char* kDefaultScenario = "paper_accel_step";
 constexpr int kExitInput = 2;
@@ -142,6 +61,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Output directory (default: runs/<scenario name>/)");
   bool quiet = false;
   run->add_flag("--quiet", quiet, "Print only the one-line result, not the run digest");
+  std::string outputs;
+  run->add_option("--outputs", outputs,
+                  "Files to write besides summary.json, comma-separated: trajectory, events, kml, navigation, imu, fdi "
+                  "(sets output.files; default: the scenario's)");
   run->add_option("--seed", seed, "Random seed (overrides the scenario's)")->check(CLI::Range(0LL, 2000000000LL));
   run->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
       ->allow_extra_args(false)
@@ -149,21 +72,29 @@ int main(int argc, char** argv) {
   std::string run_campaign;
   long run_index = -1;
   auto* campaign_opt = run->add_option("--campaign", run_campaign,
-                                       "Fly run --index of a Monte Carlo campaign alone (its flying configuration)");
+                                       "Fly run --index of a Monte Carlo campaign alone (its flying configuration, "
+                                       "with all its files; --set applies to the campaign's scenario)");
   run->add_option("--index", run_index, "Run index within --campaign")->needs(campaign_opt)->check(CLI::NonNegativeNumber);
 
   std::string check_scenario;
-  auto* check = app.add_subcommand("check", "Validate a scenario without running it");
-  check->add_option("scenario", check_scenario, "Scenario file or shipped scenario name")->required();
+  auto* check = app.add_subcommand(
+      "check", "Validate a scenario or a campaign without running it; warn (stderr) on likely mistakes");
+  check->add_option("scenario", check_scenario, "Scenario or campaign file, or a shipped name (rocketsim list)")->required();
   check->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  bool check_print = false;
+  check->add_flag("--print", check_print, "Print the resolved scenario (base: and --set applied) as YAML");
 
-  auto* list = app.add_subcommand("list", "List the shipped scenarios");
+  auto* list = app.add_subcommand("list", "List the shipped scenarios and campaigns");
+  auto* reference = app.add_subcommand(
+      "reference", "Print the scenario key reference (every key, type, unit, default, rule) as Markdown");
 
   std::string plot_dir, plot_out;
-  auto* plot = app.add_subcommand("plot", "Write PNG plots of a run directory (trajectory, FDI) or of a Monte Carlo campaign directory");
-  plot->add_option("run_dir", plot_dir, "Run directory written by rocketsim run")->required();
+  auto* plot = app.add_subcommand(
+      "plot", "Write PNG plots of a run directory (trajectory; FDI detection, isolation, parity and a zoom "
+              "on each fault) or of a Monte Carlo campaign directory (rates per configuration)");
+  plot->add_option("run_dir", plot_dir, "Directory written by rocketsim run or rocketsim montecarlo")->required();
   plot->add_option("--out", plot_out, "Where to write the PNGs (default: RUN_DIR/plots)");
 
   std::vector<std::string> compare_dirs;
@@ -187,7 +118,8 @@ int main(int argc, char** argv) {
   rocketsim::apps::MonteCarloOptions mc;
   auto* montecarlo = app.add_subcommand(
       "montecarlo", "Run a Monte Carlo campaign: many flights, FDI configurations compared side by side");
-  montecarlo->add_option("campaign", mc.campaign, "Campaign file (YAML)")->required();
+  montecarlo->add_option("campaign", mc.campaign,
+                          "Campaign file (YAML), or a shipped campaign (rocketsim list: campaigns/<name>)")->required();
   montecarlo->add_option("--runs", mc.runs, "Number of runs (default: the campaign's)")->check(CLI::Range(1L, 1000000L));
   montecarlo->add_option("--jobs", mc.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   montecarlo->add_option("--out", mc.out_dir, "Output directory (default: runs/<campaign name>/)");
@@ -201,37 +133,26 @@ int main(int argc, char** argv) {
   }
 
   using rocketsim::scenarios::InputError;
-  if (plot->parsed()) return Plot(plot_dir, plot_out);
+  if (plot->parsed()) return rocketsim::apps::Plot(plot_dir, plot_out);
   if (montecarlo->parsed()) {
     mc.argc = &argc;
     mc.argv = &argv;
     return rocketsim::apps::RunMonteCarlo(mc);
   }
   if (compare->parsed()) {
-    return Compare(compare_dirs, compare_out, compare_raw, compare_tmin_opt, compare_tmin,
+    return rocketsim::apps::Compare(compare_dirs, compare_out, compare_raw, compare_tmin_opt, compare_tmin,
                    compare_tmax_opt, compare_tmax);
   }
-  if (list->parsed()) {
-    for (const auto& n : rocketsim::scenarios::EmbeddedScenarioNames()) std::cout << n << "\n";
-    return 0;
-  }
-  if (check->parsed()) {
-    try {
-      const auto s = Load(check_scenario, sets, -1);
-      rocketsim::dynamics::TruthSimulation probe(s.truth);  // catches model-level inconsistencies
-      std::cout << s.source << ": ok (scenario '" << s.name << "', " << s.duration_s << " s)\n";
-      return 0;
-    } catch (const InputError& e) {
-      std::cerr << "rocketsim: error: " << e.what() << "\n";
-      return kExitInput;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "rocketsim: error: " << check_scenario << ": " << e.what() << "\n";
-      return kExitInput;
-    } catch (const std::exception& e) {  // e.g. GeographicLib refusing an Earth or gravity model
-      std::cerr << "rocketsim: error: " << check_scenario
-                << ": the environment or vehicle cannot be built from these values: " << e.what() << "\n";
-      return kExitInput;
+  if (list->parsed()) return rocketsim::apps::List();
+  if (reference->parsed()) return rocketsim::apps::Reference();
+  if (check->parsed()) return rocketsim::apps::Check(check_scenario, sets, check_print);
+  if (!outputs.empty()) {
+    std::string list_text;
+    for (std::size_t i = 0, j; i <= outputs.size(); i = j + 1) {
+      j = std::min(outputs.find(',', i), outputs.size());
+      list_text += (list_text.empty() ? "" : ", ") + outputs.substr(i, j - i);
     }
+    sets.push_back("output.files=[" + list_text + "]");
   }
 
   // run
@@ -239,8 +160,12 @@ int main(int argc, char** argv) {
   try {
     if (!run_campaign.empty()) {
       if (run_index < 0) throw InputError(run_campaign, 0, "", "--campaign needs --index");
-      if (!sets.empty() || seed >= 0) throw InputError(run_campaign, 0, "", "--campaign runs take no --set or --seed (the campaign defines the run)");
-      const auto c = rocketsim::scenarios::LoadCampaign(run_campaign);
+      if (seed >= 0) throw InputError(run_campaign, 0, "", "--campaign runs take no --seed (the campaign draws each run's seed)");
+      // A campaign flies without FDI files and KML; one run flown alone writes them all
+      // (after the campaign's own set:, so that --set still decides).
+      std::vector<std::string> all_files = {"fdi.csv=true", "output.kml=true"};
+      all_files.insert(all_files.end(), sets.begin(), sets.end());
+      const auto c = rocketsim::scenarios::LoadCampaign(run_campaign, 0, all_files);
       if (run_index >= c.runs) {
         throw InputError(run_campaign, 0, "runs", "--index " + std::to_string(run_index) + " is beyond the campaign's " +
                                                       std::to_string(c.runs) + " runs");
@@ -261,6 +186,7 @@ int main(int argc, char** argv) {
               << e.what() << "\n";
     return kExitInput;
   }
+  rocketsim::apps::PrintWarnings(s);
   if (out_dir.empty()) out_dir = "runs/" + s.name;
   rocketsim::scenarios::RunOptions opt;
   opt.out_dir = out_dir;
@@ -282,6 +208,14 @@ int main(int argc, char** argv) {
     std::printf("%s: %.1f s flown in %.3f s wall (%.0fx real time); outputs in %s\n",
                 s.name.c_str(), r.sim_time_s, r.wall_time_s,
                 r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, out_dir.c_str());
+    if (!r.removed_files.empty() && !quiet) {
+      std::printf("  replaced an earlier run's files in %s: %zu removed before this run (", out_dir.c_str(),
+                  r.removed_files.size());
+      for (std::size_t i = 0; i < r.removed_files.size() && i < 6; ++i) {
+        std::printf("%s%s", i ? ", " : "", r.removed_files[i].c_str());
+      }
+      std::printf("%s); other files left alone\n", r.removed_files.size() > 6 ? ", ..." : "");
+    }
     if (!quiet) std::fputs(r.digest.c_str(), stdout);
     return 0;
   } catch (const rocketsim::output::OutputError& e) {

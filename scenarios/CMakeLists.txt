@@ -77,8 +77,11 @@ add_library(rocketsim_scenarios STATIC
   closed_loop.cpp
   fdi_monitor.cpp
   campaign.cpp
+  warnings.cpp
+  key_reference.cpp
   ${_embed_cpp})
 target_include_directories(rocketsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_dynamics rocketsim_gnc rocketsim_output
                       rocketsim_sensors rocketsim_fdi rocketsim_montecarlo yaml-cpp)
+target_link_libraries(rocketsim_scenarios PRIVATE Boost::boost)
 

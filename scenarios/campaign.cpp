@@ -90,7 +90,7 @@ std::string ResolveScenario(const std::string& campaign_file, const std::string&
 
 }  // namespace
 
-Campaign LoadCampaign(const std::string& path, long runs) {
+Campaign LoadCampaign(const std::string& path, long runs, const std::vector<std::string>& extra_set) {
   std::string text;
   std::string file = path;
   if (std::filesystem::is_regular_file(path)) {
@@ -100,18 +100,44 @@ Campaign LoadCampaign(const std::string& path, long runs) {
     text = ss.str();
   } else {
     // A shipped campaign by name (scenarios/campaigns/<name>.yaml, embedded).
-    std::string name = std::filesystem::path(path).filename().string();
+    // (`rocketsim list` names them campaigns/<name>.)
+    std::string name = path.rfind("campaigns/", 0) == 0 ? path.substr(10) : path;
     if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
     text = EmbeddedScenarioText("campaigns/" + name);
-    if (text.empty() || path.find('/') != std::string::npos) {
+    if (text.empty() || name.find('/') != std::string::npos) {
       throw InputError(path, 0, "", "no such campaign file, and no shipped campaign of that name (shipped: fdi_rates, noise_ratio_sweep)");
     }
     file = "embedded:campaigns/" + name + ".yaml";
   }
-  return ParseCampaign(text, file, runs);
+  return ParseCampaign(text, file, runs, extra_set);
 }
 
-Campaign ParseCampaign(const std::string& text, const std::string& file, long runs) {
+std::vector<std::string> EmbeddedCampaignNames() {
+  std::vector<std::string> names;
+  for (const char* n : {"fdi_rates", "noise_ratio_sweep"}) {
+    if (!EmbeddedScenarioText(std::string("campaigns/") + n).empty()) names.emplace_back(n);
+  }
+  return names;
+}
+
+bool IsCampaign(const std::string& path_or_name) {
+  if (std::filesystem::is_regular_file(path_or_name)) {
+    try {
+      const YAML::Node doc = YAML::LoadFile(path_or_name);
+      return doc.IsMap() && doc["configurations"];
+    } catch (const YAML::Exception&) {
+      return false;  // the scenario loader reports the syntax error
+    }
+  }
+  std::string name = path_or_name;
+  if (name.rfind("campaigns/", 0) == 0) name = name.substr(10);
+  if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
+  if (name.find('/') != std::string::npos) return false;
+  return !EmbeddedScenarioText("campaigns/" + name).empty() && EmbeddedScenarioText(name).empty();
+}
+
+Campaign ParseCampaign(const std::string& text, const std::string& file, long runs,
+                       const std::vector<std::string>& extra_set) {
   const Node root = Node::Parse(text, file);
   Campaign c;
   c.document = YamlToJson(root.raw());
@@ -188,6 +214,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
   std::vector<std::string> base_set = c.scenario_set;
   base_set.push_back("output.kml=false");
+  base_set.insert(base_set.end(), extra_set.begin(), extra_set.end());
   const std::string scenario_path = ResolveScenario(file, c.scenario);
   for (std::size_t i = 0; i < cfgs.size(); ++i) {
     const Node n = cfgs.Element(i);

@@ -69,10 +69,17 @@ struct Campaign {
 };
 
 // Parses and validates a campaign (InputError naming file, line, key and rule). `runs`
-// > 0 overrides the file's run count.
-Campaign LoadCampaign(const std::string& path, long runs = 0);
+// > 0 overrides the file's run count; `extra_set` are overrides applied to the campaign's
+// scenario after its own `set:` (`rocketsim run --campaign ... --set`).
+Campaign LoadCampaign(const std::string& path, long runs = 0, const std::vector<std::string>& extra_set = {});
 // The same from the campaign's text; `file` names it in errors and resolves its scenario.
-Campaign ParseCampaign(const std::string& text, const std::string& file, long runs = 0);
+Campaign ParseCampaign(const std::string& text, const std::string& file, long runs = 0,
+                       const std::vector<std::string>& extra_set = {});
+// Whether path_or_name is a campaign (a file with a top-level `configurations:` key, or the
+// name of a shipped campaign that is not also a shipped scenario's).
+bool IsCampaign(const std::string& path_or_name);
+// Names of the shipped campaigns (scenarios/campaigns/*.yaml).
+std::vector<std::string> EmbeddedCampaignNames();
 
 // What makes a campaign directory's runs what they are: the campaign document without its
 // run count (a campaign may be extended), the scenario it flies after base: and set:, and

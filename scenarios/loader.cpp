@@ -357,7 +357,10 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   auto one_of = [&](const std::vector<std::pair<std::string, double>>& keys, Range r) {
     std::string found;
     double value = 0.0;
+    std::string all;
+    for (const auto& kv : keys) all += (all.empty() ? "" : ", ") + kv.first;
     for (const auto& [k, scale] : keys) {
+      n.Declare(k, "number", "exactly one of " + all + " (" + type + " faults)");
       if (!n.Has(k)) continue;
       if (!found.empty()) n.Child(k).Fail("give only one of the magnitude keys (" + found + " already given)");
       found = k;
@@ -573,34 +576,97 @@ YAML::Node ResolveBase(const Node& root, const std::string& file, int depth) {
   return merged;
 }
 
+std::string JoinWords(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& w : v) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+// Removes every map entry whose value is null (`key: null`, `key: ~` or `key:`): null means
+// "absent", so that a file or --set can take back a key its base gives.
+void StripNulls(YAML::Node n) {
+  if (n.IsSequence()) {
+    for (auto e : n) StripNulls(e);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::vector<std::string> nulls;
+  for (auto kv : n) {
+    if (kv.second.IsNull()) {
+      nulls.push_back(kv.first.Scalar());
+    } else {
+      StripNulls(kv.second);
+    }
+  }
+  for (const auto& k : nulls) n.remove(k);
+}
+
+// The document to validate: base: resolved, the overrides applied, nulls removed, and a file
+// with base: but no name of its own named after itself (its file stem), not after its base
+// (otherwise it would write into the base's runs/<name>/ directory).
+YAML::Node ResolveDocument(const Node& root, const std::string& file, const std::vector<std::string>& overrides) {
+  bool named_here = root.Has("name") || !root.Has("base") || file.rfind("embedded:", 0) == 0;
+  for (const auto& o : overrides) named_here = named_here || o.rfind("name=", 0) == 0;
+  YAML::Node raw = ResolveBase(root, file, 0);
+  for (const auto& o : overrides) ApplyOverride(raw, o);
+  if (!named_here) raw["name"] = std::filesystem::path(file).stem().string();
+  StripNulls(raw);
+  return raw;
+}
+
+// output.files: exactly the files listed are written (summary.json always is).
+void ReadOutputFiles(const Node& o, Scenario* s) {
+  o.Declare("files", "list of: " + JoinWords(OutputFileNames()), "each at most once; summary.json is always written");
+  const Node list = o.Child("files");
+  if (!list.IsSequence()) list.Fail("must be a list of file kinds (" + JoinWords(OutputFileNames()) + "), e.g. [trajectory, fdi]");
+  std::set<std::string> chosen;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Node e = list.Element(i);
+    const std::string name = e.IsScalar() ? e.raw().Scalar() : "";
+    bool known = false;
+    for (const auto& k : OutputFileNames()) known = known || k == name;
+    if (!known) e.Fail("must be one of: " + JoinWords(OutputFileNames()) + ", found '" + name + "'");
+    if (!chosen.insert(name).second) e.Fail("'" + name + "' is listed twice");
+  }
+  s->output.trajectory = chosen.count("trajectory") > 0;
+  s->output.events = chosen.count("events") > 0;
+  s->output.kml = chosen.count("kml") > 0;
+  s->navigation_csv = chosen.count("navigation") > 0;
+  s->imu_csv = chosen.count("imu") > 0;
+  s->fdi_csv = chosen.count("fdi") > 0;
+  if (s->imu_csv && !s->imu) list.Fail("lists imu, but the scenario has no imu section");
+  if (s->fdi_csv && !(s->fdi_gyro.enabled || s->fdi_accel.enabled)) list.Fail("lists fdi, but no FDI channel is enabled");
+}
+
 Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
                                const std::vector<std::string>& overrides) {
   Node root = Node::Parse(text, file);
-  // A file with base: but no name of its own is named after itself (its file stem), not
-  // after its base: otherwise it would write into the base's runs/<name>/ directory.
-  bool named_here = root.Has("name") || !root.Has("base") || file.rfind("embedded:", 0) == 0;
-  for (const auto& o : overrides) named_here = named_here || o.rfind("name=", 0) == 0;
-  if (root.Has("base") || !overrides.empty()) {
-    YAML::Node raw = ResolveBase(root, file, 0);
-    for (const auto& o : overrides) ApplyOverride(raw, o);
-    if (!named_here) raw["name"] = std::filesystem::path(file).stem().string();
-    root = Node(raw, file, "");
-  }
+  const YAML::Node raw = ResolveDocument(root, file, overrides);
+  // Without base: and overrides the nodes are this file's own, with their lines.
+  root = Node(raw, file, "");
   Scenario s;
   s.source = file;
+  {
+    YAML::Emitter emit;
+    emit << raw;
+    s.resolved_yaml = std::string(emit.c_str()) + "\n";
+    // Text that is not UTF-8 is refused below (name, description); until then U+FFFD.
+    s.resolved_json = YamlToJson(raw).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
   s.name = root.String("name");
   if (const std::string rule = NameRule(s.name); !rule.empty()) root.Child("name").Fail(rule);
   s.description = root.StringOr("description", "");
   s.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, Range::Closed(0, 2e9)));
   s.duration_s = root.Number("duration_s", Range::Open(0.0, 1e6));
   s.tick_rate_hz = root.NumberOr("tick_rate_hz", 100.0, Range::Closed(1.0, 10000.0));
-  if (auto o = root.OptionalChild("output")) {
+  const std::optional<Node> output_node = root.OptionalChild("output");
+  if (const Node* o = output_node ? &*output_node : nullptr) {
     s.output.trajectory_rate_hz = o->NumberOr("trajectory_rate_hz", 10.0, Range::OpenClosed(0.0, 1e5));
     if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
       o->Child("trajectory_rate_hz").Fail("must divide tick_rate_hz (" + std::to_string(s.tick_rate_hz) + ") evenly");
     }
     s.output.kml = o->BoolOr("kml", true);
-    o->Finish();
+    // output.files is read at the end, once the sections it refers to are known.
   } else if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
     root.Child("tick_rate_hz").Fail("must be a multiple of the default trajectory rate 10 Hz");
   }
@@ -652,6 +718,10 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
   if (s.autopilot.enabled && !s.guidance.enabled) {
     root.Child("autopilot").Fail("an enabled autopilot needs a guidance programme (guidance.mode: program)");
   }
+  if (output_node) {
+    if (output_node->Has("files")) ReadOutputFiles(*output_node, &s);
+    output_node->Finish();
+  }
   root.Finish();
   return s;
 }
@@ -683,9 +753,7 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
     if (text.empty()) throw InputError(path_or_name, 0, "", "no such file, and no shipped scenario of that name");
   }
   const Node root = Node::Parse(text, file);
-  YAML::Node raw = ResolveBase(root, file, 0);
-  for (const auto& o : overrides) ApplyOverride(raw, o);
-  return YamlToJson(raw);
+  return YamlToJson(ResolveDocument(root, file, overrides));
 }
 
 Scenario LoadScenarioFile(const std::string& path_or_name, const std::vector<std::string>& overrides) {

@@ -23,12 +23,25 @@ namespace rocketsim::scenarios {
 struct OutputParams {
   double trajectory_rate_hz = 10.0;  // must divide the tick rate
   bool kml = true;
+  bool trajectory = true;  // trajectory.csv
+  bool events = true;      // events.csv
 };
+
+// The files `output.files` (and `rocketsim run --outputs`) can choose; summary.json is always
+// written.
+inline const std::vector<std::string>& OutputFileNames() {
+  static const std::vector<std::string> names = {"trajectory", "events", "kml", "navigation", "imu", "fdi"};
+  return names;
+}
 
 struct Scenario {
   std::string name;
   std::string description;
   std::string source;                // file path or "embedded:<name>"
+  // The scenario document after base:, --set and null removal: as YAML (`check --print`)
+  // and as canonical JSON (whose hash identifies the run, output/run_id.h).
+  std::string resolved_yaml;
+  std::string resolved_json;
   std::uint64_t seed = 1;
   double duration_s = 0.0;
   double tick_rate_hz = 100.0;       // control (and later IMU/FDI) rate

@@ -1,5 +1,6 @@
 #include "scenarios/yaml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -150,15 +151,84 @@ std::string Node::KeyPath(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-bool Node::Has(const std::string& key) const {
+namespace {
+thread_local KeyRecorder* g_recorder = nullptr;
+
+std::string PathPattern(const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == '[') {
+      const auto close = path.find(']', i);
+      out += "[i]";
+      i = close;
+    } else {
+      out += path[i];
+    }
+  }
+  return out;
+}
+}  // namespace
+
+KeyRecorder::KeyRecorder() : previous_(g_recorder) { g_recorder = this; }
+KeyRecorder::~KeyRecorder() { g_recorder = previous_; }
+
+void KeyRecorder::Add(KeyRecord r) {
+  for (auto& e : records_) {
+    if (e.path != r.path) continue;
+    // Read in several places: optional if optional anywhere; the more specific type wins.
+    e.optional = e.optional || r.optional;
+    if ((e.type == "section" || e.type == "list") && r.type != "section" && r.type != "list") e.type = r.type;
+    if (e.fallback.empty()) {
+      e.fallback = r.fallback;
+    } else if (!r.fallback.empty() && r.fallback != e.fallback) {
+      e.fallback = KeyRecord::kVaries;
+    }
+    if (e.rule.empty()) e.rule = r.rule;
+    return;
+  }
+  records_.push_back(std::move(r));
+}
+
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+void Node::Record(const std::string& key, const std::string& type, const std::string& fallback,
+                  const std::string& rule, bool optional) const {
+  if (g_recorder == nullptr) return;
+  g_recorder->Add({PathPattern(KeyPath(key)), type, fallback, rule, optional || used_->probed.count(key) > 0});
+}
+
+void Node::Declare(const std::string& key, const std::string& type, const std::string& rule) const {
+  used_->valid.insert(key);
+  used_->probed.insert(key);
+  if (g_recorder) Record(key, type, "", rule, true);
+}
+
+bool Node::Present(const std::string& key) const {
   if (!node_.IsMap()) Fail("must be a map of keys, found " + ScalarText(node_));
+  used_->valid.insert(key);
   const bool has = static_cast<bool>(node_[key]);
   if (has) used_->keys.insert(key);
   return has;
 }
 
+bool Node::Has(const std::string& key) const {
+  used_->probed.insert(key);
+  return Present(key);
+}
+
 Node Node::RequireChild(const std::string& key) const {
-  if (!Has(key)) {
+  if (!Present(key)) {
     throw InputError(file_, line(), KeyPath(key),
                      "required key is missing" +
                          (path_.empty() ? std::string() : " (in '" + path_ + "')"));
@@ -166,11 +236,21 @@ Node Node::RequireChild(const std::string& key) const {
   return Node(node_[key], file_, KeyPath(key));
 }
 
-Node Node::Child(const std::string& key) const { return RequireChild(key); }
+
+Node Node::Child(const std::string& key) const {
+  Node c = RequireChild(key);
+  if (g_recorder) Record(key, c.node_.IsSequence() ? "list" : "section", "", "", false);
+  return c;
+}
 
 std::optional<Node> Node::OptionalChild(const std::string& key) const {
-  if (!Has(key)) return std::nullopt;
-  return Node(node_[key], file_, KeyPath(key));
+  if (!Has(key)) {
+    if (g_recorder) Record(key, "section", "", "", true);
+    return std::nullopt;
+  }
+  Node c(node_[key], file_, KeyPath(key));
+  if (g_recorder) Record(key, c.node_.IsSequence() ? "list" : "section", "", "", true);
+  return c;
 }
 
 double Node::AsNumber(Range r) const {
@@ -186,13 +266,18 @@ double Node::AsNumber(Range r) const {
   return v;
 }
 
-double Node::Number(const std::string& key, Range r) const { return RequireChild(key).AsNumber(r); }
+double Node::Number(const std::string& key, Range r) const {
+  if (g_recorder) Record(key, "number", "", r.Describe(), false);
+  return RequireChild(key).AsNumber(r);
+}
 
 double Node::NumberOr(const std::string& key, double fallback, Range r) const {
-  return Has(key) ? Number(key, r) : fallback;
+  if (g_recorder) Record(key, "number", Format(fallback), r.Describe(), true);
+  return Present(key) ? RequireChild(key).AsNumber(r) : fallback;
 }
 
 int Node::Integer(const std::string& key, Range r) const {
+  if (g_recorder) Record(key, "integer", "", r.Describe(), false);
   const Node c = RequireChild(key);
   const double v = c.AsNumber(r);
   if (v != std::floor(v) || std::fabs(v) > 2e9) c.Fail("must be an integer, found " + Format(v));
@@ -200,10 +285,13 @@ int Node::Integer(const std::string& key, Range r) const {
 }
 
 int Node::IntegerOr(const std::string& key, int fallback, Range r) const {
-  return Has(key) ? Integer(key, r) : fallback;
+  if (g_recorder) Record(key, "integer", std::to_string(fallback), r.Describe(), true);
+  used_->probed.insert(key);
+  return Present(key) ? Integer(key, r) : fallback;
 }
 
 bool Node::Bool(const std::string& key) const {
+  if (g_recorder) Record(key, "boolean", "", "", false);
   const Node c = RequireChild(key);
   if (c.node_.IsScalar()) {
     const std::string& s = c.node_.Scalar();
@@ -214,7 +302,9 @@ bool Node::Bool(const std::string& key) const {
 }
 
 bool Node::BoolOr(const std::string& key, bool fallback) const {
-  return Has(key) ? Bool(key) : fallback;
+  if (g_recorder) Record(key, "boolean", fallback ? "true" : "false", "", true);
+  used_->probed.insert(key);
+  return Present(key) ? Bool(key) : fallback;
 }
 
 bool IsValidUtf8(const std::string& s) {
@@ -253,11 +343,15 @@ bool IsValidUtf8(const std::string& s) {
   return true;
 }
 
+std::string Node::AsString() const {
+  if (!node_.IsScalar()) Fail("must be a string, found " + ScalarText(node_));
+  if (!IsValidUtf8(node_.Scalar())) Fail("must be UTF-8 text (found bytes that are not)");
+  return node_.Scalar();
+}
+
 std::string Node::String(const std::string& key) const {
-  const Node c = RequireChild(key);
-  if (!c.node_.IsScalar()) c.Fail("must be a string, found " + ScalarText(c.node_));
-  if (!IsValidUtf8(c.node_.Scalar())) c.Fail("must be UTF-8 text (found bytes that are not)");
-  return c.node_.Scalar();
+  if (g_recorder) Record(key, "string", "", "", false);
+  return RequireChild(key).AsString();
 }
 
 std::string NameRule(const std::string& name) {
@@ -272,11 +366,14 @@ std::string NameRule(const std::string& name) {
 }
 
 std::string Node::StringOr(const std::string& key, const std::string& fallback) const {
-  return Has(key) ? String(key) : fallback;
+  if (g_recorder) Record(key, "string", fallback.empty() ? "\"\"" : fallback, "", true);
+  used_->probed.insert(key);
+  return Present(key) ? String(key) : fallback;
 }
 
 std::string Node::Choice(const std::string& key, const std::vector<std::string>& allowed) const {
-  const std::string s = String(key);
+  if (g_recorder) Record(key, "one of: " + Join(allowed), "", "", false);
+  const std::string s = RequireChild(key).AsString();
   for (const auto& a : allowed) {
     if (s == a) return s;
   }
@@ -285,7 +382,9 @@ std::string Node::Choice(const std::string& key, const std::vector<std::string>&
 
 std::string Node::ChoiceOr(const std::string& key, const std::string& fallback,
                            const std::vector<std::string>& allowed) const {
-  return Has(key) ? Choice(key, allowed) : fallback;
+  if (g_recorder) Record(key, "one of: " + Join(allowed), fallback, "", true);
+  used_->probed.insert(key);
+  return Present(key) ? Choice(key, allowed) : fallback;
 }
 
 std::vector<double> Node::AsNumbers(std::size_t min_size, bool increasing, Range r) const {
@@ -309,10 +408,17 @@ std::vector<double> Node::AsNumbers(std::size_t min_size, bool increasing, Range
 
 std::vector<double> Node::Numbers(const std::string& key, std::size_t min_size, bool increasing,
                                   Range r) const {
+  if (g_recorder) {
+    Record(key, std::string("list of numbers") + (increasing ? ", strictly increasing" : ""), "",
+           r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), false);
+  }
   return RequireChild(key).AsNumbers(min_size, increasing, r);
 }
 
 Eigen::Vector3d Node::Vector3(const std::string& key, Range r) const {
+  if (g_recorder) {
+    Record(key, "list of 3 numbers", "", r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), false);
+  }
   const Node c = RequireChild(key);
   if (!c.node_.IsSequence() || c.node_.size() != 3) {
     c.Fail("must be a list of 3 numbers, found " + ScalarText(c.node_));
@@ -323,7 +429,12 @@ Eigen::Vector3d Node::Vector3(const std::string& key, Range r) const {
 
 Eigen::Vector3d Node::Vector3Or(const std::string& key, const Eigen::Vector3d& fallback,
                                 Range r) const {
-  return Has(key) ? Vector3(key, r) : fallback;
+  if (g_recorder) {
+    Record(key, "list of 3 numbers", "[" + Format(fallback.x()) + ", " + Format(fallback.y()) + ", " + Format(fallback.z()) + "]",
+           r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), true);
+  }
+  used_->probed.insert(key);
+  return Present(key) ? Vector3(key, r) : fallback;
 }
 
 Node Node::Element(std::size_t i) const {
@@ -336,12 +447,27 @@ void Node::Finish() const {
   for (const auto& kv : node_) {
     const std::string k = kv.first.Scalar();
     if (used_->keys.count(k) == 0) {
-      std::vector<std::string> known(used_->keys.begin(), used_->keys.end());
-      const YAML::Mark m = kv.first.Mark();
+      const std::vector<std::string> valid(used_->valid.begin(), used_->valid.end());
+      std::string rule = "unknown key";
+      // A suggestion: a valid key sharing the unknown one's stem (pfa_per_sample -> pfa,
+      // mass_lb -> mass_kg), else the nearest one when it is close (a typo).
+      const std::string stem = k.substr(0, k.find('_'));
+      std::string best;
+      std::size_t best_d = std::string::npos;
+      for (const bool by_stem : {true, false}) {
+        for (const auto& v : valid) {
+          const bool related = v == stem || k.rfind(v + "_", 0) == 0 || v.rfind(stem + "_", 0) == 0;
+          const std::size_t d = EditDistance(k, v);
+          if ((by_stem ? related : d <= std::max<std::size_t>(2, k.size() / 3)) && d < best_d) best_d = d, best = v;
+        }
+        if (!best.empty()) break;
+      }
+      if (!best.empty()) rule += ": did you mean '" + best + "'?";
+      if (!valid.empty()) rule += " (valid keys here: " + Join(valid) + ")";
+      // A key merged over a base has lost its own mark; its value still has one.
+      const YAML::Mark m = kv.first.Mark().is_null() ? kv.second.Mark() : kv.first.Mark();
       throw InputError(m.is_null() ? file_ + " (--set or base scenario)" : file_, m.is_null() ? 0 : m.line + 1,
-                       KeyPath(k),
-                       "unknown key" + (known.empty() ? std::string()
-                                                      : " (keys read here: " + Join(known) + ")"));
+                       KeyPath(k), rule);
     }
   }
 }

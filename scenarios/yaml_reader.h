@@ -93,6 +93,9 @@ class Node {
   // A list of numbers; min_size >= 1; `increasing` requires strictly increasing values.
   std::vector<double> Numbers(const std::string& key, std::size_t min_size = 1,
                               bool increasing = false, Range r = Range::Any()) const;
+  // For keys read in a way of the caller's own (one of several alternatives, say): records
+  // an optional key for the key reference (KeyRecorder) and accepts it in this map.
+  void Declare(const std::string& key, const std::string& type, const std::string& rule) const;
   // Every key of this map must have been read; otherwise: unknown key (with the list of
   // keys this map accepts).
   void Finish() const;
@@ -100,21 +103,57 @@ class Node {
   // Sequence access (this node must be a sequence).
   Node Element(std::size_t i) const;
   double AsNumber(Range r = Range::Any()) const;
+  std::string AsString() const;  // a UTF-8 scalar
   std::vector<double> AsNumbers(std::size_t min_size = 1, bool increasing = false,
                                 Range r = Range::Any()) const;
 
  private:
   struct Used {
-    std::set<std::string> keys;
+    std::set<std::string> keys;   // present and read
+    std::set<std::string> valid;  // asked for (present or not): the keys this map accepts
+    std::set<std::string> probed; // asked for through Has() (so not required)
   };
   std::string KeyPath(const std::string& key) const;
   Node RequireChild(const std::string& key) const;
+  bool Present(const std::string& key) const;  // Has() without marking the key optional
+  void Record(const std::string& key, const std::string& type, const std::string& fallback,
+              const std::string& rule, bool optional) const;
 
   YAML::Node node_;
   std::string file_;
   std::string path_;
   std::shared_ptr<Used> used_;
 };
+
+// The loader's key table, as the loader itself reads it: while a KeyRecorder is alive on a
+// thread, every key read through Node on that thread is recorded with its type, default and
+// rule (docs/scenario_reference.md is generated from it: `rocketsim reference`).
+struct KeyRecord {
+  std::string path;      // list indices as [i]: guidance.phases[i].angle_deg
+  std::string type;      // number, integer, boolean, string, one of ..., list of numbers, section, list
+  std::string fallback;  // the default when optional ("" if none or required; kVaries when
+                         // it differs between places or loads: derived from other keys)
+  static constexpr const char* kVaries = "\x01varies";
+  std::string rule;      // "must be in [0, 1]", ...
+  bool optional = true;
+};
+class KeyRecorder {
+ public:
+  KeyRecorder();
+  ~KeyRecorder();
+  KeyRecorder(const KeyRecorder&) = delete;
+  KeyRecorder& operator=(const KeyRecorder&) = delete;
+  // By path, in the order first read.
+  const std::vector<KeyRecord>& records() const { return records_; }
+  void Add(KeyRecord r);
+
+ private:
+  std::vector<KeyRecord> records_;
+  KeyRecorder* previous_;
+};
+
+// Levenshtein distance (insertions, deletions, substitutions), for "did you mean" hints.
+std::size_t EditDistance(const std::string& a, const std::string& b);
 
 // Applies one "--set key.path=value" override to a document: the path uses '.' between map
 // keys and [i] for sequence elements; the value is parsed as YAML. Intermediate maps are

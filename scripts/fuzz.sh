@@ -15,9 +15,10 @@ if ! command -v clang++ > /dev/null; then
 fi
 bash scripts/install_deps.sh
 dir=build-fuzz
+mkdir -p "$dir"
 CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DROCKETSIM_SANITIZE=ON -DROCKETSIM_FUZZ=ON \
-  -DROCKETSIM_BUILD_TESTS=OFF -DROCKETSIM_BUILD_BENCH=OFF > "$dir.configure.log"
+  -DROCKETSIM_BUILD_TESTS=OFF -DROCKETSIM_BUILD_BENCH=OFF > "$dir/configure.log"
 cmake --build "$dir" -j "$(nproc)" --target fuzz_input
 corpus="$dir/corpus"
 findings="$dir/findings"

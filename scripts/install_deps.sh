@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config dpkg-dev xz-utils
   libsundials-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libboost-dev libgtest-dev libbenchmark-dev
-  python3-matplotlib
+  python3-matplotlib python3-jsonschema  # plots; summary.json schema tests
   libopenmpi-dev openmpi-bin  # optional (CMake ROCKETSIM_MPI): mpirun support
 )
 missing=()

@@ -18,72 +18,18 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/scenario.h"
+#include "tests/scenarios/cli_support.h"
 
 namespace {
 
+using rocketsim::test::Body;
+using rocketsim::test::Cli;
+using rocketsim::test::Describe;
+using rocketsim::test::Lines;
+using rocketsim::test::ReadFile;
+using rocketsim::test::Result;
+using rocketsim::test::Split;
 namespace fs = std::filesystem;
-
-struct Result {
-  int status = -1;  // exit status, or -1 when the process did not exit normally
-  std::string out, err;
-};
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A scratch directory per test, removed afterwards.
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rocketsim_cli_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  // Runs the binary with `args` (already shell-quoted where needed), in the scratch dir.
-  Result Run(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(ROCKETSIM_BINARY) + "' " +
-                            args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = ReadFile(out);
-    r.err = ReadFile(err);
-    return r;
-  }
-
-  fs::path Write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
-  fs::path dir_;
-};
-
-std::string Describe(const Result& r) {
-  return "exit " + std::to_string(r.status) + "\n--- stdout\n" + r.out + "\n--- stderr\n" + r.err;
-}
-
-std::vector<std::string> Split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream in(s);
-  while (std::getline(in, cur, sep)) out.push_back(cur);
-  return out;
-}
-
-std::vector<std::string> Lines(const std::string& s) { return Split(s, '\n'); }
 
 // A single-stage scenario with a bad value on line 12 (the key is
 // vehicle.stages[0].dry.mass_kg).
@@ -217,7 +163,9 @@ TEST_F(Cli, CheckEveryShippedScenario) {
 TEST_F(Cli, ListNamesTheShippedScenarios) {
   const Result r = Run("list");
   EXPECT_EQ(r.status, 0) << Describe(r);
-  const auto names = rocketsim::scenarios::EmbeddedScenarioNames();
+  auto names = rocketsim::scenarios::EmbeddedScenarioNames();
+  names.push_back("campaigns/fdi_rates");
+  names.push_back("campaigns/noise_ratio_sweep");
   EXPECT_EQ(Lines(r.out), names) << Describe(r);
 }
 
@@ -255,7 +203,7 @@ TEST_F(Cli, ShortRunWritesAllOutputs) {
   ASSERT_EQ(r.status, 0) << Describe(r);
 
   // trajectory.csv: the required columns, one row per 0.1 s (10 Hz) including t = 0 and 5.
-  const auto traj = Lines(ReadFile(out / "trajectory.csv"));
+  const auto traj = Lines(Body(ReadFile(out / "trajectory.csv")));
   ASSERT_GE(traj.size(), 2u);
   const auto header = Split(traj[0], ',');
   for (const char* col : {"t_s", "lat_deg", "lon_deg", "alt_m", "v_north_m_s", "v_east_m_s", "v_down_m_s",
@@ -275,7 +223,7 @@ TEST_F(Cli, ShortRunWritesAllOutputs) {
   EXPECT_GT(std::stod(Split(traj.back(), ',')[static_cast<std::size_t>(alt_col)]), 10.0);
 
   // events.csv: header, then first-stage ignition at t = 0.
-  const auto events = Lines(ReadFile(out / "events.csv"));
+  const auto events = Lines(Body(ReadFile(out / "events.csv")));
   ASSERT_GE(events.size(), 2u);
   EXPECT_EQ(events[0], "t_s,event,detail");
   EXPECT_NE(events[1].find("ignition"), std::string::npos);
@@ -300,7 +248,10 @@ TEST_F(Cli, ShortRunWritesAllOutputs) {
   EXPECT_NE(kml.find("</kml>"), std::string::npos);
   EXPECT_NE(kml.find("<coordinates>"), std::string::npos);
 
-  EXPECT_TRUE(r.err.empty()) << Describe(r);
+  // Only the warning that a 5 s flight stops mid-burn.
+  for (const auto& line : Lines(r.err)) {
+    if (!line.empty()) EXPECT_EQ(line.rfind("rocketsim: warning:", 0), 0u) << Describe(r);
+  }
   EXPECT_NE(r.out.find(out.string()), std::string::npos) << Describe(r);
 }
 
@@ -347,9 +298,43 @@ TEST_F(Cli, SameSeedGivesIdenticalOutputs) {
   ASSERT_EQ(b.status, 0) << Describe(b);
   const std::string ta = ReadFile(dir_ / "a" / "trajectory.csv");
   ASSERT_FALSE(ta.empty());
-  EXPECT_TRUE(ta == ReadFile(dir_ / "b" / "trajectory.csv")) << "trajectory.csv differs between runs";
-  EXPECT_TRUE(ReadFile(dir_ / "a" / "events.csv") == ReadFile(dir_ / "b" / "events.csv"));
-  EXPECT_TRUE(ReadFile(dir_ / "a" / "trajectory.kml") == ReadFile(dir_ / "b" / "trajectory.kml"));
+  // Identical but for the run id line, which names the same scenario (hash) and seed.
+  EXPECT_TRUE(Body(ta) == Body(ReadFile(dir_ / "b" / "trajectory.csv"))) << "trajectory.csv differs between runs";
+  EXPECT_TRUE(Body(ReadFile(dir_ / "a" / "events.csv")) == Body(ReadFile(dir_ / "b" / "events.csv")));
+  EXPECT_TRUE(Body(ReadFile(dir_ / "a" / "trajectory.kml")) == Body(ReadFile(dir_ / "b" / "trajectory.kml")));
+  const auto ja = nlohmann::json::parse(ReadFile(dir_ / "a" / "summary.json"));
+  const auto jb = nlohmann::json::parse(ReadFile(dir_ / "b" / "summary.json"));
+  EXPECT_EQ(ja["run"]["scenario_hash"], jb["run"]["scenario_hash"]);
+  EXPECT_EQ(ja["run"]["seed"], 11);
+}
+
+// Every file a run writes names the run: the same run id as summary.json's, with the
+// scenario, seed, version, start time and scenario hash.
+TEST_F(Cli, EveryFileCarriesTheRunId) {
+  const Result r = Run("run paper_accel_step --set duration_s=2 --set imu.csv=true --out ids");
+  ASSERT_EQ(r.status, 0) << Describe(r);
+  const fs::path out = dir_ / "ids";
+  const auto j = nlohmann::ordered_json::parse(ReadFile(out / "summary.json"));
+  const std::string id = j["run"]["id"];
+  ASSERT_EQ(id.size(), 16u);
+  EXPECT_EQ(j.begin().key(), "run") << "run first in summary.json";
+  EXPECT_EQ(std::next(j.begin()).key(), "status") << "then status";
+  const std::string line = "# rocketsim run_id=" + id + " scenario=paper_accel_step seed=" +
+                           std::to_string(j["run"]["seed"].get<int>()) + " version=";
+  int files = 0;
+  for (const char* f : {"trajectory.csv", "events.csv", "navigation.csv", "imu.csv", "fdi_gyro.csv", "fdi_accel.csv"}) {
+    const std::string text = ReadFile(out / f);
+    EXPECT_EQ(text.rfind(line, 0), 0u) << f << " starts: " << text.substr(0, 120);
+    EXPECT_NE(text.find("scenario_hash=" + j["run"]["scenario_hash"].get<std::string>()), std::string::npos) << f;
+    ++files;
+  }
+  EXPECT_EQ(files, 6);
+  EXPECT_NE(ReadFile(out / "trajectory.kml").find("<!-- rocketsim run_id=" + id + " "), std::string::npos);
+  // A changed scenario changes the hash.
+  const Result r2 = Run("run paper_accel_step --set duration_s=3 --out ids2 --quiet");
+  ASSERT_EQ(r2.status, 0) << Describe(r2);
+  const auto j2 = nlohmann::ordered_json::parse(ReadFile(dir_ / "ids2" / "summary.json"));
+  EXPECT_NE(j2["run"]["scenario_hash"], j["run"]["scenario_hash"]);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -374,13 +359,13 @@ TEST_F(Cli, RuntimeFailureExits3AndKeepsOutputs) {
   EXPECT_NE(j.at("failure").at("reason").get<std::string>().find("CV"), std::string::npos) << j.dump(2);
   EXPECT_EQ(j.at("scenario"), "ascent_nominal");
   // The rows written before the failure are kept: 10 Hz rows from t = 0 up to the failure.
-  const auto traj = Lines(ReadFile(out / "trajectory.csv"));
+  const auto traj = Lines(Body(ReadFile(out / "trajectory.csv")));
   ASSERT_GE(traj.size(), 3u);
   EXPECT_EQ(Split(traj[0], ',').front(), "t_s");
   const double t_last = std::stod(Split(traj.back(), ',')[0]);
   EXPECT_LE(t_last, t_fail + 1e-9);
   EXPECT_GE(static_cast<double>(traj.size() - 1), std::floor(t_fail * 10.0));
-  const auto events = Lines(ReadFile(out / "events.csv"));
+  const auto events = Lines(Body(ReadFile(out / "events.csv")));
   ASSERT_GE(events.size(), 2u);
   EXPECT_NE(events[1].find("ignition"), std::string::npos);
   EXPECT_NE(ReadFile(out / "trajectory.kml").find("</kml>"), std::string::npos);

@@ -1,0 +1,98 @@
+#include "apps/python_scripts.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+extern const char* const kPlotScript;  // output/plots/plot_run.py, embedded at build time
+extern const char* const kCompareScript;  // output/plots/compare_runs.py, embedded at build time
+extern const char* const kMonteCarloPlotScript;  // output/plots/plot_montecarlo.py, embedded
+
+namespace rocketsim::apps {
+
+namespace {
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+std::string PythonInterpreter() {
+  const char* env = std::getenv("ROCKETSIM_PYTHON");
+  return env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
+}
+
+// A run directory of `rocketsim montecarlo` (it has runs.csv) gets the campaign plots.
+int Plot(const std::string& run_dir, const std::string& out) {
+  const bool campaign = std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "runs.csv");
+  const std::string python = PythonInterpreter();
+  if (access(python.c_str(), X_OK) != 0) {
+    std::cerr << "rocketsim plot: " << python << " not found: apt-get install python3 python3-matplotlib (or set ROCKETSIM_PYTHON to a python3 with matplotlib)\n";
+    return 2;
+  }
+  std::string cmd = Quote(python) + " - " + Quote(run_dir);
+  if (!out.empty()) cmd += " --out " + Quote(out);
+  FILE* p = popen(cmd.c_str(), "w");
+  if (p == nullptr) {
+    std::cerr << "rocketsim plot: cannot start " << python << "\n";
+    return 2;
+  }
+  std::fputs(campaign ? kMonteCarloPlotScript : kPlotScript, p);
+  const int status = pclose(p);
+  if (status == -1 || !WIFEXITED(status)) return 2;
+  return WEXITSTATUS(status);
+}
+
+// `rocketsim compare`: checks the run directories, then runs the embedded compare script
+// with PythonInterpreter() (as Plot does). Returns the exit status.
+int Compare(const std::vector<std::string>& run_dirs, const std::string& out, bool raw,
+            const CLI::Option* tmin_opt, double tmin, const CLI::Option* tmax_opt, double tmax) {
+  namespace fs = std::filesystem;
+  for (const auto& d : run_dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) {
+      std::cerr << "rocketsim compare: run directory not found: " << d << "\n";
+      return 2;
+    }
+    if (!fs::is_regular_file(fs::path(d) / "summary.json", ec)) {
+      std::cerr << "rocketsim compare: no summary.json in " << d
+                << " (not a rocketsim run directory?)\n";
+      return 2;
+    }
+  }
+  const std::string python = PythonInterpreter();
+  if (access(python.c_str(), X_OK) != 0) {
+    std::cerr << "rocketsim compare: " << python
+              << " not found: apt-get install python3 python3-matplotlib (or set ROCKETSIM_PYTHON to a python3 with matplotlib)\n";
+    return 2;
+  }
+  auto number = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::string cmd = Quote(python) + " -";
+  if (!out.empty()) cmd += " --out " + Quote(out);
+  if (raw) cmd += " --raw";
+  if (tmin_opt->count() > 0) cmd += " --tmin " + number(tmin);
+  if (tmax_opt->count() > 0) cmd += " --tmax " + number(tmax);
+  cmd += " --";  // run directories may start with '-'
+  for (const auto& d : run_dirs) cmd += " " + Quote(d);
+  FILE* p = popen(cmd.c_str(), "w");
+  if (p == nullptr) {
+    std::cerr << "rocketsim compare: cannot start " << python << "\n";
+    return 2;
+  }
+  std::fputs(kCompareScript, p);
+  const int status = pclose(p);
+  if (status == -1 || !WIFEXITED(status)) return 2;
+  return WEXITSTATUS(status);
+}
+
+
+}  // namespace rocketsim::apps
