@@ -6,7 +6,7 @@ Usage:
     /usr/bin/python3 - DIR [--out OUT] < output/plots/plot_montecarlo.py
 
 Reads DIR/runs.csv (required) and DIR/summary.json (optional: campaign name and the order of
-the configurations), as `rocketsim montecarlo` writes them (docs/montecarlo_schema.md), and
+the configurations), as `rocketsim montecarlo` writes them (docs/montecarlo.md), and
 writes into OUT (default DIR/plots/):
 
     mc_detection_vs_size_<channel>_<type>.png

@@ -2,7 +2,7 @@
 """Tests for output/plots/plot_montecarlo.py (self-contained; standard library only).
 
 Run:  /usr/bin/python3 tests/plots/test_plot_montecarlo.py [-v]
-Builds synthetic Monte Carlo output directories (runs.csv as docs/montecarlo_schema.md
+Builds synthetic Monte Carlo output directories (runs.csv as docs/montecarlo.md
 specifies it, optionally summary.json) with known rates in a temporary directory, runs the
 plot script as a subprocess with /usr/bin/python3 (as a file, and on stdin the way the
 rocketsim binary runs its embedded scripts) and checks exit codes, stderr, the PNGs written

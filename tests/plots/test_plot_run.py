@@ -7,15 +7,19 @@ subprocess with /usr/bin/python3 and checks exit codes, stderr and the PNGs writ
 Prints a final line "N passed, M failed" and exits non-zero on any failure.
 """
 
+import csv
 import json
 import math
 import os
 import random
+import re
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
 import unittest
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "output", "plots", "plot_run.py"))
@@ -35,8 +39,13 @@ def fmt(x):
     return "nan" if isinstance(x, float) and math.isnan(x) else "%.10g" % x
 
 
-def write_csv(path, header, rows):
+RUN_ID_LINE = "# rocketsim run_id=0123456789abcdef scenario=synthetic seed=1 version=0.1.0"
+
+
+def write_csv(path, header, rows, run_id=True):
     with open(path, "w") as f:
+        if run_id:  # what rocketsim writes first
+            f.write(RUN_ID_LINE + "\n")
         f.write(",".join(header) + "\n")
         for r in rows:
             f.write(",".join(fmt(v) for v in r) + "\n")
@@ -69,7 +78,7 @@ def write_trajectory(run_dir, n_rows=400, dt=0.5):
 
 
 def write_events(run_dir, faults=()):
-    lines = ["t_s,event,detail", "0,ignition,stage1", "100,burnout,stage1",
+    lines = [RUN_ID_LINE, "t_s,event,detail", "0,ignition,stage1", "100,burnout,stage1",
              "101,separation,stage1", "105,ignition,stage2"]
     for channel, sensor, onset in faults:
         lines.append("%g,fault_start,%s %d step" % (onset, channel, sensor))
@@ -79,12 +88,17 @@ def write_events(run_dir, faults=()):
         f.write("\n".join(lines) + "\n")
 
 
-def write_summary(run_dir, faults=()):
-    s = {"scenario": "synthetic", "status": "ok",
+def write_summary(run_dir, faults=(), decide=None):
+    """decide: {channel: 'raw' | 'compensated'} for summary.json fdi.<channel>.decide."""
+    s = {"run": {"id": "0123456789abcdef", "scenario": "synthetic", "seed": 1},
+         "scenario": "synthetic", "status": "ok",
          "imu": {"rate_hz": 100.0,
                  "faults": [{"channel": c, "sensor": j, "type": "step", "onset_s": onset,
                              "end_s": None, "magnitude_si": 0.0049}
                             for c, j, onset in faults]}}
+    if decide:
+        s["fdi"] = {c: {"state": "Reconfigured", "decide": d, "regressor": "ls"}
+                    for c, d in decide.items()}
     with open(os.path.join(run_dir, "summary.json"), "w") as f:
         json.dump(s, f, indent=2)
 
@@ -94,31 +108,39 @@ def chi2(rng, dof):
 
 
 def write_fdi(run_dir, channel, n_sensors=6, fault_sensor=None, onset=30.0, rate_hz=20.0,
-              duration_s=60.0, seed=1):
-    """A per-tick FDI file. With a fault: FD* steps ~100x at onset, alarm 0.2 s later,
-    isolation of the faulty sensor 0.5 s later (then n_trusted - 1, p_3 and its FI NaN)."""
+              duration_s=60.0, seed=1, faults=None, settle_s=1.0):
+    """A per-tick FDI file. Each fault (sensor, onset) makes FD* step ~20x the threshold
+    at its onset (decaying), the alarm follows within 0.2 s, the isolation of the sensor
+    0.5 s after the onset (then n_trusted - 1, the last p and its FI NaN). FD* is large
+    during the first settle_s (the filter converging, settling = 1). faults defaults to
+    [(fault_sensor, onset)] when fault_sensor is given."""
+    if faults is None:
+        faults = [(fault_sensor, onset)] if fault_sensor is not None else []
     rng = random.Random(seed)
     n = n_sensors
     header = (["t_s"] + ["p_%d" % i for i in (1, 2, 3)] + ["p_star_%d" % i for i in (1, 2, 3)]
               + ["fd", "fd_star", "threshold"] + ["fi_%d" % j for j in range(1, n + 1)]
               + ["fi_star_%d" % j for j in range(1, n + 1)]
               + ["alarm_raw", "alarm_comp", "alarm", "isolated_sensor", "n_trusted",
-                 "trusted_mask", "e_hat_norm", "state"])
+                 "trusted_mask", "e_hat_norm", "state", "settling"])
     sigma = 5e-6 * 9.80665 if channel == "accel" else 4.8e-8
     rows = []
     trusted = list(range(1, n + 1))
     alarm_hist = 0
-    isolated_done = False
+    isolated = set()
     for k in range(int(duration_s * rate_hz)):
         t = k / rate_hz
-        faulty = fault_sensor is not None and t >= onset and not isolated_done
+        active = [(j, t0) for j, t0 in faults if t >= t0 and j not in isolated]
         m = len(trusted) - 3
         motion = 3.0 * (1.0 + math.sin(t / 4.0)) ** 2   # manoeuvre-dependent term
         p = [sigma * (rng.gauss(0, 1) + motion * (0.5 if i == 0 else 0.2)) for i in range(3)]
         ps = [sigma * rng.gauss(0, 1) for _ in range(3)]
-        if faulty:
-            decay = math.exp(-(t - onset) / 8.0)
-            ps[0] += sigma * 17.0 * decay
+        settling = int(t < settle_s)
+        if settling:
+            ps[0] += sigma * 40.0   # larger than any fault below: must not count
+        for j, t0 in active:
+            decay = math.exp(-(t - t0) / 8.0)
+            ps[0] += sigma * (17.0 + j) * decay
             p[0] += sigma * 17.0
         for i in range(m, 3):
             p[i] = ps[i] = math.nan
@@ -127,23 +149,99 @@ def write_fdi(run_dir, channel, n_sensors=6, fault_sensor=None, onset=30.0, rate
         thr = {3: 16.27, 2: 13.82}.get(m, math.nan)
         fi = [math.nan] * n
         fis = [math.nan] * n
+        bad = {j for j, _ in active}
         for j in trusted:
-            fi[j - 1] = chi2(rng, 1) + (0.3 * fd if j == fault_sensor and faulty else 0.1 * fd)
-            fis[j - 1] = (0.9 * fds if j == fault_sensor and faulty else chi2(rng, 1) * 0.5)
+            fi[j - 1] = chi2(rng, 1) + (0.3 * fd if j in bad else 0.1 * fd)
+            fis[j - 1] = (0.9 * fds if j in bad else chi2(rng, 1) * 0.5)
         a_raw = int(fd > thr)
         a_comp = int(fds > thr)
-        alarm_hist = ((alarm_hist << 1) | a_comp) & 0xF
+        alarm_hist = ((alarm_hist << 1) | (a_comp and not settling)) & 0xF
         alarm = int(bin(alarm_hist).count("1") >= 3)
         iso = 0
-        if alarm and fault_sensor is not None and not isolated_done and t >= onset + 0.5:
-            iso = fault_sensor
-            trusted.remove(fault_sensor)
-            isolated_done = True
+        due = [(j, t0) for j, t0 in active if t >= t0 + 0.5]
+        if alarm and due:
+            iso = min(due, key=lambda f: f[1])[0]
+            trusted.remove(iso)
+            isolated.add(iso)
         mask = sum(1 << (j - 1) for j in trusted)
         state = 0 if len(trusted) == n else 1
         rows.append([t] + p + ps + [fd, fds, thr] + fi + fis
-                    + [a_raw, a_comp, alarm, iso, len(trusted), mask, 1e-4 * (1 + t), state])
+                    + [a_raw, a_comp, alarm, iso, len(trusted), mask, 1e-4 * (1 + t), state,
+                       settling])
     write_csv(os.path.join(run_dir, "fdi_%s.csv" % channel), header, rows)
+
+
+def read_csv_columns(path):
+    """{column: [float]} of a csv written above ('#' lines skipped), independently of the
+    script's reader."""
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header, data = rows[0], rows[1:]
+    return {name: [float(r[i]) for r in data] for i, name in enumerate(header)}
+
+
+def expected_fault_numbers(fdi_path, onset, stat="fd_star", pre_s=10.0):
+    """Peak of stat over [onset, first isolation at or after onset] (settling rows left
+    out) divided by the threshold, and by its maximum in the pre_s before the onset."""
+    c = read_csv_columns(fdi_path)
+    t, v, thr, st = c["t_s"], c[stat], c["threshold"], c["settling"]
+    iso = [ti for ti, j in zip(t, c["isolated_sensor"]) if ti >= onset and j > 0.5]
+    t_end = iso[0] if iso else onset + 10.0
+    ok = [i for i in range(len(t)) if not (stat == "fd_star" and st[i] > 0.5)
+          and math.isfinite(v[i])]
+    after = [i for i in ok if onset <= t[i] <= t_end]
+    before = [i for i in ok if onset - pre_s <= t[i] < onset]
+    peak = max(v[i] for i in after)
+    return {"peak_over_threshold": max(v[i] / thr[i] for i in after),
+            "peak_over_pre": peak / max(v[i] for i in before), "isolated_s": t_end}
+
+
+def png_description(path):
+    """The JSON of a PNG's tEXt 'Description' chunk (what the figure says), or None."""
+    with open(path, "rb") as f:
+        data = f.read()
+    pos = 8
+    while pos + 8 <= len(data):
+        length, ctype = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if ctype == b"tEXt":
+            key, _, value = body.partition(b"\0")
+            if key == b"Description":
+                return json.loads(value.decode("latin-1"))
+        elif ctype == b"iTXt":
+            key, _, rest = body.partition(b"\0")
+            if key == b"Description":
+                flag, rest = rest[0], rest[2:]
+                _, _, rest = rest.partition(b"\0")  # language
+                _, _, text = rest.partition(b"\0")  # translated keyword
+                return json.loads(zlib.decompress(text) if flag else text.decode("utf-8"))
+        pos += 12 + length
+    return None
+
+
+def all_text(desc):
+    out = [desc["suptitle"]] + desc["texts"] + desc["legend"]
+    for ax in desc["axes"]:
+        out += [ax["title"], ax["ylabel"], ax["xlabel"]] + ax["texts"]
+    return "\n".join(out)
+
+
+def printed_ratio(text, pattern):
+    """(value, half a unit of its last printed digit) of the first 'pattern = Nx'."""
+    m = re.search(pattern + r" = ([0-9]+(?:\.[0-9]+)?)x", text)
+    if not m:
+        return None, None
+    s = m.group(1)
+    decimals = len(s.split(".")[1]) if "." in s else 0
+    return float(s), 0.5 * 10.0 ** -decimals
+
+
+def panel(desc, stat):
+    """The axes of a detection/zoom figure whose y label names stat ('FD' or 'FD*')."""
+    for ax in desc["axes"]:
+        if ax["ylabel"].split(" ")[0] == stat:
+            return ax
+    raise AssertionError("no %s panel in %r" % (stat, [a["ylabel"] for a in desc["axes"]]))
 
 
 def run_script(args, env=None):
@@ -163,18 +261,73 @@ class PlotRunTest(unittest.TestCase):
         else:
             shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def make_run(self, name, fdi=True, gyro=False, summary_faults=True):
+    def make_run(self, name, fdi=True, gyro=False, summary_faults=True, accel_faults=None,
+                 gyro_faults=(), decide="compensated"):
+        """accel_faults / gyro_faults: [(sensor, onset_s)]; decide: the summary's
+        fdi.<channel>.decide (None: no fdi section, as older runs)."""
         d = os.path.join(self.tmp, name)
         os.makedirs(d)
-        faults = [("accel", 1, 30.0)] if fdi else []
+        if accel_faults is None:
+            accel_faults = [(1, 30.0)] if fdi else []
+        faults = ([("accel", j, t0) for j, t0 in accel_faults]
+                  + [("gyro", j, t0) for j, t0 in gyro_faults])
         write_trajectory(d)
         write_events(d, faults)
-        write_summary(d, faults if summary_faults else [])
+        channels = (["accel"] if fdi else []) + (["gyro"] if gyro else [])
+        write_summary(d, faults if summary_faults else [],
+                      {c: decide for c in channels} if decide else None)
         if fdi:
-            write_fdi(d, "accel", fault_sensor=1, onset=30.0)
-        if gyro:
-            write_fdi(d, "gyro", n_sensors=5, seed=2)   # N detected from the header
+            write_fdi(d, "accel", faults=list(accel_faults))
+        if gyro:   # N detected from the header
+            write_fdi(d, "gyro", n_sensors=5, seed=2, faults=list(gyro_faults))
         return d
+
+    def zoom(self, out, channel, k):
+        path = os.path.join(out, "fdi_%s_fault%d_zoom.png" % (channel, k))
+        self.assert_png(path)
+        desc = png_description(path)
+        self.assertIsNotNone(desc, "%s has no Description text chunk" % path)
+        return desc
+
+    def assert_not_shaded(self, desc, monitor):
+        """No threshold-exceedance shading of the monitor statistic (its legend entry
+        would name its flag column or read 'FD > threshold')."""
+        flag = "alarm_raw" if monitor == "FD" else "alarm_comp"
+        bad = [e for e in desc["legend"] if flag in e or e.startswith(monitor + " >")]
+        self.assertEqual(bad, [], "monitor statistic %s shaded as alarms" % monitor)
+
+    def check_zoom(self, d, out, channel, k, sensor, onset, stat="FD*", monitor="FD"):
+        """The zoom figure of fault k: window around the onset up to past the isolation,
+        the printed ratios equal to the ones computed here from the csv, the other
+        statistic labelled monitor only."""
+        desc = self.zoom(out, channel, k)
+        fdi_path = os.path.join(d, "fdi_%s.csv" % channel)
+        exp = expected_fault_numbers(fdi_path, onset, "fd_star" if stat == "FD*" else "fd")
+        for ax in desc["axes"]:
+            lo, hi = ax["xlim"]
+            self.assertLess(lo, onset - 1.0, "zoom starts too late: %r" % ax["xlim"])
+            self.assertGreater(hi, exp["isolated_s"] + 1.0, "zoom ends before the isolation")
+            self.assertLess(hi - lo, 20.0, "not a zoom: %r" % ax["xlim"])
+        text = all_text(desc)
+        self.assertIn("%s %d step, onset %.2f s" % (channel, sensor, onset), text)
+        self.assertIn("isolated %.2f s" % exp["isolated_s"], text)
+        q = re.escape(stat)
+        got, tol = printed_ratio(text, r"peak %s / threshold(?: [0-9.e+-]+)?" % q)
+        self.assertIsNotNone(got, "no peak/threshold ratio in %r" % text)
+        self.assertAlmostEqual(got, exp["peak_over_threshold"], delta=tol + 1e-9,
+                               msg="peak %s / threshold" % stat)
+        got, tol = printed_ratio(text, r"peak %s / max %s in [0-9.]+ s before onset" % (q, q))
+        self.assertIsNotNone(got, "no before-onset ratio in %r" % text)
+        self.assertAlmostEqual(got, exp["peak_over_pre"], delta=tol + 1e-9,
+                               msg="peak %s / max before onset" % stat)
+        mon = panel(desc, monitor)
+        self.assertIn("monitor only: decisions use %s" % stat, mon["title"])
+        self.assertIn("monitor only", mon["ylabel"])
+        dec = panel(desc, stat)
+        self.assertNotIn("monitor only", dec["title"] + dec["ylabel"])
+        self.assertIn("decides", dec["title"])
+        self.assert_not_shaded(desc, monitor)
+        return desc
 
     def assert_png(self, path):
         self.assertTrue(os.path.isfile(path), "missing %s" % path)
@@ -195,8 +348,8 @@ class PlotRunTest(unittest.TestCase):
         r = run_script([d])
         self.assertEqual(r.returncode, 0, r.stderr)
         out = os.path.join(d, "plots")
-        expected = ["trajectory.png", "fdi_accel_detection.png", "fdi_accel_isolation.png",
-                    "fdi_accel_parity.png"]
+        expected = ["trajectory.png", "fdi_accel_detection.png", "fdi_accel_fault1_zoom.png",
+                    "fdi_accel_isolation.png", "fdi_accel_parity.png"]
         for name in expected:
             self.assert_png(os.path.join(out, name))
             self.assertIn(name, r.stdout)
@@ -208,12 +361,88 @@ class PlotRunTest(unittest.TestCase):
         out = os.path.join(self.tmp, "both_out", "nested")
         r = run_script([d, "--out", out])
         self.assertEqual(r.returncode, 0, r.stderr)
-        expected = ["trajectory.png"] + ["fdi_%s_%s.png" % (c, k) for c in ("gyro", "accel")
-                                         for k in ("detection", "isolation", "parity")]
+        expected = ["trajectory.png", "fdi_accel_fault1_zoom.png"] + [
+            "fdi_%s_%s.png" % (c, k) for c in ("gyro", "accel")
+            for k in ("detection", "isolation", "parity")]
         for name in expected:
             self.assert_png(os.path.join(out, name))
         self.assertEqual(sorted(os.listdir(out)), sorted(expected))
         self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+
+    def test_fault_zoom_step(self):
+        d = self.make_run("zoom_step")
+        out = os.path.join(d, "plots")
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(os.path.join(out, "fdi_accel_fault1_zoom.png"), r.stdout.splitlines())
+        self.check_zoom(d, out, "accel", 1, 1, 30.0)
+
+    def test_fault_zoom_each_fault(self):
+        # Two faults on the accelerometers (isolated one after the other), one on the gyros
+        # close to the start: the settling samples (FD* large while the filter converges)
+        # fall in its before-onset window and must not count.
+        d = self.make_run("zoom_each", accel_faults=[(1, 20.0), (2, 40.0)], gyro=True,
+                          gyro_faults=[(3, 5.0)])
+        out = os.path.join(self.tmp, "zoom_each_out")
+        r = run_script([d, "--out", out])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        zooms = sorted(n for n in os.listdir(out) if n.endswith("_zoom.png"))
+        self.assertEqual(zooms, ["fdi_accel_fault1_zoom.png", "fdi_accel_fault2_zoom.png",
+                                 "fdi_gyro_fault1_zoom.png"])
+        self.check_zoom(d, out, "accel", 1, 1, 20.0)
+        self.check_zoom(d, out, "accel", 2, 2, 40.0)
+        desc = self.check_zoom(d, out, "gyro", 1, 3, 5.0)
+        self.assertIn("in 4 s before onset", all_text(desc))   # 1 s settling left out
+
+    def test_detection_figure_labels(self):
+        d = self.make_run("labels")
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        desc = png_description(os.path.join(d, "plots", "fdi_accel_detection.png"))
+        self.assertIsNotNone(desc)
+        mon, dec = panel(desc, "FD"), panel(desc, "FD*")
+        self.assertIn("monitor only: decisions use FD*", mon["title"])
+        self.assertIn("monitor only", mon["ylabel"])
+        self.assertIn("decides", dec["title"])
+        self.assert_not_shaded(desc, "FD")
+        self.assertIn("FD* > threshold (per sample)", desc["legend"])
+        text = all_text(desc)
+        # the before/after box names what it compares (no bare "ratio")
+        self.assertNotIn("ratio", text)
+        exp = expected_fault_numbers(os.path.join(d, "fdi_accel.csv"), 30.0)
+        got, tol = printed_ratio(text, r"peak FD\* / threshold(?: [0-9.e+-]+)?")
+        self.assertAlmostEqual(got, exp["peak_over_threshold"], delta=tol + 1e-9)
+        self.assertIn("zoom: fdi_accel_fault1_zoom.png", text)
+        self.assertLess(desc["axes"][1]["xlim"][0], 1.0)   # the whole flight
+        self.assertGreater(desc["axes"][1]["xlim"][1], 59.0)
+
+    def test_decisions_on_raw_statistic(self):
+        d = self.make_run("raw_decides", decide="raw")
+        out = os.path.join(d, "plots")
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.check_zoom(d, out, "accel", 1, 1, 30.0, stat="FD", monitor="FD*")
+        desc = png_description(os.path.join(out, "fdi_accel_detection.png"))
+        self.assertIn("monitor only: decisions use FD", panel(desc, "FD*")["title"])
+
+    def test_decision_statistic_from_events(self):
+        # No summary.json: the fdi_alarm events ("accel, FD* above threshold") say FD*.
+        d = self.make_run("events_decide", decide=None)
+        os.remove(os.path.join(d, "summary.json"))
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.check_zoom(d, os.path.join(d, "plots"), "accel", 1, 1, 30.0)
+
+    def test_onset_outside_record(self):
+        d = self.make_run("late_fault", accel_faults=[(1, 30.0), (2, 90.0)])
+        r = run_script([d])
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("outside the FDI record", r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        out = os.path.join(d, "plots")
+        self.assert_png(os.path.join(out, "fdi_accel_fault1_zoom.png"))
+        self.assertFalse(os.path.exists(os.path.join(out, "fdi_accel_fault2_zoom.png")))
+        self.assert_png(os.path.join(out, "fdi_accel_parity.png"))
 
     def test_faults_from_events_only(self):
         d = self.make_run("events_only", summary_faults=False)
@@ -249,6 +478,18 @@ class PlotRunTest(unittest.TestCase):
         r = run_script([d])
         self.assert_one_line_error(r)
         self.assertIn("trajectory.csv", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+
+    def test_files_of_another_run_are_refused(self):
+        d = self.make_run("mixed")
+        path = os.path.join(d, "fdi_accel.csv")
+        with open(path) as f:
+            text = f.read()
+        with open(path, "w") as f:
+            f.write(text.replace("run_id=0123456789abcdef", "run_id=fedcba9876543210", 1))
+        r = run_script([d])
+        self.assert_one_line_error(r)
+        self.assertIn("fdi_accel.csv: run id fedcba9876543210, but summary.json has 0123456789abcdef", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(d, "plots")))
 
     def test_missing_matplotlib(self):
