@@ -1,6 +1,6 @@
 // Earth shape and rotation: geodetic <-> ECEF, local NED axes, ECEF <-> inertial.
 //
-// Frames (docs/architecture.md):
+// Frames (docs/glossary.md):
 //   E  ECEF: origin at the Earth's centre, z along the spin axis (north), x through lat 0, lon 0.
 //   I  inertial: equal to E at t = 0; E rotates relative to I about z at +omega (eastward).
 //   N  local geodetic North-East-Down at a point: x north, y east, z down along minus the outward

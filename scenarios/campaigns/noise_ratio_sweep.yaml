@@ -2,14 +2,14 @@
 # reference paper's "about 5x" conclusion). Both sensor types' white noise is swept
 # together as multiples of Table 1 (0.01 deg/h and 5e-6 g per sample), from a tenth to 100
 # times, so the ratio r = noise / motion-dependent parity error runs from well below to well
-# above 1. docs/paper_reproduction.md section 3 measures that ratio on this flight: at Table 1
+# above 1. docs/verification/paper_reproduction.md section 3 measures that ratio on this flight: at Table 1
 # noise r is 0.12-0.18 for the gyros (the error term is 4-8x larger than the noise), and the
 # accelerometers' motion term is 5-7 sigma rms per parity component. Run i flies value
 # i mod 7; the runs are fault-free.
 # Compared: raw GLT against compensated GLT (ls regressor) at the same per-sample pfa. The
 # raw statistic carries the motion-dependent error it does not remove, which shows as
 # excess false alarms; compensation helps while those exist and stops helping once the raw
-# false-alarm rate has fallen to the compensated one (docs/montecarlo.md reads the result).
+# false-alarm rate has fallen to the compensated one (docs/verification/montecarlo.md reads the result).
 name: noise_ratio_sweep
 description: Raw vs compensated GLT as the sensor noise is swept from 0.1x to 100x Table 1
 scenario: paper_no_fault

@@ -3,7 +3,7 @@
 # `model` regressor is not the truth. Fly each analysis scenario three times, with
 #   --set fdi.gyro.regressor=ls|model|truth   (gyro faults)
 #   --set fdi.accel.regressor=ls|model|truth  (accelerometer faults)
-# and overlay the runs with `rocketsim compare` (docs/closed_loop.md).
+# and overlay the runs with `rocketsim compare` (docs/verification/closed_loop.md).
 # Dispersions: about one sigma of a typical launcher budget (thrust 1.5 %, Isp 0.5 %, dry
 # mass 2 %, CG 5 cm axial and 1 cm lateral, aerodynamic coefficients 5 to 10 %); the truth
 # also flies the ascent_nominal wind table, which the onboard model does not know.

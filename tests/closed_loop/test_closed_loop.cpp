@@ -259,7 +259,7 @@ TEST(OnboardModel, MatchesTruthWithoutDispersions) {
 
 // With analysis_base's dispersions (thrust, Isp, dry mass, CG, aerodynamics, and the wind
 // the model does not know), the anchored model stays inside the bound documented in
-// docs/closed_loop.md: 0.02 rad/s (about 1 deg/s) and 0.3 m/s^2 at any tick outside
+// docs/verification/closed_loop.md: 0.02 rad/s (about 1 deg/s) and 0.3 m/s^2 at any tick outside
 // staging transients, 5e-3 rad/s and 0.1 m/s^2 rms (measured: 1.0e-2 and 0.21 max, 2.3e-3
 // and 0.06 rms).
 TEST(OnboardModel, DispersedTruthStaysInsideTheDocumentedBound) {
@@ -280,7 +280,7 @@ namespace {
 
 // The regressor comparison (ls / model / truth) on the soft (ramp) faults of the analysis scenarios
 // (dispersed truth, Table 1 errors, seed 1), FDI in the loop with isolation. Measured and
-// checked here (docs/closed_loop.md discusses them):
+// checked here (docs/verification/closed_loop.md discusses them):
 //  - ls and the truth oracle detect on the same tick: the least-squares regressor's error
 //    is at the sensor-noise level, so there is nothing for the oracle to gain;
 //  - accelerometer ramp (0.01 mg/s from 40 s): model detects 0.74 s LATER than ls (3.08 s

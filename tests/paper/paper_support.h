@@ -1,4 +1,4 @@
-// Support for the paper-reproduction tests (docs/paper_reproduction.md): running a shipped
+// Support for the paper-reproduction tests (docs/verification/paper_reproduction.md): running a shipped
 // scenario through the runner and reading its outputs back, simple statistics, and a
 // white-box flight that mirrors scenarios/runner.cpp's closed-loop tick but keeps the truth
 // (drawn sensor errors, true rate / specific force) next to any number of FDI channels.

@@ -1,7 +1,7 @@
 // Paper findings 2 and 3 (method.md "What the paper found") on the shipped scenarios
 // paper_no_fault and paper_accel_step: the accelerometer channel with and without Kalman
 // compensation. Figures are printed ("[paper] ...") and summarised in
-// docs/paper_reproduction.md; every criterion is stated next to its assertion.
+// docs/verification/paper_reproduction.md; every criterion is stated next to its assertion.
 #include <gtest/gtest.h>
 
 #include <cmath>

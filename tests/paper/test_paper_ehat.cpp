@@ -75,7 +75,7 @@ TEST(PaperEhat, ConvergesToTrueErrorTerms) {
           seed, c.label.c_str(), relA, rel_col[0], rel_col[1], rel_col[2], relb, A.norm(),
           b1.norm(), nees);
       EXPECT_LT(nees, 45.0) << c.label << " seed " << seed;
-      // Accuracy reached (measured over seeds 1-3, see docs/paper_reproduction.md), asserted
+      // Accuracy reached (measured over seeds 1-3, see docs/verification/paper_reproduction.md), asserted
       // with a margin of about 3x:
       //  gyros: |A_hat - A|/|A| 1.3e-3..3.0e-3, |b1_hat - b1|/|b1| 0.5e-3..1.3e-3;
       //  accelerometers: b1 1.0e-3..3.2e-3; A's x column (the thrust axis, specific force
