@@ -85,6 +85,10 @@ add_subdirectory(output)
 add_subdirectory(scenarios)
 add_subdirectory(montecarlo)
 add_subdirectory(apps)
+# cmake --install also puts the licence, the README and the manual under share/doc/rocketsim.
+include(GNUInstallDirs)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 if(ROCKETSIM_BUILD_TESTS OR ROCKETSIM_BUILD_BENCH)
   add_subdirectory(tests/support)

@@ -16,3 +16,11 @@ if(TARGET CLI11::CLI11)
 endif()
 target_compile_definitions(rocketsim PRIVATE ROCKETSIM_VERSION="${PROJECT_VERSION}"
   ROCKETSIM_SUNDIALS="SUNDIALS ${SUNDIALS_VERSION}, ${ROCKETSIM_SUNDIALS_BUILD}")
+
+# cmake --install: the binary, and the plot scripts beside the shipped scenarios (the binary
+# embeds both; the installed copies are for reading and for running the scripts directly).
+include(GNUInstallDirs)
+install(TARGETS rocketsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/output/plots/plot_run.py ${PROJECT_SOURCE_DIR}/output/plots/compare_runs.py
+              ${PROJECT_SOURCE_DIR}/output/plots/plot_montecarlo.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/rocketsim/plots)

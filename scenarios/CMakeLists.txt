@@ -85,3 +85,12 @@ target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_dynamics rocketsim_gn
                       rocketsim_sensors rocketsim_fdi rocketsim_montecarlo yaml-cpp)
 target_link_libraries(rocketsim_scenarios PRIVATE Boost::boost)
 
+
+# cmake --install: the shipped scenarios and campaigns, as files to read and start from.
+include(GNUInstallDirs)
+foreach(name ${ROCKETSIM_SHIPPED_SCENARIOS})
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/rocketsim/scenarios)
+endforeach()
+foreach(name ${ROCKETSIM_SHIPPED_CAMPAIGNS})
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${name}.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/rocketsim/campaigns)
+endforeach()
