@@ -20,13 +20,11 @@ std::string Crc64Hex(const std::string& text) {
   return buf;
 }
 
-std::string Version() { return std::string("rocketsim ") + ROCKETSIM_VERSION; }
-
 RunId RunId::Start(const std::string& scenario, std::uint64_t seed, const std::string& resolved) {
   RunId r;
   r.scenario = scenario;
   r.seed = seed;
-  r.version = Version();
+  r.version = ROCKETSIM_VERSION;
   const auto now = std::chrono::system_clock::now();
   const std::time_t secs = std::chrono::system_clock::to_time_t(now);
   const long ms = static_cast<long>(
@@ -44,8 +42,8 @@ RunId RunId::Start(const std::string& scenario, std::uint64_t seed, const std::s
 }
 
 std::string RunId::Line() const {
-  return "rocketsim run_id=" + id + " scenario=" + scenario + " seed=" + std::to_string(seed) + " version=" +
-         version.substr(version.find(' ') + 1) + " start_utc=" + start_utc + " scenario_hash=" + scenario_hash;
+  return "rocketsim run_id=" + id + " scenario=" + scenario + " seed=" + std::to_string(seed) + " version=" + version +
+         " start_utc=" + start_utc + " scenario_hash=" + scenario_hash;
 }
 
 nlohmann::json RunId::Json() const {

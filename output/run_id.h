@@ -19,7 +19,7 @@ std::string Crc64Hex(const std::string& text);
 struct RunId {
   std::string scenario;
   std::uint64_t seed = 0;
-  std::string version;        // "rocketsim 0.1.0"
+  std::string version;        // "0.1.0" (rocketsim --version)
   std::string start_utc;      // ISO 8601, milliseconds, e.g. 2026-12-18T22:40:01.234Z
   std::string scenario_hash;  // Crc64Hex of the resolved scenario document (canonical JSON)
   std::string id;             // Crc64Hex of all of the above: the token files are matched on
@@ -31,8 +31,5 @@ struct RunId {
   std::string Line() const;
   nlohmann::json Json() const;
 };
-
-// The version this binary reports ("rocketsim 0.1.0").
-std::string Version();
 
 }  // namespace rocketsim::output
