@@ -24,6 +24,8 @@
 #include <thread>
 #include <vector>
 
+#include "output/table_sink.h"
+
 namespace rocketsim::output {
 
 class OutputError : public std::runtime_error {
@@ -31,7 +33,7 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class CsvWriter {
+class CsvWriter final : public TableSink {
  public:
   // rows_per_block: rows handed to the writer thread at a time. A non-empty comment is
   // written as the first line, after "# " (the run id, output/run_id.h), before the header.
@@ -40,10 +42,10 @@ class CsvWriter {
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  std::size_t columns() const { return n_; }
+  std::size_t columns() const override { return n_; }
   // Exactly columns() values.
-  void Row(const double* values);
-  void Row(const std::vector<double>& values) { Row(values.data()); }
+  using TableSink::Row;
+  void Row(const double* values) override;
   void Flush();
 
  private:

@@ -56,9 +56,10 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
     scores_.push_back(std::move(score));
     first_onset_s_ = std::min(first_onset_s_, faults[i].onset_s);
   }
-  if (!csv_path.empty()) {
+  {
     const int n = channel_.n_sensors();
-    std::vector<std::string> cols = {"t_s"};
+    std::vector<std::string>& cols = columns_;
+    cols = {"t_s"};
     for (int i = 1; i <= n - 3; ++i) cols.push_back("p_" + std::to_string(i));
     for (int i = 1; i <= n - 3; ++i) cols.push_back("p_star_" + std::to_string(i));
     for (const char* c : {"fd", "fd_star", "threshold"}) cols.emplace_back(c);
@@ -69,8 +70,11 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
                           "w_ls_x", "w_ls_y", "w_ls_z"}) {
       cols.emplace_back(c);
     }
-    csv_ = std::make_unique<output::CsvWriter>(csv_path, cols, 512, csv_comment);
     row_.reserve(cols.size());
+  }
+  if (!csv_path.empty()) {
+    csv_ = std::make_unique<output::CsvWriter>(csv_path, columns_, 512, csv_comment);
+    tables_.push_back(csv_.get());
   }
 }
 
@@ -225,7 +229,7 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   }
   prev_state_ = o.state;
 
-  if (csv_) {
+  if (!tables_.empty()) {
     const int n = channel_.n_sensors();
     row_.clear();
     row_.push_back(t_s);
@@ -249,7 +253,7 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
     row_.push_back(o.w_ls.x());
     row_.push_back(o.w_ls.y());
     row_.push_back(o.w_ls.z());
-    csv_->Row(row_);
+    for (output::TableSink* t : tables_) t->Row(row_);
   }
   return o;
 }

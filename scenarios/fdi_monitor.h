@@ -39,6 +39,10 @@ class FdiMonitor {
   // Attaches a navigation-error record to the detections of the last Update().
   void AttachToNewDetections(const nlohmann::json& navigation_error);
   void Flush();
+  // The columns of fdi_<channel>.csv; AddTable() sends every tick's row to `t` as well (it
+  // must have columns().size() columns and outlive the monitor's updates).
+  const std::vector<std::string>& columns() const { return columns_; }
+  void AddTable(output::TableSink* t) { tables_.push_back(t); }
   // {"false_alarms": {...}, "faults": [...], "final": {...}} for summary.json.
   nlohmann::json FalseAlarms() const;
   nlohmann::json FaultResults() const;
@@ -111,6 +115,8 @@ class FdiMonitor {
   std::string name_;
   fdi::Channel channel_;
   std::unique_ptr<output::CsvWriter> csv_;
+  std::vector<output::TableSink*> tables_;  // csv_ (when written) and AddTable()'s
+  std::vector<std::string> columns_;
   std::vector<double> row_;
   std::vector<FaultScore> scores_;
   Persistence raw_p_, comp_p_;

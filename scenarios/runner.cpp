@@ -268,35 +268,54 @@ bool AllFinite(const double* y, std::size_t n) {
 RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
-  output::CreateDirectories(options.out_dir);
-  result.removed_files = output::RemoveRunFiles(options.out_dir);
+  const bool files = options.write_files;
+  if (files) {
+    output::CreateDirectories(options.out_dir);
+    result.removed_files = output::RemoveRunFiles(options.out_dir);
+  }
   result.run_id = output::RunId::Start(s.name, s.seed, s.resolved_json);
   const std::string id_line = result.run_id.Line();
   // Taken first, so that a run that fills the disk can still say so (summaries are about
   // 10 kB; a larger one is written without the reservation's guarantee).
-  output::ReservedJsonFile summary_file(options.out_dir + "/summary.json", 128 * 1024);
+  std::unique_ptr<output::ReservedJsonFile> summary_file;
+  if (files) summary_file = std::make_unique<output::ReservedJsonFile>(options.out_dir + "/summary.json", 128 * 1024);
   const std::string dir = options.out_dir + "/";
-  ClosedLoop loop(s, options.out_dir, id_line);
+  ClosedLoop loop(s, files ? options.out_dir : "", id_line);
   const dynamics::TruthSimulation& truth = loop.truth();
-  std::unique_ptr<output::CsvWriter> traj;
-  if (s.output.trajectory) {
-    traj = std::make_unique<output::CsvWriter>(dir + "trajectory.csv", TrajectoryColumns(), 512, id_line);
-  }
-  std::unique_ptr<output::EventWriter> events_out;
-  if (s.output.events) events_out = std::make_unique<output::EventWriter>(dir + "events.csv", id_line);
-  std::unique_ptr<output::KmlWriter> kml;
-  if (s.output.kml) kml = std::make_unique<output::KmlWriter>(dir + "trajectory.kml", s.name, id_line);
   const sensors::Imu* imu = loop.imu();
-  std::unique_ptr<output::CsvWriter> imu_csv;
-  std::vector<double> imu_row;
-  if (imu && s.imu_csv) imu_csv = std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu), 512, id_line);
   FdiMonitor* fdi_gyro = loop.fdi_gyro();
   FdiMonitor* fdi_accel = loop.fdi_accel();
-  std::unique_ptr<output::CsvWriter> nav_csv;
-  std::vector<double> nav_row;
-  if (loop.navigator() && s.navigation_csv) {
-    nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns(), 512, id_line);
+  // The files, and the same rows in memory when the caller asks for the tables.
+  std::unique_ptr<output::CsvWriter> traj, imu_csv, nav_csv;
+  std::unique_ptr<output::EventWriter> events_out;
+  std::unique_ptr<output::KmlWriter> kml;
+  const bool want_imu = imu && s.imu_csv, want_nav = loop.navigator() && s.navigation_csv;
+  if (files) {
+    if (s.output.trajectory) traj = std::make_unique<output::CsvWriter>(dir + "trajectory.csv", TrajectoryColumns(), 512, id_line);
+    if (s.output.events) events_out = std::make_unique<output::EventWriter>(dir + "events.csv", id_line);
+    if (s.output.kml) kml = std::make_unique<output::KmlWriter>(dir + "trajectory.kml", s.name, id_line);
+    if (want_imu) imu_csv = std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu), 512, id_line);
+    if (want_nav) nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns(), 512, id_line);
   }
+  output::ColumnTable* traj_table = nullptr;
+  output::ColumnTable* imu_table = nullptr;
+  output::ColumnTable* nav_table = nullptr;
+  if (RunTables* t = options.tables) {
+    const auto ticks = static_cast<std::size_t>(std::lround(s.duration_s * s.tick_rate_hz)) + 2;
+    const auto rows = static_cast<std::size_t>(s.duration_s * s.output.trajectory_rate_hz) + 2;
+    if (s.output.trajectory) traj_table = (t->trajectory = std::make_unique<output::ColumnTable>(TrajectoryColumns(), rows)).get();
+    if (want_nav) nav_table = (t->navigation = std::make_unique<output::ColumnTable>(NavigationColumns(), rows)).get();
+    if (want_imu) imu_table = (t->imu = std::make_unique<output::ColumnTable>(ImuColumns(*s.imu), ticks)).get();
+    if (fdi_gyro && s.fdi_csv) {
+      t->fdi_gyro = std::make_unique<output::ColumnTable>(fdi_gyro->columns(), ticks);
+      fdi_gyro->AddTable(t->fdi_gyro.get());
+    }
+    if (fdi_accel && s.fdi_csv) {
+      t->fdi_accel = std::make_unique<output::ColumnTable>(fdi_accel->columns(), ticks);
+      fdi_accel->AddTable(t->fdi_accel.get());
+    }
+  }
+  std::vector<double> imu_row, nav_row;
   json summary;
   summary["run"] = result.run_id.Json();
   summary["scenario"] = s.name;
@@ -327,13 +346,15 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   bool failed = false;
 
   auto record = [&](const ModelOutputs& o) {
-    if (traj) {
+    if (traj || traj_table) {
       TrajectoryRow(o, &row);
-      traj->Row(row);
+      if (traj) traj->Row(row);
+      if (traj_table) traj_table->Row(row);
     }
-    if (nav_csv) {
+    if (nav_csv || nav_table) {
       NavigationRow(loop, &nav_row);
-      nav_csv->Row(nav_row);
+      if (nav_csv) nav_csv->Row(nav_row);
+      if (nav_table) nav_table->Row(nav_row);
     }
     if (kml) kml->Point(o.geodetic.lon_rad * kRadToDeg, o.geodetic.lat_rad * kRadToDeg, o.geodetic.alt_m);
   };
@@ -361,7 +382,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         for (FdiMonitor* m : {fdi_gyro, fdi_accel}) {
           if (m && m->detected_this_tick()) m->AttachToNewDetections(NavErrorJson(loop.nav_error()));
         }
-        if (imu_csv) {
+        if (imu_csv || imu_table) {
           const Eigen::Vector3d& w = loop.w_avg();
           const Eigen::Vector3d& f = loop.f_avg();
           imu_row.assign({sample.t_s, w.x(), w.y(), w.z(), f.x(), f.y(), f.z()});
@@ -369,7 +390,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
           for (int i = 0; i < sample.z_accel.size(); ++i) imu_row.push_back(sample.z_accel[i]);
           for (int i = 0; i < sample.z_gyro.size(); ++i) imu_row.push_back((sample.gyro_fault_mask >> i) & 1u);
           for (int i = 0; i < sample.z_accel.size(); ++i) imu_row.push_back((sample.accel_fault_mask >> i) & 1u);
-          imu_csv->Row(imu_row);
+          if (imu_csv) imu_csv->Row(imu_row);
+          if (imu_table) imu_table->Row(imu_row);
         }
       }
       write_events();
@@ -467,8 +489,11 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                            {"nonlinear_convergence_failures", st.nonlin_conv_fails},
                            {"root_function_evals", st.root_evals}};
   result.digest = Digest(summary);
-  summary_file.Write(summary, {"run", "status", "failure", "interrupted_at_s", "scenario", "source", "seed",
-                               "terminated_by", "duration_s", "sim_time_s", "final_state"});
+  static const std::vector<std::string> kFirst = {"run",          "status",   "failure", "interrupted_at_s",
+                                                 "scenario",     "source",   "seed",    "terminated_by",
+                                                 "duration_s",   "sim_time_s", "final_state"};
+  if (summary_file) summary_file->Write(summary, kFirst);
+  result.summary = std::move(summary);
   return result;
 }
 

@@ -7,12 +7,26 @@
 
 #include <vector>
 
+#include <memory>
+
 #include "output/run_id.h"
+#include "output/table_sink.h"
 #include "scenarios/scenario.h"
 
 namespace rocketsim::scenarios {
 
+// A run's tables in memory (RunOptions::tables): the rows of the files of the same names,
+// for the files the scenario selects (null where it does not, or where the scenario has no
+// IMU, navigation or FDI channel).
+struct RunTables {
+  std::unique_ptr<output::ColumnTable> trajectory, navigation, imu, fdi_gyro, fdi_accel;
+};
+
 struct RunOptions {
+  // false: nothing is written to disk (out_dir is unused); the summary is RunResult::summary.
+  bool write_files = true;
+  // Set: filled with the tables (in addition to any files).
+  RunTables* tables = nullptr;
   std::string out_dir;     // created if needed
   bool progress = false;   // one-line progress on stderr
   // When set and it becomes true (a signal handler may set it), the flight stops at the
@@ -32,6 +46,7 @@ struct RunResult {
   // isolations with times and sensors, the navigation error at the end.
   std::string digest;
   output::RunId run_id;
+  nlohmann::json summary;  // what summary.json holds
   // rocketsim's own files of an earlier run that were removed from the output directory
   // before this run wrote its own (relative to it).
   std::vector<std::string> removed_files;
