@@ -1,0 +1,194 @@
+"""The Python module against the command line: the same scenario and seed give the same
+numbers (the CLI's CSVs hold the shortest text that reads back to the same double, so the
+comparison is exact), errors carry the CLI's message, Flight stepping equals run, two
+flights in two threads equal the same flights in turn, and the shipped example runs.
+Run by ctest with PYTHONPATH=<build>/python and ROCKETSIM_BINARY set."""
+import csv
+import json
+import os
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import rocketsim
+
+BINARY = os.environ["ROCKETSIM_BINARY"]
+SOURCE = os.environ["ROCKETSIM_SOURCE_DIR"]
+
+
+def cli(*args, cwd=None):
+    return subprocess.run([BINARY] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          universal_newlines=True, cwd=cwd, timeout=300)
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def test_version_and_shipped_names():
+    out = cli("--version").stdout
+    assert out.startswith("rocketsim %s " % rocketsim.__version__)
+    names = cli("list").stdout.split()
+    assert rocketsim.shipped_scenarios() == [n for n in names if not n.startswith("campaigns/")]
+    assert ["campaigns/" + c for c in rocketsim.shipped_campaigns()] == [n for n in names if n.startswith("campaigns/")]
+
+
+def test_load_with_overrides():
+    s = rocketsim.load("paper_accel_step", overrides={"duration_s": 12.5, "fdi.accel.pfa": None,
+                                                      "fdi.accel.threshold": 40, "seed": 3})
+    assert (s.name, s.duration_s, s.seed) == ("paper_accel_step", 12.5, 3)
+    assert "threshold: 40" in s.yaml and "duration_s: 12.5" in s.yaml
+    assert rocketsim.load(s) is s
+
+
+def test_scenario_error_is_the_cli_message(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("base: ascent_nominal\nduration_s: -3\n")
+    with pytest.raises(rocketsim.ScenarioError) as e:
+        rocketsim.load(str(bad))
+    c = cli("check", str(bad))
+    assert c.returncode == 2
+    assert c.stderr == "rocketsim: error: %s\n" % e.value
+    assert (e.value.file, e.value.line, e.value.key) == (str(bad), 2, "duration_s")
+    assert e.value.rule.startswith("must be in (0, 1000000)")
+    assert isinstance(e.value, ValueError)
+    with pytest.raises(rocketsim.ScenarioError) as e2:
+        rocketsim.load("paper_accel_step", overrides={"fdi.accel.pfaa": 1e-6})
+    assert e2.value.key == "fdi.accel.pfaa" and "did you mean 'pfa'" in e2.value.rule
+
+
+def test_run_equals_the_cli_files(tmp_path):
+    scen = dict(duration_s=40)
+    r = rocketsim.run("paper_accel_step", overrides=scen, seed=5)
+    c = cli("run", "paper_accel_step", "--set", "duration_s=40", "--seed", "5", "--out", "cli", "--quiet",
+            cwd=str(tmp_path))
+    assert c.returncode == 0, c.stderr
+    d = tmp_path / "cli"
+    for table, name in ((r.trajectory, "trajectory.csv"), (r.navigation, "navigation.csv"),
+                        (r.fdi["gyro"], "fdi_gyro.csv"), (r.fdi["accel"], "fdi_accel.csv")):
+        f = read_csv(d / name)
+        assert list(table) == list(f), name
+        for k in f:
+            assert table[k].dtype == np.float64
+            np.testing.assert_array_equal(table[k], f[k], err_msg="%s %s" % (name, k))
+    with open(d / "summary.json") as fh:
+        js = json.load(fh)
+    for k in ("run", "wall_time_s", "real_time_factor"):
+        js.pop(k), r.summary.pop(k)
+    assert r.summary == js
+    assert r.ok and r.failure is None
+    assert r.events[0][1] == "ignition"
+    assert any(e[1] == "fdi_isolation" for e in r.events)
+
+
+def test_run_writes_nothing_unless_out(tmp_path):
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        r = rocketsim.run("ascent_nominal", overrides={"duration_s": 2})
+        assert os.listdir(tmp_path) == []
+        r2 = rocketsim.run("ascent_nominal", overrides={"duration_s": 2}, out=str(tmp_path / "o"))
+    finally:
+        os.chdir(cwd)
+    assert sorted(os.listdir(tmp_path / "o")) == ["events.csv", "navigation.csv", "summary.json",
+                                                  "trajectory.csv", "trajectory.kml"]
+    np.testing.assert_array_equal(r.trajectory["alt_m"], r2.trajectory["alt_m"])
+    assert r.fdi == {} and r.imu == {}
+
+
+def test_arrays_are_not_copies_of_python_objects():
+    r = rocketsim.run("ascent_nominal", overrides={"duration_s": 5})
+    a = r.trajectory["t_s"]
+    assert a.flags["C_CONTIGUOUS"] and not a.flags["OWNDATA"]  # held by the C++ vector
+    np.testing.assert_allclose(a, np.arange(51) * 0.1, rtol=0, atol=1e-12)
+    assert r.trajectory.rows == 51
+
+
+def test_runtime_failure_keeps_the_tables():
+    r = rocketsim.run("ascent_nominal", overrides={"duration_s": 5,
+                                                   "vehicle.stages[0].aero.damping.Cmq_per_rad": 1e7,
+                                                   "vehicle.stages[0].aero.damping.Cnr_per_rad": 1e7})
+    assert not r.ok and r.summary["status"] == "failed" and r.failure
+    assert 0 < r.trajectory.rows < 51
+
+
+def test_flight_stepping_equals_run():
+    over = {"duration_s": 35}
+    r = rocketsim.run("paper_accel_step", overrides=over)
+    f = rocketsim.Flight("paper_accel_step", overrides=over)
+    assert f.t_s == 0.0 and f.imu_sample() is None
+    f.step()
+    assert f.tick == 1 and abs(f.t_s - 0.01) < 1e-12
+    assert f.step_until(29.99) == 2998
+    assert f.step_until(29.99) == 0
+    assert abs(f.t_s - 29.99) < 1e-9
+    fd = f.fdi("accel")
+    k = int(np.argmin(np.abs(r.fdi["accel"]["t_s"] - f.t_s)))
+    assert fd["fd_star"] == r.fdi["accel"]["fd_star"][k]
+    assert fd["trusted"] == [1, 2, 3, 4, 5, 6] and fd["isolated_sensor"] == 0
+    f.step()  # 30.00 s: the step on accelerometer 1
+    fd = f.fdi("accel")
+    assert fd["alarm"] and fd["isolated_sensor"] == 1 and fd["trusted"] == [2, 3, 4, 5, 6]
+    assert fd["fd_star"] == r.fdi["accel"]["fd_star"][k + 1]
+    assert f.imu_sample()["accel_fault_mask"] == 1
+    ev = [e[1] for e in f.events()]
+    assert "fault_start" in ev and "fdi_isolation" in ev and f.events() == []
+    f.step_until(1e9)
+    assert f.finished
+    with pytest.raises(ValueError):
+        f.step()
+    fs = r.summary["final_state"]
+    t = f.truth()
+    assert t["alt_m"] == fs["alt_m"] and t["mass_kg"] == fs["mass_kg"]
+    assert f.navigation()["position_error_ned_m"].shape == (3,)
+
+
+def test_two_flights_in_two_threads_equal_them_in_turn():
+    seeds = (11, 12)
+    alone = [rocketsim.run("paper_accel_step", overrides={"duration_s": 30}, seed=s) for s in seeds]
+    out = [None, None]
+
+    def fly(i):
+        out[i] = rocketsim.run("paper_accel_step", overrides={"duration_s": 30}, seed=seeds[i])
+
+    threads = [threading.Thread(target=fly, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(alone, out):
+        for k in a.fdi["accel"]:
+            np.testing.assert_array_equal(a.fdi["accel"][k], b.fdi["accel"][k])
+        np.testing.assert_array_equal(a.trajectory["alt_m"], b.trajectory["alt_m"])
+    assert not np.array_equal(out[0].fdi["accel"]["fd_star"], out[1].fdi["accel"]["fd_star"])
+
+
+def test_example_paper_accel_figure(tmp_path):
+    png = tmp_path / "fig.png"
+    env = dict(os.environ, MPLBACKEND="Agg")
+    p = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "python", "paper_accel_figure.py"), str(png)],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, env=env, timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000
+    peak = float(p.stdout.split()[-1])
+    assert peak > 1000  # FD* peaks at about 4700 on the onset tick (docs/verification/paper_reproduction.md)
+
+
+def test_example_step_to_max_q():
+    p = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "python", "step_to_max_q.py")],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    first = p.stdout.splitlines()[0].split()
+    qbar, t = float(first[2]), float(first[7])
+    # The same peak from a whole run's trajectory (10 Hz rows): within a row of it.
+    r = rocketsim.run("paper_no_fault", overrides={"duration_s": 90})
+    k = int(np.argmax(r.trajectory["qbar_Pa"]))
+    assert abs(t - r.trajectory["t_s"][k]) <= 0.1 + 1e-9
+    assert abs(qbar - r.trajectory["qbar_Pa"][k]) / qbar < 1e-3
+    assert "accel FD" in p.stdout and "nominal" in p.stdout
