@@ -200,6 +200,22 @@ class Flight {
     return d;
   }
 
+  // A fault given as a YAML/JSON map of imu.faults fields (units as in the scenario).
+  void InjectFault(const std::string& map_text) {
+    if (!s_->imu) throw py::value_error("the scenario has no imu section: no sensor to inject a fault into");
+    loop_.InjectFault(rocketsim::scenarios::LoadFault(map_text, *s_->imu, "inject_fault"));
+  }
+  double NextTickTime() const { return loop_.next_tick_time(); }
+  // summary.json's "faults" so far (every injected or scenario fault of the FDI channels).
+  std::string FaultResults() const {
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto* m : {loop_.fdi_gyro(), loop_.fdi_accel()}) {
+      if (m == nullptr) continue;
+      for (const auto& f : m->FaultResults()) all.push_back(f);
+    }
+    return all.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
+
   // Events since the last call, as (t_s, event, detail).
   std::vector<std::tuple<double, std::string, std::string>> TakeEvents() {
     std::vector<std::tuple<double, std::string, std::string>> out;
@@ -264,5 +280,8 @@ PYBIND11_MODULE(_rocketsim, m) {
       .def("imu_sample", &Flight::ImuSample)
       .def("fdi", &Flight::Fdi)
       .def("navigation", &Flight::Navigation)
-      .def("take_events", &Flight::TakeEvents);
+      .def("take_events", &Flight::TakeEvents)
+      .def("inject_fault", &Flight::InjectFault)
+      .def_property_readonly("next_tick_time", &Flight::NextTickTime)
+      .def("fault_results", &Flight::FaultResults);
 }

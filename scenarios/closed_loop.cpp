@@ -139,6 +139,20 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir, const 
 
 ClosedLoop::~ClosedLoop() = default;
 
+void ClosedLoop::InjectFault(const sensors::FaultSpec& f) {
+  if (!imu_) throw std::invalid_argument("the scenario has no IMU to inject a fault into");
+  imu_->AddFault(f, k_ + 1);
+  const int index = static_cast<int>(imu_->config().faults.size()) - 1;
+  for (FdiMonitor* m : {fdi_gyro_.get(), fdi_accel_.get()}) {
+    if (m) m->AddFault(index, f);
+  }
+  for (auto* list : {&extra_gyro_, &extra_accel_}) {
+    for (auto& m : *list) {
+      if (m) m->AddFault(index, f);
+    }
+  }
+}
+
 void ClosedLoop::AddMonitors(const std::vector<Scenario::FdiChannelSpec>& gyro,
                              const std::vector<Scenario::FdiChannelSpec>& accel) {
   if (!imu_) throw std::invalid_argument("FDI monitors need an IMU");

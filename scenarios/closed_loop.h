@@ -80,6 +80,12 @@ class ClosedLoop {
 
   void Step(std::vector<dynamics::SimEvent>* events);
 
+  // Injects a fault between ticks (a FaultSpec as the scenario's imu.faults give it): it
+  // must start at or after the next tick; the FDI monitors score it like the scenario's
+  // own. Throws std::invalid_argument when it is not valid for this IMU or starts too early.
+  void InjectFault(const sensors::FaultSpec& f);
+  double next_tick_time() const { return TickTime(k_ + 1); }
+
   // Drops the shadow all-sensor navigation (nav_error_without_fdi() is then zeros). For
   // callers that do not report it, such as Monte Carlo runs; call before the first Step().
   void DisableShadowNavigation() { nav_nofdi_.reset(); }

@@ -109,6 +109,15 @@ json FdiMonitor::Absorption::Json() const {
           {"tracked_until", stopped_by.empty() ? "end" : stopped_by}};
 }
 
+void FdiMonitor::AddFault(int index, const sensors::FaultSpec& f) {
+  if (f.kind != kind_) return;
+  FaultScore score;
+  score.fault_index = index;
+  score.spec = f;
+  scores_.push_back(std::move(score));
+  first_onset_s_ = std::min(first_onset_s_, f.onset_s);
+}
+
 void FdiMonitor::AttachToNewDetections(const json& navigation_error) {
   for (FaultScore& f : scores_) {
     if (f.new_raw) f.nav_raw = navigation_error;

@@ -42,6 +42,9 @@ class FdiMonitor {
   // The columns of fdi_<channel>.csv; AddTable() sends every tick's row to `t` as well (it
   // must have columns().size() columns and outlive the monitor's updates).
   const std::vector<std::string>& columns() const { return columns_; }
+  // A fault injected during the run (index: its place in the IMU's fault list), scored like
+  // the scenario's own from its onset on (ignored when it is of the other channel).
+  void AddFault(int index, const sensors::FaultSpec& f);
   void AddTable(output::TableSink* t) { tables_.push_back(t); }
   // {"false_alarms": {...}, "faults": [...], "final": {...}} for summary.json.
   nlohmann::json FalseAlarms() const;

@@ -727,6 +727,11 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
 }
 }  // namespace
 
+sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu, const std::string& file) {
+  const Node n = Node::Parse(yaml_map, file);
+  return ReadFault(n, imu);
+}
+
 Scenario LoadScenario(const std::string& text, const std::string& file,
                       const std::vector<std::string>& overrides) {
   try {

@@ -95,6 +95,11 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
 Scenario LoadScenarioFile(const std::string& path_or_name,
                           const std::vector<std::string>& overrides = {});
 
+// One fault as a scenario's imu.faults entry gives it (a YAML map: channel, sensor, type,
+// onset_s, end_s and the magnitude key in its unit), for this IMU. `file` names the source in
+// messages. Throws InputError.
+sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu, const std::string& file);
+
 // Names of the shipped scenarios (scenarios/data/*.yaml, embedded at build time).
 std::vector<std::string> EmbeddedScenarioNames();
 // Text of a shipped scenario, or "" when there is none of that name.

@@ -264,6 +264,13 @@ SensorChannel::SensorChannel(SensorKind kind, const ImuConfig& config, uint64_t 
   }
 }
 
+void SensorChannel::AddFault(int index, const FaultSpec& f) {
+  faults_.push_back(Fault{index, f, FirstTickAtOrAfter(f.onset_s, rate_hz_), FirstTickAtOrAfter(f.end_s, rate_hz_)});
+  // A stuck fault holds the sensor's previous output, kept from now on (a stuck fault that
+  // starts on the very next tick holds that tick's own output).
+  has_stuck_ = has_stuck_ || f.type == FaultType::Stuck;
+}
+
 MatN3 SensorChannel::axes_body() const { return H_case_ * R_BC_.transpose(); }
 
 MatN3 SensorChannel::error_matrix_body() const {
@@ -402,6 +409,19 @@ ImuSample Imu::Sample(int64_t tick, const Eigen::Vector3d& omega_IB_B_rad_s,
   ImuSample out;
   Sample(tick, omega_IB_B_rad_s, f_B_m_s2, out);
   return out;
+}
+
+void Imu::AddFault(const FaultSpec& f, int64_t next_tick) {
+  ImuConfig c = config_;
+  c.faults.push_back(f);
+  if (const std::string e = c.Validate(); !e.empty()) throw std::invalid_argument(e);
+  if (FirstTickAtOrAfter(f.onset_s, config_.rate_hz) < next_tick) {
+    throw std::invalid_argument("onset_s: " + std::to_string(f.onset_s) + " s is before the next tick (t = " +
+                                std::to_string(static_cast<double>(next_tick) / config_.rate_hz) + " s)");
+  }
+  config_.faults.push_back(f);
+  const int index = static_cast<int>(config_.faults.size()) - 1;
+  (f.kind == SensorKind::Gyro ? gyro_ : accel_).AddFault(index, f);
 }
 
 void Imu::Sample(int64_t tick, const Eigen::Vector3d& omega_IB_B_rad_s,

@@ -203,6 +203,8 @@ class SensorChannel {
               ImuSample& out);
 
   const DrawnErrors& errors() const { return errors_; }
+  /// A fault added during the run (Imu::AddFault checked it); index as in ImuConfig::faults.
+  void AddFault(int index, const FaultSpec& f);
   const MatN3& axes_case() const { return H_case_; }
   MatN3 axes_body() const;          ///< nominal H_B = H_C R_BC^T
   MatN3 error_matrix_body() const;  ///< H_e = (H_ma + H_sf H_C) R_BC^T
@@ -271,6 +273,10 @@ class Imu {
 
   const ImuConfig& config() const { return config_; }
   double rate_hz() const { return config_.rate_hz; }
+  /// Adds a fault during the run (appended to config().faults), before the sample of tick
+  /// next_tick: throws std::invalid_argument with ImuConfig::Validate()'s message, or when
+  /// the fault would start before next_tick.
+  void AddFault(const FaultSpec& f, int64_t next_tick);
 
  private:
   const SensorChannel& channel(SensorKind kind) const {

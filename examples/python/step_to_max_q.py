@@ -1,5 +1,6 @@
-"""Fly a scenario tick by tick, stop at the dynamic-pressure peak, and read the truth, the IMU
-sample, both FDI channels and the navigation error there.
+"""Fly a scenario tick by tick, stop at the dynamic-pressure peak, read the truth and both FDI
+channels there, inject a 0.5 mg step on accelerometer 3 at the next tick, and see how the
+compensated FDI handles it.
     PYTHONPATH=build/python /usr/bin/python3 step_to_max_q.py [SCENARIO]"""
 import sys
 
@@ -20,5 +21,12 @@ for ch in ("gyro", "accel"):
     if d is not None:
         print("%-5s FD %.3g, FD* %.3g, threshold %.4g, trusted %s, %s"
               % (ch, d["fd"], d["fd_star"], d["threshold"], d["trusted"], d["state"]))
-n = f.navigation()
-print("navigation position error %.2f m" % (sum(x * x for x in n["position_error_ned_m"]) ** 0.5))
+
+f.inject_fault("accel", 3, "step", bias_mg=0.5)
+onset = f.t_s + 0.01
+f.step_until(onset + 10.0)
+r = f.fault_results()[0]
+comp, iso = r["compensated"], r["isolation"]
+print("fault at %.2f s: FD* detected after %s s, isolated sensor %s; trusted now %s"
+      % (onset, "%.2f" % comp["delay_s"] if comp["delay_s"] is not None else "never",
+         iso["sensor"] if iso else "none", f.fdi("accel")["trusted"]))

@@ -179,3 +179,23 @@ class Flight:
     def events(self):
         """Events of the ticks flown since the previous call: [(t_s, event, detail)]."""
         return self._f.take_events()
+
+    def inject_fault(self, channel, sensor, type, onset_s=None, end_s=None, **magnitude):
+        """Adds a fault between ticks, with the fields of a scenario's imu.faults entry:
+        channel 'gyro' | 'accel', sensor (1-based), type ('step', 'ramp', 'stuck', 'zero',
+        'noise', 'scale_factor'), onset_s (default: the next tick; not earlier), end_s
+        (default: never) and the magnitude key in its unit (bias_mg=0.5, bias_deg_h=10,
+        rate_mg_per_s=0.1, factor=3, delta_ppm=100, ...). The FDI channels score it like the
+        scenario's faults (fault_results()). Raises ScenarioError for a bad field,
+        ValueError for a fault this IMU cannot take or that starts before the next tick."""
+        spec = {"channel": channel, "sensor": sensor, "type": type,
+                "onset_s": self._f.next_tick_time if onset_s is None else onset_s}
+        if end_s is not None:
+            spec["end_s"] = end_s
+        spec.update(magnitude)
+        self._f.inject_fault(_json.dumps(spec))
+
+    def fault_results(self):
+        """summary.json's "faults" for the flight so far: per fault of an FDI channel, when
+        the raw and the compensated statistic detected it, the isolation, ..."""
+        return _json.loads(self._f.fault_results())

@@ -1,5 +1,5 @@
 rocketsim_test(test_closed_loop
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop.cpp
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_inject_fault.cpp
   LIBS rocketsim_scenarios)
 rocketsim_test(test_allocations
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_allocations.cpp

@@ -192,3 +192,38 @@ def test_example_step_to_max_q():
     assert abs(t - r.trajectory["t_s"][k]) <= 0.1 + 1e-9
     assert abs(qbar - r.trajectory["qbar_Pa"][k]) / qbar < 1e-3
     assert "accel FD" in p.stdout and "nominal" in p.stdout
+    # The 0.5 mg step injected at max q: detected and isolated at once (as at 30 s in
+    # paper_accel_step), sensor 3 out of the trusted set.
+    assert "detected after 0.00 s, isolated sensor 3; trusted now [1, 2, 4, 5, 6]" in p.stdout
+
+
+def test_inject_fault_between_ticks_equals_the_same_fault_in_the_scenario():
+    over = {"duration_s": 40, "imu.faults": []}
+    f = rocketsim.Flight("paper_accel_step", overrides=over)
+    f.step_until(25.0)
+    with pytest.raises(ValueError):
+        f.inject_fault("accel", 2, "step", onset_s=20.0, bias_mg=0.5)  # in the past
+    with pytest.raises(rocketsim.ScenarioError) as e:
+        f.inject_fault("accel", 2, "step", onset_s=30.0, bias_g=0.5)
+    assert e.value.file == "inject_fault" and "needs one of: bias_mg, bias_m_s2" in e.value.rule
+    with pytest.raises(rocketsim.ScenarioError) as e:
+        f.inject_fault("accel", 2, "step", onset_s=30.0, bias_mg=0.5, colour="red")
+    assert e.value.key == "colour" and "unknown key" in e.value.rule
+    f.inject_fault("accel", 2, "step", onset_s=30.0, bias_mg=0.5)
+    f.step_until(40.0)
+    got = f.fault_results()
+    # The same fault written into the scenario.
+    ref = rocketsim.run("paper_accel_step", overrides=dict(over, **{"imu.faults": [
+        {"channel": "accel", "sensor": 2, "type": "step", "onset_s": 30.0, "bias_mg": 0.5}]}))
+    assert len(got) == 1
+    assert got[0]["sensor"] == 2 and got[0]["onset_s"] == 30.0
+    assert got[0]["compensated"] == ref.summary["faults"][0]["compensated"]
+    assert got[0]["isolation"] == ref.summary["faults"][0]["isolation"]
+    assert got[0]["isolation"]["sensor"] == 2
+    # At the next tick by default, e.g. when the dynamic pressure peaks.
+    g = rocketsim.Flight("paper_no_fault", overrides={"duration_s": 20})
+    g.step_until(10.0)
+    g.inject_fault("gyro", 3, "step", bias_deg_h=50)
+    g.step()
+    assert g.imu_sample()["gyro_fault_mask"] == 1 << 2
+    assert ("fault_start" in [e[1] for e in g.events()])
