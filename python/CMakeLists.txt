@@ -5,7 +5,11 @@ set(_pkg ${PROJECT_BINARY_DIR}/python/rocketsim)
 pybind11_add_module(_rocketsim rocketsim_module.cpp)
 target_link_libraries(_rocketsim PRIVATE rocketsim_scenarios)
 target_include_directories(_rocketsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(_rocketsim PRIVATE ROCKETSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(_rocketsim PRIVATE rocketsim_montecarlo)
+# The program string of campaign.json, as the command line writes it (so that either can
+# --resume the other's campaign).
+target_compile_definitions(_rocketsim PRIVATE ROCKETSIM_VERSION="${PROJECT_VERSION}"
+  ROCKETSIM_SUNDIALS="SUNDIALS ${SUNDIALS_VERSION}, ${ROCKETSIM_SUNDIALS_BUILD}")
 set_target_properties(_rocketsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/rocketsim/__init__.py ${_pkg}/__init__.py COPYONLY)
 

@@ -6,12 +6,20 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <thread>
 #include <string>
 #include <vector>
 
 #include "dynamics/truth_simulation.h"
+#include "montecarlo/executor.h"
+#include "montecarlo/runs_file.h"
+#include "output/writers.h"
 #include "scenarios/campaign.h"
 #include "scenarios/closed_loop.h"
 #include "scenarios/fdi_monitor.h"
@@ -21,6 +29,9 @@
 
 #ifndef ROCKETSIM_VERSION
 #define ROCKETSIM_VERSION "unknown"
+#endif
+#ifndef ROCKETSIM_SUNDIALS
+#define ROCKETSIM_SUNDIALS "SUNDIALS unknown"
 #endif
 
 namespace py = pybind11;
@@ -82,6 +93,80 @@ py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string
   t["fdi_accel"] = Columns(tables.fdi_accel);
   return py::make_tuple(t, r.summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), r.digest, r.ok,
                         r.reason);
+}
+
+// montecarlo(): a campaign into out_dir (runs.csv, campaign.json and summary.json as
+// `rocketsim montecarlo` writes them, so that `rocketsim montecarlo --resume` and `plot`
+// work on it). The flights run on `jobs` threads without the GIL; the calling thread polls
+// for Ctrl-C (no new flight starts, those in flight finish, the summary covers what is
+// done, then KeyboardInterrupt) and calls progress(done, total). Returns (summary JSON
+// text, campaign table text).
+py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std::string& out_dir, py::object progress) {
+  namespace fs = std::filesystem;
+  const rocketsim::scenarios::Campaign c = rocketsim::scenarios::LoadCampaign(campaign, runs);
+  const fs::path dir(out_dir);
+  const fs::path runs_csv = dir / "runs.csv";
+  if (fs::exists(runs_csv)) {
+    throw py::value_error(runs_csv.string() + " exists: continue it with `rocketsim montecarlo --resume`, or choose another out");
+  }
+  rocketsim::output::CreateDirectories(dir.string());
+  rocketsim::output::WriteJsonFile(
+      (dir / "campaign.json").string(),
+      rocketsim::scenarios::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
+  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::scenarios::CampaignRunsHeader(),
+                                         static_cast<int>(c.configs.size()));
+  std::ofstream out(runs_csv, std::ios::app | std::ios::binary);
+  if (!out) throw std::runtime_error("cannot append to " + runs_csv.string());
+  std::vector<long> todo;
+  for (long i = 0; i < c.runs; ++i) todo.push_back(i);
+  std::atomic<long> done{0};
+  std::atomic<bool> cancel{false}, finished{false};
+  std::exception_ptr failure;
+  std::unique_ptr<py::error_already_set> python_error;  // Ctrl-C, or the progress callback's
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        rocketsim::montecarlo::RunIndices(
+            todo, jobs, [&](long i) { return rocketsim::scenarios::FlyCampaignRun(c, i); },
+            [&](long, const std::string& rows) {
+              out << rows;
+              out.flush();
+              if (!out) throw std::runtime_error("cannot write " + runs_csv.string());
+              ++done;
+            },
+            &cancel);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      finished = true;
+    });
+    long reported = -1;
+    while (!finished.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      py::gil_scoped_acquire gil;
+      if (python_error) continue;
+      try {
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        if (!progress.is_none() && done.load() != reported) {
+          reported = done.load();
+          progress(reported, c.runs);
+        }
+      } catch (py::error_already_set& e) {
+        python_error = std::make_unique<py::error_already_set>(std::move(e));
+        cancel = true;
+      }
+    }
+    worker.join();
+  }
+  out.close();
+  if (failure) std::rethrow_exception(failure);
+  const nlohmann::json summary = rocketsim::scenarios::SummarizeCampaign(c, runs_csv.string());
+  rocketsim::output::WriteJsonFile((dir / "summary.json").string(), summary);
+  if (python_error) throw std::move(*python_error);
+  if (!progress.is_none()) progress(done.load(), c.runs);
+  return py::make_tuple(summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                        rocketsim::scenarios::CampaignTable(summary));
 }
 
 // The closed loop one tick at a time (rocketsim.Flight).
@@ -266,6 +351,8 @@ PYBIND11_MODULE(_rocketsim, m) {
 
   m.def("_load", &Load, py::arg("path_or_name"), py::arg("sets"));
   m.def("_run", &Run, py::arg("scenario"), py::arg("out_dir"), py::arg("seed"));
+  m.def("_montecarlo", &MonteCarlo, py::arg("campaign"), py::arg("runs"), py::arg("jobs"), py::arg("out_dir"),
+        py::arg("progress"));
   m.def("_shipped_scenarios", &rocketsim::scenarios::EmbeddedScenarioNames);
   m.def("_shipped_campaigns", &rocketsim::scenarios::EmbeddedCampaignNames);
 

@@ -17,7 +17,7 @@ from . import _rocketsim
 from ._rocketsim import Scenario, ScenarioError
 
 __version__ = _rocketsim.__version__
-__all__ = ["load", "run", "Flight", "Result", "Table", "Scenario", "ScenarioError",
+__all__ = ["load", "run", "montecarlo", "Flight", "Result", "CampaignResult", "Table", "Scenario", "ScenarioError",
            "shipped_scenarios", "shipped_campaigns", "__version__"]
 
 
@@ -199,3 +199,59 @@ class Flight:
         """summary.json's "faults" for the flight so far: per fault of an FDI channel, when
         the raw and the compensated statistic detected it, the isolation, ..."""
         return _json.loads(self._f.fault_results())
+
+
+def _read_runs(path):
+    """runs.csv as a Table: numeric columns as float64 arrays, the others as str arrays."""
+    import csv
+    import numpy
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    table = Table()
+    for i, name in enumerate(header):
+        col = [r[i] for r in body]
+        try:
+            table[name] = numpy.array([float(x) if x not in ("", "-") else numpy.nan for x in col], dtype=float)
+        except ValueError:
+            table[name] = numpy.array(col, dtype=str)
+    return table
+
+
+class CampaignResult:
+    """What a Monte Carlo campaign produced: summary (its summary.json: rates with Wilson
+    intervals per FDI configuration, delays, ROC), runs (runs.csv as a Table: one row per run
+    and configuration), table (the text `rocketsim montecarlo` prints), out (the directory,
+    or None when it was temporary)."""
+
+    def __init__(self, summary, runs, table, out):
+        self.summary, self.runs, self.table, self.out = summary, runs, table, out
+
+    def __repr__(self):
+        return "<rocketsim.CampaignResult %s: %s runs, %d configurations>" % (
+            self.summary.get("campaign"), self.summary.get("runs_completed"), len(self.summary.get("configurations", [])))
+
+
+def montecarlo(campaign, runs=None, jobs=None, out=None, progress=None):
+    """Runs a Monte Carlo campaign (a shipped name such as "fdi_rates", or a campaign YAML
+    file) and returns a CampaignResult. runs: the number of runs (default: the campaign's);
+    jobs: threads (default: every core); out: a directory that receives runs.csv,
+    campaign.json and summary.json as `rocketsim montecarlo --out` writes them (so that
+    `rocketsim montecarlo --resume` and `rocketsim plot` work on it; default: a temporary
+    one, removed); progress: called as progress(done, total) from the calling thread.
+    Ctrl-C stops it: no new flight starts, those in flight finish, summary.json covers the
+    runs done, and KeyboardInterrupt is raised. Results are the same for any jobs."""
+    import tempfile
+    if runs is not None and not (1 <= int(runs) <= 1000000):
+        raise ValueError("runs must be in [1, 1000000]")
+    tmp = tempfile.TemporaryDirectory(prefix="rocketsim_campaign_") if out is None else None
+    try:
+        d = tmp.name if tmp else str(out)
+        summary_text, table = _rocketsim._montecarlo(str(campaign), 0 if runs is None else int(runs),
+                                                     0 if jobs is None else int(jobs), d, progress)
+        import os
+        return CampaignResult(_json.loads(summary_text), _read_runs(os.path.join(d, "runs.csv")), table,
+                              None if tmp else str(out))
+    finally:
+        if tmp:
+            tmp.cleanup()

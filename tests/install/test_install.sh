@@ -25,4 +25,11 @@ for f in share/rocketsim/scenarios/*.yaml; do "$bin" check "$f" > /dev/null || f
 "$bin" check share/rocketsim/campaigns/fdi_rates.yaml > /dev/null || fail "check the installed campaign"
 "$bin" run share/rocketsim/scenarios/paper_accel_step.yaml --set duration_s=1 --out run --quiet > /dev/null
 [ -f run/summary.json ] || fail "a run of the installed scenario wrote no summary.json"
+# The Python module, where the build made one: importable from the installed tree alone.
+if [ -d "$build/python/rocketsim" ]; then
+  pkg="$prefix/lib/python3/dist-packages"
+  [ -f "$pkg/rocketsim/__init__.py" ] && ls "$pkg"/rocketsim/_rocketsim*.so > /dev/null || fail "the Python module is not installed"
+  (cd / && PYTHONPATH="$pkg" /usr/bin/python3 -c "import rocketsim, sys; sys.exit(0 if rocketsim.__file__.startswith('$pkg') and rocketsim.run('ascent_nominal', overrides={'duration_s': 1}).ok else 1)") \
+    || fail "the installed Python module does not import or fly"
+fi
 echo "test_install: ok ($n scenarios, prefix $prefix)"

@@ -110,6 +110,15 @@ def test_arrays_are_not_copies_of_python_objects():
     assert r.trajectory.rows == 51
 
 
+def test_tables_to_pandas():
+    r = rocketsim.run("paper_accel_step", overrides={"duration_s": 3})
+    df = r.fdi["accel"].to_pandas()
+    assert list(df.columns) == list(r.fdi["accel"]) and len(df) == r.fdi["accel"].rows == 300
+    assert df["fd_star"].to_numpy().tolist() == r.fdi["accel"]["fd_star"].tolist()
+    c = rocketsim.montecarlo("fdi_rates", runs=2, jobs=1)
+    assert c.runs.to_pandas().groupby("config").size().to_dict() == {"ls": 2, "model": 2, "raw": 2, "truth": 2}
+
+
 def test_runtime_failure_keeps_the_tables():
     r = rocketsim.run("ascent_nominal", overrides={"duration_s": 5,
                                                    "vehicle.stages[0].aero.damping.Cmq_per_rad": 1e7,
@@ -227,3 +236,57 @@ def test_inject_fault_between_ticks_equals_the_same_fault_in_the_scenario():
     g.step()
     assert g.imu_sample()["gyro_fault_mask"] == 1 << 2
     assert ("fault_start" in [e[1] for e in g.events()])
+
+
+def test_montecarlo_equals_the_cli_campaign(tmp_path):
+    seen = []
+    r = rocketsim.montecarlo("fdi_rates", runs=6, jobs=2, out=str(tmp_path / "py"),
+                             progress=lambda done, total: seen.append((done, total)))
+    c = cli("montecarlo", "fdi_rates", "--runs", "6", "--jobs", "1", "--out", "cli", cwd=str(tmp_path))
+    assert c.returncode == 0, c.stderr
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert r.summary == json.load(f)
+    assert r.table == c.stdout.split("outputs in")[0]
+    # The same rows (completion order may differ with the job count).
+    def rows(p):
+        with open(p) as f:
+            return sorted(f.read().splitlines()[1:])
+    assert rows(tmp_path / "py" / "runs.csv") == rows(tmp_path / "cli" / "runs.csv")
+    assert r.runs.rows == 6 * 4 and set(r.runs["config"]) == {"raw", "ls", "model", "truth"}
+    assert r.runs["seed"].dtype == np.float64
+    assert seen[-1] == (6, 6) and all(a <= b for (a, _), (b, _) in zip(seen, seen[1:]))
+    # The command line continues a campaign the module started.
+    c2 = cli("montecarlo", "fdi_rates", "--runs", "8", "--jobs", "2", "--out", str(tmp_path / "py"), "--resume")
+    assert c2.returncode == 0, c2.stderr
+    with open(tmp_path / "py" / "summary.json") as f:
+        assert json.load(f)["runs_completed"] == 8
+    with pytest.raises(ValueError):
+        rocketsim.montecarlo("fdi_rates", runs=2, out=str(tmp_path / "py"))  # runs.csv exists
+
+
+def test_montecarlo_stops_on_ctrl_c(tmp_path):
+    import signal
+    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        rocketsim.montecarlo("fdi_rates", runs=400, jobs=2, out=str(tmp_path / "stop"))
+    timer.cancel()
+    with open(tmp_path / "stop" / "summary.json") as f:
+        s = json.load(f)
+    assert 0 < s["runs_completed"] < 400
+    with open(tmp_path / "stop" / "runs.csv") as f:
+        assert len(f.read().splitlines()) == 1 + 4 * s["runs_completed"]  # whole runs only
+
+
+def test_example_threshold_roc(tmp_path):
+    png = tmp_path / "roc.png"
+    p = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "python", "threshold_roc.py"), "12", str(png)],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=300,
+                       env=dict(os.environ, MPLBACKEND="Agg"))
+    assert p.returncode == 0, p.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    lines = {l.split()[0]: l for l in p.stdout.splitlines()[:-1]}
+    assert set(lines) == {"raw", "ls", "model", "truth"}
+    # The compensated (ls) configuration raises no false alarm at its own threshold where the
+    # raw GLT does in most fault-free windows (docs/verification/montecarlo.md).
+    assert "P_FA per 10 s window 0.00" in lines["ls"]
