@@ -46,6 +46,16 @@ std::string ChannelConfig::Validate() const {
       return os.str();
     }
   }
+  for (std::size_t k = 0; k < excluded_at_start.size(); ++k) {
+    const int j = excluded_at_start[k];
+    if (j < 0 || j >= n) return Broken("excluded_at_start", "needs sensor indices in [0, n)", j);
+    for (std::size_t l = 0; l < k; ++l) {
+      if (excluded_at_start[l] == j) return Broken("excluded_at_start", "lists a sensor twice", j);
+    }
+  }
+  if (n - static_cast<int>(excluded_at_start.size()) < 3) {
+    return Broken("excluded_at_start", "must leave at least 3 sensors", static_cast<int>(excluded_at_start.size()));
+  }
   const Eigen::Matrix3d HtH = H.transpose() * H;
   if (!(std::abs(HtH.determinant()) > 1e-10)) {
     return Broken("H", "sensor axes must span 3-D (det(H^T H) > 1e-10)", HtH.determinant());
@@ -100,6 +110,9 @@ Channel::Channel(const ChannelConfig& config) : cfg_(config) {
   out_.state = state();
   out_.fi = VecN::Constant(n_, kNaN);
   out_.fi_star = VecN::Constant(n_, kNaN);
+  for (const int j : cfg_.excluded_at_start) ExcludeSensor(j);
+  // The filter starts from its prior for the reduced set (as after a reset isolation).
+  if (!cfg_.excluded_at_start.empty() && cfg_.compensate && nt_ >= 4) comp_.Reset(Ht_, V_, Params());
 }
 
 CompensatorParams Channel::Params() const {

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fdi/compensator.h"
 #include "fdi/types.h"
@@ -67,6 +68,10 @@ struct ChannelConfig {
   // FI*, e_hat_norm and the innovation statistic are then NaN and alarm_comp never rises.
   // For Monte Carlo's raw configurations, whose filter would be computed and never used.
   bool compensate = true;
+
+  // Sensors (0-based) excluded from the start, as ExcludeSensor would: known bad before the
+  // flight. At least 3 must remain.
+  std::vector<int> excluded_at_start;
 
   // Empty if valid, else "ChannelConfig.<field>: <rule broken> (got <value>)" for the first
   // broken rule.

@@ -216,18 +216,20 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     w_hat_ = w_all;
     f_hat_ = f_all;
     if (fdi_gyro_) {
-      fdi_gyro_->Update(sample_.t_s, sample_.z_gyro, Regressor(*fdi_gyro_, w_avg_, w_model_), events);
+      fdi_gyro_->Update(sample_.t_s, sample_.z_gyro, Regressor(*fdi_gyro_, w_avg_, w_model_), events,
+                        sample_.gyro_fault_mask);
       w_hat_ = fdi_gyro_->channel().output().w_ls;
     }
     if (fdi_accel_) {
-      fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_), events);
+      fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_), events,
+                         sample_.accel_fault_mask);
       f_hat_ = fdi_accel_->channel().output().w_ls;
     }
     for (auto& m : extra_gyro_) {
-      if (m) m->Update(sample_.t_s, sample_.z_gyro, Regressor(*m, w_avg_, w_model_), &scratch_events_);
+      if (m) m->Update(sample_.t_s, sample_.z_gyro, Regressor(*m, w_avg_, w_model_), &scratch_events_, sample_.gyro_fault_mask);
     }
     for (auto& m : extra_accel_) {
-      if (m) m->Update(sample_.t_s, sample_.z_accel, Regressor(*m, f_avg_, f_model_), &scratch_events_);
+      if (m) m->Update(sample_.t_s, sample_.z_accel, Regressor(*m, f_avg_, f_model_), &scratch_events_, sample_.accel_fault_mask);
     }
     scratch_events_.clear();
     // Fewer than 3 trusted sensors: navigation coasts on the onboard model, which then

@@ -67,7 +67,8 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
     for (int i = 1; i <= n; ++i) cols.push_back("fi_star_" + std::to_string(i));
     for (const char* c : {"alarm_raw", "alarm_comp", "alarm", "isolated_sensor", "n_trusted",
                           "trusted_mask", "e_hat_norm", "state", "settling", "filter_updated",
-                          "w_ls_x", "w_ls_y", "w_ls_z"}) {
+                          "w_ls_x", "w_ls_y", "w_ls_z", "fault_active", "trusted_mask_start", "argmax_fi",
+                          "argmax_fi_star"}) {
       cols.emplace_back(c);
     }
     row_.reserve(cols.size());
@@ -147,7 +148,7 @@ const fdi::ChannelOutput& FdiMonitor::UpdateChannel(double t_s, const sensors::V
 
 const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
                                              const Eigen::Vector3d* regressor,
-                                             std::vector<dynamics::SimEvent>* events) {
+                                             std::vector<dynamics::SimEvent>* events, uint32_t fault_mask) {
   const uint32_t trusted_before = channel_.trusted_mask();  // the set this tick's data meets
   const fdi::ChannelOutput& o = UpdateChannel(t_s, z, regressor);
   const fdi::ChannelConfig& cfg = channel_.config();
@@ -262,6 +263,19 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
     row_.push_back(o.w_ls.x());
     row_.push_back(o.w_ls.y());
     row_.push_back(o.w_ls.z());
+    row_.push_back(fault_mask);
+    row_.push_back(trusted_before);
+    // The sensor each isolation function points at on this tick (1-based; 0 when none is
+    // finite), whether or not the channel isolates: per-sample isolation studies.
+    const auto argmax = [n](const sensors::VecN& v) {
+      int best = -1;
+      for (int i = 0; i < n; ++i) {
+        if (std::isfinite(v[i]) && (best < 0 || v[i] > v[best])) best = i;
+      }
+      return best + 1;
+    };
+    row_.push_back(argmax(o.fi));
+    row_.push_back(argmax(o.fi_star));
     for (output::TableSink* t : tables_) t->Row(row_);
   }
   return o;

@@ -32,8 +32,10 @@ class FdiMonitor {
 
   // One tick: z the sensor outputs, regressor the external w_hat / f_hat when the channel's
   // source is truth or model (ignored, may be null, for ls).
+  // fault_mask: bit j set when an injected fault acts on sensor j this tick (for the
+  // fault_active column).
   const fdi::ChannelOutput& Update(double t_s, const sensors::VecN& z, const Eigen::Vector3d* regressor,
-                                   std::vector<dynamics::SimEvent>* events);
+                                   std::vector<dynamics::SimEvent>* events, uint32_t fault_mask = 0);
   // Faults first detected (by either statistic) on the last Update().
   bool detected_this_tick() const { return detected_this_tick_; }
   // Attaches a navigation-error record to the detections of the last Update().

@@ -31,7 +31,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Variants() 
                             "{channel: accel, sensor: 1, type: step, onset_s: 16, bias_mg: 1}, {channel: accel, sensor: 2, type: ramp, onset_s: 17, rate_mg_per_s: 1}]",
                             "fdi.accel.threshold=40", "fdi.accel.pfa=null", "fdi.gyro.absorption_guard={enabled: true, threshold: 50}",
                             "fdi.gyro.persistence={m: 2, n: 3}"}},
-      {"paper_accel_step", {"imu.gyro.model=ideal", "imu.gyro.noise_1sigma_deg_h=0.01", "imu.accel.model=ideal", "imu.accel.vrw_m_s_sqrt_h=0.01", "fdi.gyro.absorption_guard={enabled: true, pfa: 0.001}"}},
+      {"paper_accel_step", {"fdi.accel.exclude=[2]", "imu.gyro.model=ideal", "imu.gyro.noise_1sigma_deg_h=0.01", "imu.accel.model=ideal", "imu.accel.vrw_m_s_sqrt_h=0.01", "fdi.gyro.absorption_guard={enabled: true, pfa: 0.001}"}},
   };
   return v;
 }

@@ -1,5 +1,6 @@
 // Scenario loader: YAML text -> Scenario, validated strictly (see yaml_reader.h).
 // Units: every key carries its unit suffix and is converted to SI here.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -477,6 +478,21 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
   c.reset_on_reconfiguration =
       n.ChoiceOr("after_isolation", "reset", {"reset", "transform"}) == "reset";
   c.isolation_enabled = n.BoolOr("isolation", true);
+  if (n.Has("exclude")) {
+    const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
+    const Node ex = n.Child("exclude");
+    for (const double v : n.Numbers("exclude", 1, false, Range::Closed(1, count))) {
+      if (v != std::floor(v)) ex.Fail("must list sensor numbers (integers 1.." + std::to_string(count) + ")");
+      const int j = static_cast<int>(v) - 1;
+      if (std::find(c.excluded_at_start.begin(), c.excluded_at_start.end(), j) != c.excluded_at_start.end()) {
+        ex.Fail("lists sensor " + std::to_string(j + 1) + " twice");
+      }
+      c.excluded_at_start.push_back(j);
+    }
+    if (count - static_cast<int>(c.excluded_at_start.size()) < 3) {
+      ex.Fail("must leave at least 3 of the " + std::to_string(count) + " sensors (navigation needs 3)");
+    }
+  }
   c.settle_ticks = static_cast<int>(std::lround(n.NumberOr("settle_s", 0.0, Range::Closed(0.0, 1e4)) * tick_rate_hz));
   const sensors::SensorErrorParams& e = gyro ? imu.gyro : imu.accel;
   const double sigma = EffectiveNoiseSigma(e, imu.rate_hz);

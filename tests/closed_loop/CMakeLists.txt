@@ -1,5 +1,6 @@
 rocketsim_test(test_closed_loop
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_closed_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_inject_fault.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_fdi_columns.cpp
   LIBS rocketsim_scenarios)
 rocketsim_test(test_allocations
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_allocations.cpp
