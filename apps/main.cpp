@@ -23,6 +23,7 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "apps/check_cmd.h"
+#include "apps/fdi_cmd.h"
 #include "apps/montecarlo_cmd.h"
 #include "apps/python_scripts.h"
 #include "apps/stop_signals.h"
@@ -115,6 +116,28 @@ int main(int argc, char** argv) {
   auto* compare_tmax_opt = compare->add_option("--tmax", compare_tmax, "Time axis end [s]")
                                ->check(CLI::Range(-1e9, 1e9));
 
+  rocketsim::apps::FdiDesignOptions design;
+  auto* fdi = app.add_subcommand("fdi", "FDI tools that need no flight");
+  fdi->require_subcommand(1);
+  auto* fdi_design = fdi->add_subcommand(
+      "design", "Detectability and isolability of a sensor layout for the raw GLT on white noise: per sensor and "
+                "for the full and reduced sets, v_j'v_j, the smallest step detected with probability --pd per "
+                "sample, the probability of isolating it, the pair hardest to tell apart");
+  fdi_design->add_option("--axes", design.axes, "dodecahedron, or a file with one axis 'x y z' per line")
+      ->capture_default_str();
+  fdi_design->add_option("--sensors", design.sensors, "Use the first n axes (default: all)");
+  fdi_design->add_option("--noise-sigma", design.noise_sigma, "Per-sample noise sigma (the steps come out in its unit)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  fdi_design->add_option("--pfa", design.pfa, "Per-sample false-alarm probability")->check(CLI::Range(1e-15, 0.5));
+  fdi_design->add_option("--pd", design.pd, "Per-sample detection probability of the smallest step")
+      ->check(CLI::Range(1e-6, 0.999999));
+  fdi_design->add_option("--isolations", design.max_isolations, "Reduced sets with up to this many sensors out")
+      ->check(CLI::Range(0, 8));
+  fdi_design->add_option("--samples", design.samples, "Monte Carlo samples per sensor and set (isolation)")
+      ->check(CLI::Range(100, 10000000));
+  fdi_design->add_option("--json", design.json_path, "Also write the table as JSON to this file");
+
   rocketsim::apps::MonteCarloOptions mc;
   auto* montecarlo = app.add_subcommand(
       "montecarlo", "Run a Monte Carlo campaign: many flights, FDI configurations compared side by side");
@@ -143,6 +166,7 @@ int main(int argc, char** argv) {
     return rocketsim::apps::Compare(compare_dirs, compare_out, compare_raw, compare_tmin_opt, compare_tmin,
                    compare_tmax_opt, compare_tmax);
   }
+  if (fdi_design->parsed()) return rocketsim::apps::FdiDesign(design);
   if (list->parsed()) return rocketsim::apps::List();
   if (reference->parsed()) return rocketsim::apps::Reference();
   if (check->parsed()) return rocketsim::apps::Check(check_scenario, sets, check_print);

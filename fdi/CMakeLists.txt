@@ -5,6 +5,7 @@ add_library(rocketsim_fdi STATIC
   glt.cpp
   compensator.cpp
   channel.cpp
+  design.cpp
 )
 target_include_directories(rocketsim_fdi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_fdi PUBLIC Eigen3::Eigen Boost::headers)

@@ -130,6 +130,24 @@ TEST_F(Cli, CampaignRunAloneTakesSetAndWritesItsFdiFiles) {
   EXPECT_NE(c.out.find("campaign 'fdi_rates'"), std::string::npos) << Describe(c);
 }
 
+TEST_F(Cli, FdiDesignPrintsTheTableAndRefusesBadAxes) {
+  const Result r = Run("fdi design --noise-sigma 1 --pfa 1e-6 --pd 0.5 --samples 2000 --json d.json");
+  ASSERT_EQ(r.status, 0) << Describe(r);
+  EXPECT_NE(r.out.find("sensors {1,2,3,4,5,6}: dof 3, threshold 30.66"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("     1  0.5000  7.57"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(dir_ / "d.json"));
+  EXPECT_EQ(j["sets"].size(), 22u);
+  EXPECT_TRUE(j["sets"][21]["rows"][0]["p_isolate"].is_null());  // 4 sensors: detection only
+  Write("axes.txt", "# x y z\n1 0 0\n0 1 0\n0 0 1\n1, 1, 1\n");
+  EXPECT_EQ(Run("fdi design --axes axes.txt --noise-sigma 1").status, 0);
+  Write("bad.txt", "1 0 0\n0 1 0\n0 0 1\n1 1\n");
+  const Result b = Run("fdi design --axes bad.txt --noise-sigma 1");
+  EXPECT_EQ(b.status, 2) << Describe(b);
+  EXPECT_NE(b.err.find("bad.txt:4: an axis needs 3 numbers, found 2"), std::string::npos) << Describe(b);
+  EXPECT_EQ(Run("fdi design --sensors 7 --noise-sigma 1").status, 2);
+  EXPECT_EQ(Run("fdi design --noise-sigma 0").status, 2);
+}
+
 TEST(KeyReference, DocsPageIsTheLoadersOwnTable) {
   const std::string doc = ReadFile(std::string(ROCKETSIM_SOURCE_DIR) + "/docs/scenario_reference.md");
   const std::string now = rocketsim::scenarios::ScenarioKeyReference();
