@@ -57,6 +57,13 @@ std::vector<std::string> EmbeddedScenarioNames() {
   }
   return names;
 }
+std::vector<std::string> EmbeddedCampaignNames() {
+  std::vector<std::string> names;
+  for (const auto& e : Table()) {
+    if (e.first.rfind(\"campaigns/\", 0) == 0) names.push_back(e.first.substr(10));
+  }
+  return names;
+}
 std::string EmbeddedScenarioText(const std::string& name) {
   std::string n = name;
   if (n.size() > 5 && n.compare(n.size() - 5, 5, \".yaml\") == 0) n.resize(n.size() - 5);

@@ -105,19 +105,11 @@ Campaign LoadCampaign(const std::string& path, long runs, const std::vector<std:
     if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
     text = EmbeddedScenarioText("campaigns/" + name);
     if (text.empty() || name.find('/') != std::string::npos) {
-      throw InputError(path, 0, "", "no such campaign file, and no shipped campaign of that name (shipped: fdi_rates, noise_ratio_sweep)");
+      throw InputError(path, 0, "", "no such campaign file, and no shipped campaign of that name (shipped: " + Join(EmbeddedCampaignNames()) + ")");
     }
     file = "embedded:campaigns/" + name + ".yaml";
   }
   return ParseCampaign(text, file, runs, extra_set);
-}
-
-std::vector<std::string> EmbeddedCampaignNames() {
-  std::vector<std::string> names;
-  for (const char* n : {"fdi_rates", "noise_ratio_sweep"}) {
-    if (!EmbeddedScenarioText(std::string("campaigns/") + n).empty()) names.emplace_back(n);
-  }
-  return names;
 }
 
 bool IsCampaign(const std::string& path_or_name) {

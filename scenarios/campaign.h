@@ -78,8 +78,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
 // Whether path_or_name is a campaign (a file with a top-level `configurations:` key, or the
 // name of a shipped campaign that is not also a shipped scenario's).
 bool IsCampaign(const std::string& path_or_name);
-// Names of the shipped campaigns (scenarios/campaigns/*.yaml).
-std::vector<std::string> EmbeddedCampaignNames();
+// (The shipped campaigns' names: EmbeddedCampaignNames(), scenario.h.)
 
 // What makes a campaign directory's runs what they are: the campaign document without its
 // run count (a campaign may be extended), the scenario it flies after base: and set:, and

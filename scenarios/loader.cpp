@@ -592,12 +592,6 @@ YAML::Node ResolveBase(const Node& root, const std::string& file, int depth) {
   return merged;
 }
 
-std::string JoinWords(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& w : v) out += (out.empty() ? "" : ", ") + w;
-  return out;
-}
-
 // Removes every map entry whose value is null (`key: null`, `key: ~` or `key:`): null means
 // "absent", so that a file or --set can take back a key its base gives.
 void StripNulls(YAML::Node n) {
@@ -632,16 +626,16 @@ YAML::Node ResolveDocument(const Node& root, const std::string& file, const std:
 
 // output.files: exactly the files listed are written (summary.json always is).
 void ReadOutputFiles(const Node& o, Scenario* s) {
-  o.Declare("files", "list of: " + JoinWords(OutputFileNames()), "each at most once; summary.json is always written");
+  o.Declare("files", "list of: " + Join(OutputFileNames()), "each at most once; summary.json is always written");
   const Node list = o.Child("files");
-  if (!list.IsSequence()) list.Fail("must be a list of file kinds (" + JoinWords(OutputFileNames()) + "), e.g. [trajectory, fdi]");
+  if (!list.IsSequence()) list.Fail("must be a list of file kinds (" + Join(OutputFileNames()) + "), e.g. [trajectory, fdi]");
   std::set<std::string> chosen;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Node e = list.Element(i);
     const std::string name = e.IsScalar() ? e.raw().Scalar() : "";
     bool known = false;
     for (const auto& k : OutputFileNames()) known = known || k == name;
-    if (!known) e.Fail("must be one of: " + JoinWords(OutputFileNames()) + ", found '" + name + "'");
+    if (!known) e.Fail("must be one of: " + Join(OutputFileNames()) + ", found '" + name + "'");
     if (!chosen.insert(name).second) e.Fail("'" + name + "' is listed twice");
   }
   s->output.trajectory = chosen.count("trajectory") > 0;

@@ -102,6 +102,8 @@ sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConf
 
 // Names of the shipped scenarios (scenarios/data/*.yaml, embedded at build time).
 std::vector<std::string> EmbeddedScenarioNames();
+// Names of the shipped campaigns (scenarios/campaigns/*.yaml, embedded as campaigns/<name>).
+std::vector<std::string> EmbeddedCampaignNames();
 // Text of a shipped scenario, or "" when there is none of that name.
 std::string EmbeddedScenarioText(const std::string& name);
 

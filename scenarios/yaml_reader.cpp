@@ -14,11 +14,6 @@ std::string Format(double v) {
   s << v;
   return s.str();
 }
-std::string Join(const std::vector<std::string>& v) {
-  std::string out;
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
-  return out;
-}
 std::string ScalarText(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
@@ -598,6 +593,12 @@ nlohmann::json YamlToJson(const YAML::Node& n) {
     default:
       return nullptr;
   }
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+  return out;
 }
 
 }  // namespace rocketsim::scenarios

@@ -167,6 +167,9 @@ YAML::Node WithoutMarks(const YAML::Node& n);
 // (scalar or list) in `over` replaces the base's.
 void DeepMerge(YAML::Node& base, const YAML::Node& over);
 
+// "a, b, c" (lists of valid names in messages).
+std::string Join(const std::vector<std::string>& v);
+
 // UTF-8 validity (no overlong forms, surrogates or values beyond U+10FFFF).
 bool IsValidUtf8(const std::string& s);
 
