@@ -9,7 +9,7 @@ while(_scripts)
 endwhile()
 
 add_executable(rocketsim main.cpp check_cmd.cpp fdi_cmd.cpp montecarlo_cmd.cpp python_scripts.cpp stop_signals.cpp ${_embedded})
-target_link_libraries(rocketsim PRIVATE rocketsim_scenarios rocketsim_montecarlo)
+target_link_libraries(rocketsim PRIVATE rocketsim_scenarios rocketsim_montecarlo rocketsim_replay)
 target_include_directories(rocketsim PRIVATE ${PROJECT_SOURCE_DIR})
 if(TARGET CLI11::CLI11)
   target_link_libraries(rocketsim PRIVATE CLI11::CLI11)

@@ -11,6 +11,8 @@
 
 #include "fdi/design.h"
 #include "output/writers.h"
+#include "replay/replay.h"
+#include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 
 namespace rocketsim::apps {
@@ -115,6 +117,51 @@ int FdiDesign(const FdiDesignOptions& o) {
     }
   }
   return 0;
+}
+
+int FdiReplay(const FdiReplayOptions& o) {
+  replay::ReplayConfig config;
+  replay::ReplayData data;
+  try {
+    config = replay::LoadReplayConfig(o.config, o.sets);
+    data = replay::ReadReplayData(o.data, config);
+  } catch (const scenarios::InputError& e) {
+    std::cerr << "rocketsim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {  // an IMU the sensor model refuses
+    std::cerr << "rocketsim: error: " << o.config << ": " << e.what() << "\n";
+    return 2;
+  }
+  replay::ReplayOptions opt;
+  opt.out_dir = o.out_dir.empty() ? "runs/replay_" + config.name : o.out_dir;
+  try {
+    const replay::ReplayResult r = replay::RunReplay(config, data, opt);
+    if (!r.ok) {
+      std::cerr << "rocketsim: replay failed: " << r.reason << " (outputs kept in " << opt.out_dir << ")\n";
+      return 3;
+    }
+    std::printf("replayed %ld samples of %s (%.6g s to %.6g s) with %s; outputs in %s\n", data.rows(), o.data.c_str(),
+                data.t_s.front(), data.t_s.back(), config.name.c_str(), opt.out_dir.c_str());
+    if (o.quiet) return 0;
+    for (const auto& [name, ch] : r.summary["channels"].items()) {
+      const auto& fin = r.summary["fdi"][name];
+      std::printf("  %s: %ld decision alarm samples of %ld, %zu alarms, %zu isolations; ends %s with %d trusted",
+                  name.c_str(), ch["alarm_samples"]["decision"].get<long>(), ch["samples"].get<long>(),
+                  ch["alarms"].size(), ch["isolations"].size(), fin["state"].get<std::string>().c_str(),
+                  fin["n_trusted"].get<int>());
+      if (!fin["excluded_sensors"].empty()) std::printf(" (excluded: %s)", fin["excluded_sensors"].dump().c_str());
+      std::printf("\n");
+    }
+    for (const auto& c : data.ignored_columns) {
+      if (&c == &data.ignored_columns.front()) std::printf("  ignored columns:");
+      std::printf(" %s", c.c_str());
+    }
+    if (!data.ignored_columns.empty()) std::printf("\n");
+    return 0;
+  } catch (const output::OutputError& e) {
+    std::cerr << "rocketsim: error: " << e.what() << "\n";
+    return 3;
+  }
 }
 
 }  // namespace rocketsim::apps

@@ -1,7 +1,9 @@
 // `rocketsim fdi design`: detectability and isolability of a sensor layout (fdi/design.h).
+// `rocketsim fdi replay`: the FDI on recorded sensor samples (replay/replay.h).
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace rocketsim::apps {
 
@@ -18,5 +20,17 @@ struct FdiDesignOptions {
 
 // Prints the table; exit status 0, or 2 on bad input (file:line and the rule on stderr).
 int FdiDesign(const FdiDesignOptions& o);
+
+struct FdiReplayOptions {
+  std::string data;                // DATA.csv
+  std::string config;              // replay configuration or scenario
+  std::vector<std::string> sets;   // --set key.path=value on the configuration
+  std::string out_dir;             // "" : runs/replay_<config name>/
+  bool quiet = false;
+};
+
+// Exit status 0; 2 on bad input (nothing written); 3 when the FDI fails on the data (rows
+// so far kept, summary.json "failed") or the output cannot be written.
+int FdiReplay(const FdiReplayOptions& o);
 
 }  // namespace rocketsim::apps

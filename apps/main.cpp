@@ -7,6 +7,8 @@
 //   rocketsim compare RUN_DIR... [--out DIR] [--raw] [--tmin T] [--tmax T]
 //   rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]
 //   rocketsim run --campaign CAMPAIGN --index I [--set ...] [--out DIR]
+//   rocketsim fdi design --noise-sigma S [--axes A] [--pfa P] [--pd D] ...
+//   rocketsim fdi replay DATA.csv --config CONFIG [--set ...] [--out DIR]
 // Exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure (outputs kept,
 // summary.json marked failed).
 #include <CLI/CLI.hpp>
@@ -117,7 +119,7 @@ int main(int argc, char** argv) {
                                ->check(CLI::Range(-1e9, 1e9));
 
   rocketsim::apps::FdiDesignOptions design;
-  auto* fdi = app.add_subcommand("fdi", "FDI tools that need no flight");
+  auto* fdi = app.add_subcommand("fdi", "FDI without a flight: the design table of a sensor layout, the replay of recorded samples");
   fdi->require_subcommand(1);
   auto* fdi_design = fdi->add_subcommand(
       "design", "Detectability and isolability of a sensor layout for the raw GLT on white noise: per sensor and "
@@ -137,6 +139,20 @@ int main(int argc, char** argv) {
   fdi_design->add_option("--samples", design.samples, "Monte Carlo samples per sensor and set (isolation)")
       ->check(CLI::Range(100, 10000000));
   fdi_design->add_option("--json", design.json_path, "Also write the table as JSON to this file");
+
+  rocketsim::apps::FdiReplayOptions replay;
+  auto* fdi_replay = fdi->add_subcommand(
+      "replay", "The FDI (parity, raw and compensated GLT, isolation, reconfiguration; ls regressor) on recorded "
+                "redundant-IMU samples, e.g. a flight's imu.csv or a rate-table recording");
+  fdi_replay->add_option("data", replay.data, "CSV: t_s and one column per sensor (gyro_<i>_rad_s, accel_<i>_m_s2, "
+                                              "or increments gyro_<i>_rad, accel_<i>_m_s)")
+      ->required();
+  fdi_replay->add_option("--config", replay.config,
+                         "Replay configuration (imu and fdi sections as in a scenario), or a scenario to take them from")
+      ->required();
+  fdi_replay->add_option("--set", replay.sets, "Override a configuration key: key.path=value (repeatable)");
+  fdi_replay->add_option("--out", replay.out_dir, "Output directory (default: runs/replay_<config name>/)");
+  fdi_replay->add_flag("--quiet", replay.quiet, "Only the one-line result");
 
   rocketsim::apps::MonteCarloOptions mc;
   auto* montecarlo = app.add_subcommand(
@@ -167,6 +183,7 @@ int main(int argc, char** argv) {
                    compare_tmax_opt, compare_tmax);
   }
   if (fdi_design->parsed()) return rocketsim::apps::FdiDesign(design);
+  if (fdi_replay->parsed()) return rocketsim::apps::FdiReplay(replay);
   if (list->parsed()) return rocketsim::apps::List();
   if (reference->parsed()) return rocketsim::apps::Reference();
   if (check->parsed()) return rocketsim::apps::Check(check_scenario, sets, check_print);

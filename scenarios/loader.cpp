@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scenarios/scenario.h"
+#include "scenarios/section_readers.h"
 #include "scenarios/vehicle_loader.h"
 #include "sensors/geometry.h"
 #include "scenarios/yaml_reader.h"
@@ -401,14 +402,16 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   return f;
 }
 
-sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv) {
+}  // namespace
+
+sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use) {
   sensors::ImuConfig c;
   c.rate_hz = n.NumberOr("rate_hz", tick_rate_hz, Range::OpenClosed(0.0, 1e5));
   if (std::fabs(c.rate_hz - tick_rate_hz) > 1e-9 * tick_rate_hz) {
     n.Child("rate_hz").Fail("must equal tick_rate_hz (" + std::to_string(tick_rate_hz) +
                             "): the IMU is sampled once per simulation tick");
   }
-  c.position_B_m = n.Vector3Or("position_m", Vec3::Zero());
+  if (use == ImuSectionUse::Flight) c.position_B_m = n.Vector3Or("position_m", Vec3::Zero());
   if (auto m = n.OptionalChild("mounting_deg")) {
     dynamics::Euler321 e;
     e.yaw_rad = m->Number("yaw", Range::Closed(-360.0, 360.0)) * kDegToRad;
@@ -429,17 +432,20 @@ sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv) {
     if (!fl->IsSequence()) fl->Fail("must be a list of faults");
     for (std::size_t i = 0; i < fl->size(); ++i) c.faults.push_back(ReadFault(fl->Element(i), c));
   }
-  *csv = n.BoolOr("csv", false);
+  if (use == ImuSectionUse::Flight) *csv = n.BoolOr("csv", false);
   const std::string err = c.Validate();
   if (!err.empty()) n.Fail(err);
   n.Finish();
   return c;
 }
 
+namespace {
 double EffectiveNoiseSigma(const sensors::SensorErrorParams& p, double rate_hz) {
   if (p.noise_density_per_sqrt_s) return sensors::NoiseSigmaFromDensity(*p.noise_density_per_sqrt_s, rate_hz);
   return p.noise_sigma;
 }
+
+}  // namespace
 
 Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
                                          double tick_rate_hz) {
@@ -513,6 +519,8 @@ Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig&
   n.Finish();
   return spec;
 }
+
+namespace {
 
 dynamics::Dispersions ReadDispersions(const Node& n) {
   dynamics::Dispersions d;
@@ -698,7 +706,7 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
     if (s.truth.vehicle.imu_position_m != Vec3::Zero() && root.Child("vehicle").Has("imu_position_m")) {
       imu->Fail("give the IMU position once, as imu.position_m (vehicle.imu_position_m is for scenarios without an imu section)");
     }
-    s.imu = ReadImu(*imu, s.tick_rate_hz, &s.imu_csv);
+    s.imu = ReadImu(*imu, s.tick_rate_hz, &s.imu_csv, ImuSectionUse::Flight);
     s.truth.vehicle.imu_position_m = s.imu->position_B_m;
   }
   s.nominal_vehicle = s.truth.vehicle;

@@ -23,9 +23,9 @@ std::string ScalarText(const YAML::Node& n) {
 }  // namespace
 
 InputError::InputError(const std::string& file, int line, const std::string& key,
-                       const std::string& rule)
+                       const std::string& rule, const std::string& key_kind)
     : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
-                         ": " + (key.empty() ? std::string("document") : "key '" + key + "'") +
+                         ": " + (key.empty() ? std::string("document") : key_kind + " '" + key + "'") +
                          ": " + rule),
       file_(file),
       line_(line),

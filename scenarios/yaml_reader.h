@@ -24,7 +24,9 @@ namespace rocketsim::scenarios {
 
 class InputError : public std::runtime_error {
  public:
-  InputError(const std::string& file, int line, const std::string& key, const std::string& rule);
+  // "FILE:LINE: key 'KEY': RULE"; key_kind names what KEY is ("column" for a data file's).
+  InputError(const std::string& file, int line, const std::string& key, const std::string& rule,
+             const std::string& key_kind = "key");
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }

@@ -1,0 +1,23 @@
+// Readers of the scenario sections that other inputs share: the `imu` section and one
+// channel of the `fdi` section. `rocketsim fdi replay` reads the same keys from its
+// configuration file as a scenario does, with the same rules and messages.
+#pragma once
+
+#include "scenarios/scenario.h"
+#include "scenarios/yaml_reader.h"
+
+namespace rocketsim::scenarios {
+
+// Flight: every key of a scenario's imu section. Replay: the sensors only (no lever arm
+// `position_m`, no `csv`: recorded data has no vehicle and writes no imu.csv); `csv` is
+// then not written.
+enum class ImuSectionUse { Flight, Replay };
+
+// The imu section (sample rate tick_rate_hz unless it gives rate_hz, which must equal it).
+sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use);
+
+// fdi.gyro (gyro true) or fdi.accel of a configuration whose IMU is `imu`.
+Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
+                                         double tick_rate_hz);
+
+}  // namespace rocketsim::scenarios
