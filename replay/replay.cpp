@@ -7,6 +7,7 @@
 #include "output/writers.h"
 #include "scenarios/closed_loop.h"
 #include "scenarios/fdi_monitor.h"
+#include "scenarios/runner.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::replay {
@@ -149,13 +150,14 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
                      {"t_last_s", d.t_s.back()},
                      {"ignored_columns", d.ignored_columns},
                      {"fault_columns", {{"gyro", d.gyro.has_fault_columns}, {"accel", d.accel.has_fault_columns}}}};
+  // The faults known to be in the data, where a run's summary has them (rocketsim plot
+  // marks them).
+  summary["imu"] = {{"rate_hz", c.imu.rate_hz}, {"faults", scenarios::FaultListJson(c.imu.faults)}};
   json faults = json::array(), fa = json::object(), fin = json::object(), timelines = json::object();
   for (const Channel& ch : channels) {
     const std::string name = sensors::ToString(ch.kind);
-    for (auto f : ch.monitor->FaultResults()) {
-      f.erase("navigation_error_at_detection");  // a replay has no navigation
-      faults.push_back(std::move(f));
-    }
+    // As a flight's, with navigation_error_at_detection null (a replay has no navigation).
+    for (const auto& f : ch.monitor->FaultResults()) faults.push_back(f);
     fa[name] = ch.monitor->FalseAlarms();
     fin[name] = ch.monitor->FinalState();
     timelines[name] = ch.timeline.Json();

@@ -265,6 +265,17 @@ bool AllFinite(const double* y, std::size_t n) {
 
 }  // namespace
 
+json FaultListJson(const std::vector<sensors::FaultSpec>& list) {
+  json faults = json::array();
+  for (const auto& f : list) {
+    faults.push_back({{"channel", sensors::ToString(f.kind)}, {"sensor", f.sensor_index + 1},
+                      {"type", sensors::ToString(f.type)}, {"onset_s", f.onset_s},
+                      {"end_s", std::isfinite(f.end_s) ? json(f.end_s) : json(nullptr)},
+                      {"magnitude_si", f.magnitude}});
+  }
+  return faults;
+}
+
 RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
@@ -324,18 +335,11 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   summary["tick_rate_hz"] = s.tick_rate_hz;
   summary["duration_s"] = s.duration_s;
   if (imu) {
-    json faults = json::array();
-    for (const auto& f : s.imu->faults) {
-      faults.push_back({{"channel", sensors::ToString(f.kind)}, {"sensor", f.sensor_index + 1},
-                        {"type", sensors::ToString(f.type)}, {"onset_s", f.onset_s},
-                        {"end_s", std::isfinite(f.end_s) ? json(f.end_s) : json(nullptr)},
-                        {"magnitude_si", f.magnitude}});
-    }
     summary["imu"] = {{"rate_hz", s.imu->rate_hz},
                       {"sampling", "interval averages over the tick (delta-angle and delta-velocity / dt)"},
                       {"gyro", DrawnErrorsJson(imu->gyro_errors(), true)},
                       {"accel", DrawnErrorsJson(imu->accel_errors(), false)},
-                      {"faults", faults}};
+                      {"faults", FaultListJson(s.imu->faults)}};
   }
   json events = json::array();
   FlightExtremes extremes;

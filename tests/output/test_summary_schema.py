@@ -31,6 +31,7 @@ import jsonschema
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 SCHEMA_PATH = os.path.join(ROOT, "docs", "summary.schema.json")
+REPLAY_SCHEMA_PATH = os.path.join(ROOT, "docs", "replay_summary.schema.json")
 OUTPUTS_MD = os.path.join(ROOT, "docs", "outputs.md")
 BINARY = os.environ.get("ROCKETSIM_BINARY", "")
 
@@ -125,6 +126,29 @@ class SummarySchemaTest(unittest.TestCase):
             r = subprocess.run([BINARY] + args + ["--out", out, "--quiet"], capture_output=True, text=True,
                                timeout=120)
             cls.dirs[name], cls.results[name] = out, r
+        # Replays of the FDI run's imu.csv: with its scenario, and with the example replay
+        # configuration (as rates and, converted, as increments).
+        imu_csv = os.path.join(cls.dirs["fdi_fault"], "imu.csv")
+        rig = os.path.join(ROOT, "examples", "replay", "table1_rig.yaml")
+        increments = os.path.join(cls.tmp.name, "increments.csv")
+        if os.path.exists(imu_csv):
+            with open(imu_csv, encoding="utf-8") as f, open(increments, "w", encoding="utf-8") as g:
+                rows = csv.reader(line for line in f if not line.startswith("#"))
+                header = next(rows)
+                g.write(",".join(re.sub(r"_(rad_s|m_s2)$", lambda m: "_rad" if m.group(1) == "rad_s" else "_m_s", h)
+                                 if re.match(r"(gyro|accel)_[0-9]+_", h) else h for h in header) + "\n")
+                for r in rows:
+                    g.write(",".join(repr(float(v) * 0.01) if re.match(r"(gyro|accel)_[0-9]+_(rad_s|m_s2)$", h) else v
+                                     for h, v in zip(header, r)) + "\n")
+        cls.replays, cls.replay_dirs = {}, {}
+        for name, args in {
+                "replay_scenario": [imu_csv, "--config", "paper_accel_step", "--set", "duration_s=40"],
+                "replay_rig": [imu_csv, "--config", rig],
+                "replay_increments": [increments, "--config", rig, "--set", "samples=increment"]}.items():
+            out = os.path.join(cls.tmp.name, name)
+            r = subprocess.run([BINARY, "fdi", "replay"] + args + ["--out", out, "--quiet"], capture_output=True,
+                               text=True, timeout=120)
+            cls.replay_dirs[name], cls.replays[name] = out, r
         # Interrupted: a long flight, SIGINT once the run has started (summary.json's
         # reservation exists from the run's start).
         out = os.path.join(cls.tmp.name, "interrupted")
@@ -323,6 +347,55 @@ class SummarySchemaTest(unittest.TestCase):
                 if not any(p.fullmatch(h) for h in header):
                     problems.append("%s: documented column %s is not in the file" % (name, c))
         self.assertEqual([], problems)
+
+    # -- fdi replay -----------------------------------------------------------------------
+
+    def test_replay_summaries_validate(self):
+        self.need_binary()
+        replay_schema = read_json(REPLAY_SCHEMA_PATH)
+        jsonschema.Draft202012Validator.check_schema(replay_schema)
+        resolver = jsonschema.RefResolver.from_schema(replay_schema, store={self.schema["$id"]: self.schema})
+        validator = jsonschema.Draft202012Validator(replay_schema, resolver=resolver)
+        for name, r in self.replays.items():
+            self.assertEqual(r.returncode, 0, "%s: %s" % (name, r.stderr))
+            doc = read_json(os.path.join(self.replay_dirs[name], "summary.json"))
+            errors = ["%s: %s: %s" % (name, "/".join(map(str, e.absolute_path)), e.message[:300])
+                      for e in validator.iter_errors(doc)]
+            self.assertEqual([], errors)
+            # The replayed fault is scored: detected and isolated at its onset.
+            self.assertEqual(doc["channels"]["accel"]["isolations"], [{"t_s": 30.0, "sensor": 1}], name)
+        # An undocumented key and a wrong type are refused.
+        doc = read_json(os.path.join(self.replay_dirs["replay_rig"], "summary.json"))
+        bad = copy.deepcopy(doc)
+        bad["channels"]["accel"]["extra"] = 1
+        self.assertFalse(validator.is_valid(bad))
+        bad = copy.deepcopy(doc)
+        bad["data"]["rows"] = "many"
+        self.assertFalse(validator.is_valid(bad))
+
+    def test_replay_keys_documented(self):
+        replay_schema = read_json(REPLAY_SCHEMA_PATH)
+        section = self.doc.split("## summary.json of a replay", 1)[1].split("\n## ", 1)[0]
+        keys = set()
+        for line in section.splitlines():
+            cells = split_row(line) if line.startswith("|") else []
+            if cells and re.fullmatch(r"`[a-z_]+`", cells[0]):
+                keys.add(cells[0].strip("`"))
+        self.assertEqual(keys, set(replay_schema["properties"]))
+        for key, sub in replay_schema["properties"].items():
+            self.assertTrue(sub.get("description"), "replay key %s has no description" % key)
+
+    def test_replay_files_are_a_runs(self):
+        """The same fdi_*.csv columns and rows as the flight's, the events' header."""
+        self.need_binary()
+        flight = self.dirs["fdi_fault"]
+        for name in ("replay_scenario", "replay_rig"):
+            for f in ("fdi_accel.csv", "fdi_gyro.csv"):
+                with open(os.path.join(flight, f), encoding="utf-8") as a, \
+                        open(os.path.join(self.replay_dirs[name], f), encoding="utf-8") as b:
+                    self.assertEqual(a.read().split("\n", 1)[1], b.read().split("\n", 1)[1], "%s %s" % (name, f))
+        _, header = csv_comment_and_header(os.path.join(self.replay_dirs["replay_rig"], "events.csv"))
+        self.assertEqual(header, ["t_s", "event", "detail"])
 
     def test_documented_event_types_match_schema(self):
         section = self.doc.split("## events.csv", 1)[1].split("\n## ", 1)[0]

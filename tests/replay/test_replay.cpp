@@ -74,7 +74,12 @@ void ExpectSameFdi(const fs::path& dir, bool gyro, bool accel) {
   const auto flight = nlohmann::json::parse(ReadFile(dir / "flight" / "summary.json"));
   const auto replay = nlohmann::json::parse(ReadFile(dir / "replay" / "summary.json"));
   nlohmann::json faults = flight["faults"];
-  for (auto& f : faults) f.erase("navigation_error_at_detection");
+  ASSERT_FALSE(faults.empty());
+  for (auto& f : faults) {
+    const auto& nav = f["navigation_error_at_detection"];
+    EXPECT_FALSE(nav["raw"].is_null() && nav["compensated"].is_null()) << "the flight detected the fault";
+    f["navigation_error_at_detection"] = {{"raw", nullptr}, {"compensated", nullptr}};  // no navigation in a replay
+  }
   EXPECT_EQ(replay["faults"], faults);
   EXPECT_EQ(replay["false_alarms"], flight["false_alarms"]);
   EXPECT_EQ(replay["fdi"], flight["fdi"]);
