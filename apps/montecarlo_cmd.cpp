@@ -135,7 +135,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
       try {
         output::CreateDirectories(dir);
         if (!have_runs) output::WriteJsonFile(id_path.string(), identity);
-        done = montecarlo::PrepareRunsFile(runs_csv, scenarios::CampaignRunsHeader(), static_cast<int>(c.configs.size()));
+        done = montecarlo::PrepareRunsFile(runs_csv, scenarios::CampaignRunsHeader(c), static_cast<int>(c.configs.size()));
       } catch (const std::exception& e) {
         error = e.what();
         status = o.resume ? 2 : 3;

@@ -113,7 +113,7 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
   rocketsim::output::WriteJsonFile(
       (dir / "campaign.json").string(),
       rocketsim::scenarios::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
-  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::scenarios::CampaignRunsHeader(),
+  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::scenarios::CampaignRunsHeader(c),
                                          static_cast<int>(c.configs.size()));
   std::ofstream out(runs_csv, std::ios::app | std::ios::binary);
   if (!out) throw std::runtime_error("cannot append to " + runs_csv.string());

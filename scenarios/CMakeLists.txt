@@ -84,6 +84,7 @@ add_library(rocketsim_scenarios STATIC
   closed_loop.cpp
   fdi_monitor.cpp
   campaign.cpp
+  campaign_windows.cpp
   warnings.cpp
   key_reference.cpp
   ${_embed_cpp})

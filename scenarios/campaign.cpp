@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "montecarlo/stats.h"
+#include "scenarios/campaign_windows.h"
 #include "scenarios/closed_loop.h"
 #include "scenarios/yaml_reader.h"
 #include "sensors/random.h"
@@ -201,6 +202,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     if (c.sweep.base.size() != c.sweep.keys.size()) sw->Child("base").Fail("needs one base value per key");
     sw->Finish();
   }
+  c.sample_windows = ReadSampleWindows(root);
 
   const Node cfgs = root.Child("configurations");
   if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
@@ -274,6 +276,7 @@ RunDraw DrawRun(const Campaign& c, long index) {
   d.fault = !f.channels.empty() && u_fault < f.probability;
   const double onset_draw = f.onset_s.Draw(u_onset);
   d.reference_start_s = d.fault ? std::max(0.0, onset_draw - 10.0) : onset_draw;
+  d.drawn_onset_s = onset_draw;
   if (d.fault) {
     auto pick = [](double u, std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n))); };
     sensors::FaultSpec& s = d.spec;
@@ -369,11 +372,12 @@ std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nl
   return out;
 }
 
-std::string CampaignRunsHeader() {
+std::string CampaignRunsHeader(const Campaign& c) {
   return "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,"
          "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
          "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
-         "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset";
+         "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset" +
+         SampleWindowColumns(c);
 }
 
 std::string FlyCampaignRun(const Campaign& c, long index) {
@@ -396,6 +400,7 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
     const bool flown = static_cast<int>(k) == c.fly;
     for (FdiMonitor* m : {flown ? loop.fdi_gyro() : loop.monitor_gyro(k), flown ? loop.fdi_accel() : loop.monitor_accel(k)}) {
       m->SetReferenceWindow(d.reference_start_s, d.reference_start_s + 10.0);
+      if (!c.sample_windows.empty()) m->SetSampleWindows(SampleWindowTimes(c, d));
     }
   }
   bool ok = true;
@@ -436,7 +441,8 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
       << Number(std::max(fg.peak_fault_free, fa.peak_fault_free)) << ','
       << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ','
       << Number(nav_end) << ',' << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples << ','
-      << fa.fa_samples << ',' << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0) << '\n';
+      << fa.fa_samples << ',' << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0)
+      << SampleWindowCells(c, d, fg, fa) << '\n';
     rows += r.str();
   }
   return rows;
@@ -465,7 +471,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   if (!in) throw std::runtime_error(runs_csv_path + ": cannot read");
   std::string line;
   std::getline(in, line);
-  if (line != CampaignRunsHeader()) throw std::runtime_error(runs_csv_path + ": unexpected header");
+  if (line != CampaignRunsHeader(c)) throw std::runtime_error(runs_csv_path + ": unexpected header");
   std::vector<std::string> head = SplitCsv(line);
   std::map<std::string, int> col;
   for (std::size_t i = 0; i < head.size(); ++i) col[head[i]] = static_cast<int>(i);
@@ -477,6 +483,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
     long fa_samples = 0, samples = 0;
     long fa_g = 0, n_g = 0, fa_a = 0, n_a = 0;
     std::vector<double> delays, peak_ff, peak_after;
+    SampleWindowTotals windows;
   };
   std::map<std::string, Acc> acc;
   std::map<std::pair<std::string, std::string>, Acc> by_value;  // (config, sweep value)
@@ -502,6 +509,13 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
     a.n_a += std::stol(get("samples_accel"));
     a.mission_fa += std::stol(get("mission_false_alarm"));
     a.peak_ff.push_back(std::stod(get("peak_fault_free")));
+    if (!c.sample_windows.empty()) {
+      try {
+        a.windows.Add(c, get("fault") == "1", [&](const std::string& k) -> const std::string& { return get(k.c_str()); });
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(runs_csv_path + ": " + e.what() + " in row: " + line);
+      }
+    }
     if (get("fault") == "1") {
       ++a.faulty;
       if (get("excluded_at_onset") == "1") {
@@ -551,6 +565,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
                        {"missed_detection", Rate(bt - b.detected, bt)},
                        {"correct_isolation", Rate(b.correct, bt)},
                        {"detection_delay_median_s", dl}});
+      if (!c.sample_windows.empty()) sweep.back()["per_sample_windows"] = b.windows.Json(c);
     }
     configs.push_back({{"name", cc.name},
                        {"by_sweep_value", sweep},
@@ -569,6 +584,19 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
                        {"wrong_isolation", Rate(a.wrong, at)},
                        {"detection_delay_s", delay},
                        {"roc", roc}});
+    if (!c.sample_windows.empty()) configs.back()["per_sample_windows"] = a.windows.Json(c);
+  }
+  std::string notes =
+      "rates with 95 % Wilson score intervals; per-sample false alarms treat samples as "
+      "independent (they are correlated in time, so that interval is optimistic); the fault-free "
+      "part of a run is the whole flight without a fault, else the time before the onset";
+  if (!c.sample_windows.empty()) {
+    notes += "; per_sample_windows: samples of one statistic per tick with no persistence, [onset + from_onset_s, "
+             "onset + to_onset_s) of the run's drawn onset, counted as independent trials although they are not (the "
+             "compensated statistic is correlated in time, the raw one through the motion-dependent parity error), so "
+             "their Wilson intervals are optimistic; fault-free runs: both channels' samples, false alarms; faulty "
+             "runs: after the onset the faulty channel's samples while the fault acts and its sensor is trusted, "
+             "detections; before it both channels' samples, false alarms";
   }
   return {{"campaign", c.name},
           {"file", c.file},
@@ -579,9 +607,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
                                                    {"base", c.sweep.base}, {"values", c.sweep.values}})},
           {"runs_planned", c.runs},
           {"runs_completed", static_cast<long>(run_ids.size())},
-          {"notes", "rates with 95 % Wilson score intervals; per-sample false alarms treat samples as "
-                    "independent (they are correlated in time, so that interval is optimistic); the fault-free "
-                    "part of a run is the whole flight without a fault, else the time before the onset"},
+          {"notes", notes},
           {"configurations", configs}};
 }
 
@@ -616,6 +642,7 @@ std::string CampaignTable(const json& summary) {
        "every rate; excl: faults on a sensor that configuration had already excluded at the onset,\n"
        "left out of missed and isolation rates; rates as fractions, 95 % Wilson intervals in\n"
        "summary.json)\n";
+  o << SampleWindowTable(summary);
   if (!summary["sweep"].is_null()) {
     o << "\nby " << summary["sweep"]["name"].get<std::string>() << ":\n";
     std::snprintf(buf, sizeof buf, "%-12s %10s %6s %12s %12s %12s %12s\n", "config", "value", "runs",

@@ -51,6 +51,15 @@ struct CampaignSweep {
   std::vector<double> values;
 };
 
+// A per-sample counting window, [onset + from_onset_s, onset + to_onset_s) of each run's
+// drawn fault onset (per_sample_windows; what is counted: docs/montecarlo.md). It lies wholly
+// before the onset (to_onset_s <= 0) or wholly after it (from_onset_s >= 0).
+struct CampaignSampleWindow {
+  std::string name;  // [a-z0-9_]+, unique: the runs.csv columns w_<name>_...
+  double from_onset_s = 0.0, to_onset_s = 0.0;
+  bool after_onset() const { return from_onset_s >= 0.0; }
+};
+
 struct Campaign {
   std::string name, description, file;
   std::string scenario;                   // base scenario name or path
@@ -62,6 +71,7 @@ struct Campaign {
   std::vector<CampaignConfig> configs;
   int fly = 0;                             // index of the configuration that flies
   CampaignSweep sweep;                     // values empty: no sweep
+  std::vector<CampaignSampleWindow> sample_windows;  // empty: none (no w_* columns)
   nlohmann::json document;                 // the campaign file as canonical JSON (YamlToJson)
   std::size_t SweepIndex(long run) const {
     return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();
@@ -100,6 +110,9 @@ struct RunDraw {
   // onset in a faulty run; in a fault-free run the 10 s from the onset drawn all the same,
   // so that both peaks of the ROC span windows of one length and one placement.
   double reference_start_s = 0.0;
+  // The onset drawn for the run: the fault's onset, in a fault-free run the one drawn all the
+  // same (where the per-sample windows are placed).
+  double drawn_onset_s = 0.0;
 };
 RunDraw DrawRun(const Campaign& c, long index);
 
@@ -109,7 +122,8 @@ Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = null
 
 // runs.csv header (without the newline) and the rows of one run (one per configuration,
 // each ending with '\n'). A run whose flight fails still gives its rows (status failed).
-std::string CampaignRunsHeader();
+// The header ends with four columns per sample window, none without windows.
+std::string CampaignRunsHeader(const Campaign& c);
 std::string FlyCampaignRun(const Campaign& c, long index);
 
 // Statistics per configuration from the rows of runs.csv (any order): rates with 95 %

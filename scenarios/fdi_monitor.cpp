@@ -184,6 +184,7 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
       }
     }
   }
+  if (!windows_.empty()) CountWindows(t_s, o, trusted_before, fault_mask, comp_settling);
   detected_this_tick_ = false;
   for (FaultScore& f : scores_) {
     f.new_raw = f.new_comp = false;
@@ -281,6 +282,31 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   return o;
 }
 
+void FdiMonitor::CountWindows(double t_s, const fdi::ChannelOutput& o, uint32_t trusted_before,
+                              uint32_t fault_mask, bool comp_settling) {
+  const bool fault_free = t_s < first_onset_s_ - 1e-9;
+  bool faulty = false;
+  if (!fault_free && !scores_.empty()) {
+    const int j = scores_.front().spec.sensor_index;
+    faulty = ((fault_mask >> j) & 1u) && ((trusted_before >> j) & 1u);
+  }
+  if (!fault_free && !faulty) return;
+  const bool raw = !std::isnan(o.fd);
+  const bool comp = !std::isnan(o.fd_star) && !comp_settling;
+  for (std::size_t w = 0; w < windows_.size(); ++w) {
+    if (t_s < windows_[w].t0_s - 1e-9 || t_s >= windows_[w].t1_s - 1e-9) continue;
+    SampleCounts& c = fault_free ? window_counts_[w].fault_free : window_counts_[w].faulty;
+    if (raw) {
+      ++c.n_raw;
+      if (o.alarm_raw) ++c.k_raw;
+    }
+    if (comp) {
+      ++c.n_comp;
+      if (o.alarm_comp) ++c.k_comp;
+    }
+  }
+}
+
 void FdiMonitor::Flush() {
   if (csv_) csv_->Flush();
 }
@@ -320,6 +346,7 @@ FdiMonitor::CampaignFigures FdiMonitor::Figures() const {
   f.samples = raw ? fa_samples_raw_ : fa_samples_comp_;
   f.peak_fault_free = peak_ff_;
   f.peak_after_fault = peak_after_;
+  f.windows = window_counts_;
   if (!scores_.empty()) {
     const FaultScore& s = scores_.front();
     f.detected_s = raw ? s.raw.detected_s : s.comp.detected_s;

@@ -3,7 +3,8 @@
 // scores the run: for every injected fault of this channel, when the raw (FD) and the
 // compensated (FD*) statistic first detected it (each with the channel's persistence rule
 // applied to it on its own) and which sensor its isolation function pointed at then; and
-// the per-sample false alarms of each statistic before the first fault of the channel.
+// the per-sample false alarms of each statistic before the first fault of the channel; and,
+// over given time windows, per-sample alarm counts (SetSampleWindows).
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -53,6 +55,26 @@ class FdiMonitor {
   nlohmann::json FaultResults() const;
   nlohmann::json FinalState() const;
 
+  // Per-sample counts over time windows [t0_s, t1_s), both statistics, no persistence: n
+  // samples, k of them with the statistic above the threshold (alarm_raw, alarm_comp). A raw
+  // sample is a tick whose FD is finite (>= 4 sensors trusted at its start); a compensated
+  // one, a tick whose FD* is finite and whose compensation is not settling (after the start
+  // and after each reset). fault_free: ticks before the channel's first fault onset (every
+  // tick without one); faulty: ticks on which the first fault acts on its sensor (the
+  // fault_mask given to Update) and that sensor is still trusted at the tick's start.
+  struct SampleCounts {
+    long n_raw = 0, k_raw = 0, n_comp = 0, k_comp = 0;
+    SampleCounts& operator+=(const SampleCounts& o) {
+      n_raw += o.n_raw;
+      k_raw += o.k_raw;
+      n_comp += o.n_comp;
+      k_comp += o.k_comp;
+      return *this;
+    }
+  };
+  struct WindowCounts {
+    SampleCounts fault_free, faulty;
+  };
   // Campaign figures of the channel's DECISION statistic (the configured one, persistence
   // applied for detection). Fault-free part: before the channel's first fault onset (the
   // whole flight without one), compensated decisions only once settled.
@@ -66,8 +88,17 @@ class FdiMonitor {
     int isolated_sensor = 0;            // first fault: first isolation after onset (1-based)
     bool excluded_at_onset = false;     // first fault: its sensor was already excluded (by an
                                         // earlier isolation) when the fault started
+    std::vector<WindowCounts> windows;  // one per SetSampleWindows() window
   };
   CampaignFigures Figures() const;
+  struct SampleWindow {
+    double t0_s = 0.0, t1_s = 0.0;
+  };
+  // Replaces the windows (and clears their counts); call before the first Update().
+  void SetSampleWindows(std::vector<SampleWindow> windows) {
+    windows_ = std::move(windows);
+    window_counts_.assign(windows_.size(), WindowCounts{});
+  }
   // Restricts peak_fault_free to [t0_s, t1_s) (still fault-free only): a ROC compares it
   // with peak_after_fault, whose window is 10 s, so both must span the same time.
   void SetReferenceWindow(double t0_s, double t1_s) {
@@ -116,6 +147,8 @@ class FdiMonitor {
   };
 
   const fdi::ChannelOutput& UpdateChannel(double t_s, const sensors::VecN& z, const Eigen::Vector3d* regressor);
+  void CountWindows(double t_s, const fdi::ChannelOutput& o, uint32_t trusted_before, uint32_t fault_mask,
+                    bool comp_settling);
   sensors::SensorKind kind_;
   std::string name_;
   fdi::Channel channel_;
@@ -132,6 +165,8 @@ class FdiMonitor {
   double peak_ff_ = 0.0, peak_after_ = -1.0;
   double ref_t0_ = -std::numeric_limits<double>::infinity(), ref_t1_ = std::numeric_limits<double>::infinity();
   bool after_open_ = true;
+  std::vector<SampleWindow> windows_;
+  std::vector<WindowCounts> window_counts_;
   int64_t ticks_since_reset_ = 0;
   fdi::ChannelState prev_state_ = fdi::ChannelState::Nominal;
 };

@@ -36,3 +36,10 @@ configurations:
   - {name: model, decide: compensated, regressor: model}
   - {name: truth, decide: compensated, regressor: truth}
 fly: ls
+# Per-sample rates with no persistence (to compare with the chi-square false-alarm and
+# detection probabilities per sample) in windows placed on each run's onset: the 10 s
+# before it, its first 2 s and the 8 s after those (docs/montecarlo.md).
+per_sample_windows:
+  - {name: before_onset, from_onset_s: -10, to_onset_s: 0}
+  - {name: first_2s, from_onset_s: 0, to_onset_s: 2}
+  - {name: from_2s_to_10s, from_onset_s: 2, to_onset_s: 10}

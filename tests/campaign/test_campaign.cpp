@@ -230,7 +230,7 @@ TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
   const Campaign c = LoadCampaign(kSmall);
   const std::string path = Tmp("known") + ".csv";
   std::ofstream f(path);
-  f << rocketsim::scenarios::CampaignRunsHeader() << "\n";
+  f << rocketsim::scenarios::CampaignRunsHeader(c) << "\n";
   // run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,
   // onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,
   // mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,
