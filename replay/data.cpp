@@ -1,6 +1,7 @@
 #include "replay/data.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -72,7 +73,10 @@ ChannelColumns FindChannel(sensors::SensorKind kind, int n, SampleForm form,
     static const std::regex kSensor("(gyro|accel)_([0-9]+)_(rad_s|m_s2|rad|m_s|fault)");
     std::smatch m;
     if (!std::regex_match(name, m, kSensor) || m[1] != ch) continue;
-    if (std::stoi(m[2]) > n) {
+    const std::string digits = m[2];
+    int k = 0;
+    const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+    if (r.ec != std::errc() || k > n) {  // (too many digits for an int: beyond any n too)
       throw InputError(file, line, name,
                        "the configuration has " + std::to_string(n) + " " + ch + " axes (" + axes_key +
                            "), the data more " + ch + " columns",
@@ -96,15 +100,32 @@ ChannelColumns FindChannel(sensors::SensorKind kind, int n, SampleForm form,
   return c;
 }
 
+// A field as it can be shown in a message: printable ASCII as it is, other bytes as \xNN,
+// at most 40 characters.
+std::string Shown(std::string_view s) {
+  std::string out;
+  for (const char ch : s.substr(0, 40)) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f) {
+      out += ch;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return s.size() > 40 ? out + "..." : out;
+}
+
 double ParseNumber(std::string_view s, const std::string& file, int line, const std::string& column) {
   double v = 0.0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
     throw InputError(file, line, column,
-                     s.empty() ? std::string("missing sample (empty field)") : "'" + std::string(s) + "' is not a number",
+                     s.empty() ? std::string("missing sample (empty field)") : "'" + Shown(s) + "' is not a number",
                      "column");
   }
-  if (!std::isfinite(v)) throw InputError(file, line, column, "non-finite sample '" + std::string(s) + "'", "column");
+  if (!std::isfinite(v)) throw InputError(file, line, column, "non-finite sample '" + Shown(s) + "'", "column");
   return v;
 }
 
@@ -168,7 +189,7 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
     if (!d.t_s.empty()) {
       const double prev = d.t_s.back();
       if (!(t > prev)) {
-        throw InputError(path, line_no, "t_s", "time must increase (" + std::string(fields[static_cast<std::size_t>(t_col)]) +
+        throw InputError(path, line_no, "t_s", "time must increase (" + Shown(fields[static_cast<std::size_t>(t_col)]) +
                                                    " after " + std::to_string(prev) + ")", "column");
       }
       // The FDI assumes one sample per interval: a gap or another rate is refused.
@@ -194,7 +215,7 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
           const int col = cols->fault[static_cast<std::size_t>(i)];
           const std::string_view f = fields[static_cast<std::size_t>(col)];
           if (f != "0" && f != "1") {
-            throw InputError(path, line_no, header[static_cast<std::size_t>(col)], "must be 0 or 1, not '" + std::string(f) + "'", "column");
+            throw InputError(path, line_no, header[static_cast<std::size_t>(col)], "must be 0 or 1, not '" + Shown(f) + "'", "column");
           }
           if (f == "1") mask |= 1u << i;
         }

@@ -216,6 +216,12 @@ TEST_F(Replay, BadDataIsRefusedWithLineColumnAndRule) {
       {"form", "t_s,accel_1_m_s,accel_2_m_s\n", "column 'accel_1_m_s': the data gives increments but the configuration "
                                                   "says samples: rate"},
       {"no_time", "accel_1_m_s2\n", "data.csv:1: column 't_s': missing"},
+      {"huge_index",
+       "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_99999999999999_m_s2\n",
+       "data.csv:1: column 'accel_99999999999999_m_s2': the configuration has 6 accel axes"},
+      {"binary", std::string("t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2\n") +
+                     "0.01,1,2,\x01\xff,4,5,6\n",
+       "data.csv:2: column 'accel_3_m_s2': '\\x01\\xff' is not a number"},
       {"flag", "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_1_fault,"
                "accel_2_fault,accel_3_fault,accel_4_fault,accel_5_fault,accel_6_fault\n0.01,1,2,3,4,5,6,0,0,2,0,0,0\n",
        "data.csv:2: column 'accel_3_fault': must be 0 or 1, not '2'"},
