@@ -4,12 +4,14 @@
 // configurations are refused with file, line, column and rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 
+#include "fdi/design.h"
 #include "replay/replay.h"
 #include "scenarios/runner.h"
 #include "scenarios/yaml_reader.h"
@@ -175,6 +177,51 @@ TEST_F(Replay, LargeStepIsIsolatedOnItsFirstSampleFromIncrementsToo) {
     EXPECT_NEAR(iso[0]["t_s"].get<double>(), 5.0, 1e-9) << form;
     EXPECT_EQ(r.summary["fdi"]["accel"]["n_trusted"], 5) << form;
   }
+}
+
+TEST_F(Replay, DesignTablesSmallestStepIsDetectedAndIsolatedAsPredicted) {
+  // rocketsim fdi design's numbers against the FDI itself: a step of the design table's
+  // min_step (P_D 0.7 at pfa 1e-3, full dodecahedron) on sensor 4 of white-noise data,
+  // isolation off so that every sample sees it. The per-sample raw detection rate must be
+  // P_D and the per-sample argmax of FI_j (the fdi_accel.csv column argmax_fi) must be 4 as
+  // often as the table's P(isolate) says. 20000 samples: binomial sigma <= 0.0035; the
+  // bound of 4 sigma plus the table's own Monte Carlo error (20000 samples, <= 0.0035)
+  // fails a correct implementation with probability below 1e-4.
+  const double sigma = 5.0e-6 * sensors::kG0;
+  fdi::DesignInput in;
+  in.H = sensors::DodecahedronAxes();
+  in.noise_sigma = sigma;
+  in.pfa = 1e-3;
+  in.pd = 0.7;
+  in.max_isolations = 0;
+  const fdi::SensorDesign row = fdi::DesignTable(in).front().rows[3];
+  ASSERT_EQ(row.sensor, 4);
+  const long n = 20000;
+  const fs::path cfg = Write("replay.yaml", ConfigText(1e-3) + "");
+  const fs::path data = Write("data.csv", SyntheticData(n, sigma, 4, 1, row.min_step));
+  const ReplayConfig c = LoadReplayConfig(cfg.string(), {"fdi.accel.isolation=false"});
+  ReplayOptions o;
+  o.out_dir = (dir_ / "out").string();
+  const ReplayResult r = RunReplay(c, ReadReplayData(data.string(), c), o);
+  ASSERT_TRUE(r.ok) << r.reason;
+  const double detected = r.summary["channels"]["accel"]["alarm_samples"]["raw"].get<double>() / n;
+  const double tol = 4.0 * std::sqrt(0.25 / n) + 4.0 * std::sqrt(0.25 / in.mc_samples);
+  EXPECT_NEAR(detected, 0.7, 4.0 * std::sqrt(0.21 / n));
+  // argmax_fi from the CSV.
+  std::istringstream csv(Body(dir_ / "out" / "fdi_accel.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = test::Split(line, ',');
+  const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), "argmax_fi") - header.begin());
+  ASSERT_LT(col, header.size());
+  long rows = 0, on_4 = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    on_4 += test::Split(line, ',')[col] == "4";
+  }
+  ASSERT_EQ(rows, n);
+  EXPECT_NEAR(static_cast<double>(on_4) / n, row.p_isolate, tol) << "table P(isolate) " << row.p_isolate;
+  EXPECT_TRUE(r.summary["channels"]["accel"]["isolations"].empty());
 }
 
 // The message of the InputError that reading `data` with the configuration gives.
