@@ -8,7 +8,8 @@ set(ROCKETSIM_DYNAMICS_CORE_SOURCES
   mass_properties.cpp
   dispersions.cpp
   rocket_model.cpp
-  truth_simulation.cpp)
+  truth_simulation.cpp
+  orbit_elements.cpp)
 if(ROCKETSIM_ENV_SOURCES OR ROCKETSIM_DYNAMICS_CORE_SOURCES)
   add_library(rocketsim_dynamics STATIC ${ROCKETSIM_ENV_SOURCES} ${ROCKETSIM_DYNAMICS_CORE_SOURCES})
   target_include_directories(rocketsim_dynamics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -120,7 +120,13 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
     const EngineParams& e = *s.engine;
     const double burn_time = t - d.ignition_time_s[i];
     if (!s.boosters) {
-      const ThrustOutput th = ComputeThrust(e, burn_time, atm.pressure_Pa, gimbal[0], gimbal[1]);
+      ThrustOutput th = ComputeThrust(e, burn_time, atm.pressure_Pa, gimbal[0], gimbal[1]);
+      if (t > d.cutoff_time_s[i]) {  // tail-off after a commanded cut-off
+        const double k = e.tail_off_s > 0.0 ? std::max(0.0, 1.0 - (t - d.cutoff_time_s[i]) / e.tail_off_s) : 0.0;
+        th.thrust_N *= k;
+        th.mass_flow_kg_s *= k;
+        th.force_B_N *= k;
+      }
       thrust.thrust_N += th.thrust_N;
       thrust.mass_flow_kg_s += th.mass_flow_kg_s;
       thrust.force_B_N += th.force_B_N;

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "dynamics/atmosphere.h"
@@ -65,7 +66,15 @@ struct DiscreteState {
   std::array<bool, kMaxStages> attached{};
   std::array<bool, kMaxStages> burning{};            // the engine of stage i burns
   std::array<double, kMaxStages> ignition_time_s{};  // of each burning engine
+  // Of a burning engine whose commanded cut-off has started its tail-off (EngineParams::
+  // tail_off_s); +inf: none. Thrust and mass flow fall linearly from it.
+  std::array<double, kMaxStages> cutoff_time_s = InfinityArray();
   ActuatorSegment actuators;
+  static std::array<double, kMaxStages> InfinityArray() {
+    std::array<double, kMaxStages> a{};
+    a.fill(std::numeric_limits<double>::infinity());
+    return a;
+  }
   bool AnyBurning() const {
     for (const bool b : burning) {
       if (b) return true;

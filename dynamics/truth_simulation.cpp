@@ -52,6 +52,7 @@ TruthSimulation::TruthSimulation(const TruthParams& params)
 
   ignition_at_.assign(n, kInf);
   separation_at_.assign(n, kInf);
+  cutoff_at_.assign(n, kInf);
   burned_out_.assign(n, false);
   thrust_table_end_.assign(n, kInf);
   for (int i = 0; i < n; ++i) {
@@ -114,7 +115,7 @@ int TruthSimulation::Roots(double t, const double* y, double* g) const {
                              y[L::kPos + 2] * y[L::kPos + 2]);
   const double above = r - equatorial_radius_m_ - params_.ground_alt_m;
   g[kImpact] = above > 1.0 ? above + 1e-3 : model_.Altitude(t, y) - params_.ground_alt_m + 1e-3;
-  g[kApogee] = model_.RadialVelocity(t, y);
+  g[kApogee] = apogee_armed_ ? model_.RadialVelocity(t, y) : 1.0;
   const int n = static_cast<int>(burned_out_.size());
   for (int i = 0; i < n; ++i) g[kBurnout0 + i] = discrete_.burning[i] ? y[L::kProp + i] : 1.0;
   return 0;
@@ -125,7 +126,7 @@ void TruthSimulation::UpdateSchedule() {
   const int n = static_cast<int>(ignition_at_.size());
   for (int i = 0; i < n; ++i) {
     next_scheduled_ = std::min({next_scheduled_, ignition_at_[i], separation_at_[i]});
-    if (discrete_.burning[i]) next_scheduled_ = std::min(next_scheduled_, thrust_table_end_[i]);
+    if (discrete_.burning[i]) next_scheduled_ = std::min({next_scheduled_, thrust_table_end_[i], cutoff_at_[i]});
   }
 }
 
@@ -159,9 +160,33 @@ void TruthSimulation::Burnout(int stage, double t, std::vector<SimEvent>* events
   discrete_.burning[stage] = false;
   burned_out_[stage] = true;
   thrust_table_end_[stage] = kInf;
+  cutoff_at_[stage] = kInf;
+  discrete_.cutoff_time_s[stage] = kInf;
   events->push_back({t, "burnout", s.name});
   if (s.separation == StageParams::Separation::AtBurnout) {
     separation_at_[stage] = t + s.separation_time_s;
+  }
+}
+
+void TruthSimulation::CommandCutoff(int stage, double t_s) {
+  if (stage < 0 || stage >= static_cast<int>(cutoff_at_.size()) || !discrete_.burning[stage]) return;
+  if (params_.vehicle.stages[stage].boosters) return;
+  if (cutoff_at_[stage] < kInf || discrete_.cutoff_time_s[stage] < kInf) return;
+  cutoff_at_[stage] = std::max(t_s, t());
+  UpdateSchedule();
+}
+
+void TruthSimulation::Cutoff(int stage, double t, std::vector<SimEvent>* events) {
+  cutoff_at_[stage] = kInf;
+  if (!discrete_.burning[stage]) return;
+  const StageParams& s = params_.vehicle.stages[stage];
+  events->push_back({t, "cutoff", s.name});
+  const double tail = s.engine->tail_off_s;
+  if (tail > 0.0) {
+    discrete_.cutoff_time_s[stage] = t;
+    thrust_table_end_[stage] = std::min(thrust_table_end_[stage], t + tail);
+  } else {
+    Burnout(stage, t, events);
   }
 }
 
@@ -187,6 +212,12 @@ void TruthSimulation::ProcessScheduled(double t, std::vector<SimEvent>* events) 
   for (int guard = 0; guard < 4 * kMaxStages; ++guard) {
     bool any = false;
     const int n = static_cast<int>(ignition_at_.size());
+    for (int i = 0; i < n; ++i) {
+      if (discrete_.burning[i] && cutoff_at_[i] <= t + kTimeEps) {
+        Cutoff(i, t, events);
+        any = true;
+      }
+    }
     for (int i = 0; i < n; ++i) {
       if (discrete_.burning[i] && thrust_table_end_[i] <= t + kTimeEps) {
         Burnout(i, t, events);
@@ -231,6 +262,14 @@ void TruthSimulation::Advance(double t_next, const Command& cmd, std::vector<Sim
   // New commands take effect now; the actuators move from where they are (the integrator
   // needs no restart: the RHS stays continuous).
   discrete_.actuators = model_.NextSegment(discrete_.actuators, integrator_->t(), cmd);
+  if (!apogee_armed_ && model_.RadialVelocity(integrator_->t(), integrator_->y()) > kApogeeRearm_m_s) {
+    apogee_armed_ = true;  // the root function stays positive: no restart needed
+  }
+  // An event due now (a cut-off commanded for the current time) is no root to be found.
+  if (next_scheduled_ <= integrator_->t() + kTimeEps) {
+    ProcessScheduled(integrator_->t(), events);
+    Restart();
+  }
   while (integrator_->t() < t_next - kTimeEps) {
     const auto status = integrator_->Advance(t_next);
     if (status == CvodeIntegrator::Status::ReachedTime) break;
@@ -242,7 +281,10 @@ void TruthSimulation::Advance(double t_next, const Command& cmd, std::vector<Sim
       terminated_ = true;
       return;
     }
-    if (r[kApogee] != 0) events->push_back({t, "apogee", ""});
+    if (r[kApogee] != 0) {
+      events->push_back({t, "apogee", ""});
+      apogee_armed_ = false;  // from ~0 to +1: an upward crossing, which the root ignores
+    }
     for (std::size_t i = 0; i < burned_out_.size(); ++i) {
       if (r[kBurnout0 + i] == 0) continue;
       Burnout(static_cast<int>(i), t, events);

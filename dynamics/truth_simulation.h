@@ -48,7 +48,7 @@ struct TruthParams {
 
 struct SimEvent {
   double t_s = 0.0;
-  std::string type;    // ignition, burnout, separation, impact, apogee
+  std::string type;    // ignition, cutoff, burnout, separation, impact, apogee
   std::string detail;  // e.g. the stage name
 };
 
@@ -60,6 +60,12 @@ class TruthSimulation {
   // processed at their exact time and appended to `events`. After ground impact the
   // simulation stops at the impact time (terminated() becomes true).
   void Advance(double t_next, const Command& cmd, std::vector<SimEvent>* events);
+
+  // Commands the engine of `stage` (not a booster group) to cut off at t_s (now, if t_s is
+  // not after the current time), with the tail-off of its EngineParams. Events: "cutoff" at
+  // the command, "burnout" when the thrust has ended. Ignored when the stage does not burn
+  // or a cut-off is already commanded.
+  void CommandCutoff(int stage, double t_s);
 
   double t() const { return integrator_->t(); }
   bool terminated() const { return terminated_; }
@@ -89,6 +95,7 @@ class TruthSimulation {
   void ProcessScheduled(double t, std::vector<SimEvent>* events);
   void Ignite(int stage, double t, std::vector<SimEvent>* events);
   void Burnout(int stage, double t, std::vector<SimEvent>* events);
+  void Cutoff(int stage, double t, std::vector<SimEvent>* events);
   void Separate(int stage, double t, std::vector<SimEvent>* events);
   void UpdateSchedule();
   void Restart();
@@ -101,7 +108,7 @@ class TruthSimulation {
   mutable std::vector<double> ydot_scratch_;
   std::vector<double> restart_y_;  // the state copied for a restart (sized once)
   // Timed events still to come, per stage: ignition and separation times (+inf: none).
-  std::vector<double> ignition_at_, separation_at_;
+  std::vector<double> ignition_at_, separation_at_, cutoff_at_;
   std::vector<bool> burned_out_;
   double next_scheduled_ = 0.0;
   std::vector<double> thrust_table_end_;  // per stage: when its thrust table ends (+inf: none)
@@ -109,6 +116,11 @@ class TruthSimulation {
   CvodeIntegrator::Stats stats_before_;
   Vec3 last_theta_ = Vec3::Zero(), last_dv_ = Vec3::Zero();
   std::vector<SimEvent> pending_initial_events_;  // events at t0, reported by the first Advance
+  // The apogee root is watched until it is found, then again once the radial velocity has
+  // exceeded kApogeeRearm_m_s: in a nearly circular orbit the radial velocity hovers about
+  // zero (J2, round-off) and would give roots closer together than CVODE can separate.
+  static constexpr double kApogeeRearm_m_s = 1.0;
+  bool apogee_armed_ = true;
 };
 
 }  // namespace rocketsim::dynamics

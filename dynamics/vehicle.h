@@ -33,6 +33,10 @@ struct EngineParams {
   // Where the exhaust leaves the control volume (body axes): the lever arm of the jet-damping
   // term of the variable-mass rotational equations. Unset: the gimbal point.
   std::optional<Vec3> nozzle_exit_m;
+  // After a commanded cut-off (guidance's engine cut-off), thrust and mass flow fall
+  // linearly to zero over this time [s]; 0: at once. The tail-off impulse is then
+  // F (tail_off_s / 2), F the thrust at the cut-off command.
+  double tail_off_s = 0.0;
 };
 
 // Stage mass properties tabulated against the propellant consumed since ignition (the loader

@@ -17,3 +17,8 @@ rocketsim_test(test_aero
     ${CMAKE_CURRENT_SOURCE_DIR}/test_table3d.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_aero.cpp
   LIBS rocketsim_dynamics rocketsim_alloc_counter)
+# Osculating orbital elements <-> inertial state (suite OrbitElements).
+rocketsim_test(test_orbit_elements
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_elements.cpp
+  LIBS rocketsim_dynamics)
