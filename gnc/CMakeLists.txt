@@ -2,6 +2,7 @@
 # navigation and the onboard dynamics model.
 add_library(rocketsim_gnc STATIC
   guidance.cpp
+  orbit_guidance.cpp
   autopilot.cpp
   onboard_model.cpp
   navigation.cpp)

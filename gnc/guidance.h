@@ -10,6 +10,7 @@
 
 #include "dynamics/table.h"
 #include "gnc/flight_state.h"
+#include "gnc/orbit_guidance.h"
 
 namespace rocketsim::gnc {
 
@@ -41,6 +42,9 @@ struct GuidanceParams {
   std::vector<GuidancePhase> phases;  // ordered by end_s
   std::optional<RollProgram> roll_program;
   std::vector<Weave> weaves;
+  // Set: from the guided stage's ignition on, closed-loop guidance to this orbit replaces
+  // the programme (gnc/orbit_guidance.h).
+  std::optional<OrbitGuidanceParams> orbit;
 };
 
 struct GuidanceCommand {

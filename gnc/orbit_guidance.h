@@ -1,0 +1,106 @@
+// Closed-loop upper-stage guidance to a target orbit: linear-sine steering with iterative
+// updates of its coefficients and of the time to go (a planar powered explicit guidance in
+// the family of the Space Shuttle's PEG and the Saturn IGM), with an out-of-plane channel of
+// the same form that flies the vehicle into the target plane, and an engine cut-off
+// commanded, within the control tick, when the orbital energy of the target is reached.
+// The derivation, its assumptions and its limits: docs/guidance.md.
+//
+// Frames and units: inertial frame I (Earth-centred, rotating Earth's frame at t = 0), SI.
+// The target is given as perigee and apogee altitude above the Earth model's equatorial
+// radius, and an inclination to the equator; insertion is at perigee.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "dynamics/earth.h"
+#include "gnc/flight_state.h"
+
+namespace rocketsim::gnc {
+
+struct OrbitTarget {
+  double perigee_alt_m = 200e3;   // above the equatorial radius
+  double apogee_alt_m = 200e3;    // >= perigee_alt_m
+  // [0, pi]; unset: the plane the vehicle flies in when the closed loop starts (the
+  // inclination the launch site and azimuth give), held to the cut-off.
+  std::optional<double> inclination_rad;
+};
+
+struct OrbitGuidanceParams {
+  bool enabled = false;
+  OrbitTarget target;
+  std::string stage;               // the guided stage: closed loop from its ignition ...
+  double start_delay_s = 2.0;      // ... plus this (the engine at full thrust)
+  double cycle_s = 0.5;            // major cycle: A, B and T recomputed
+  double terminal_s = 4.0;         // time to go below which the steering is held and the
+                                   // cut-off is timed on the energy
+  double max_turn_rate_rad_s = 3.0 * dynamics::kDegToRad;  // of the commanded thrust direction
+  // Set by the loader from the vehicle and the environment:
+  double exhaust_velocity_m_s = 0.0;  // of the guided stage's engine (Isp_vac g0)
+  double tail_off_s = 0.0;            // of that engine (EngineParams::tail_off_s)
+  double mu_m3_s2 = 3.986004418e14;
+  double reference_radius_m = 6378137.0;
+};
+
+// One guidance output.
+struct OrbitGuidanceCommand {
+  Vec3 thrust_dir_I = Vec3::UnitX();  // commanded thrust direction (unit, inertial)
+  dynamics::Euler321 attitude;       // the same as NED -> body Euler angles (roll 0)
+  double t_go_s = 0.0;               // predicted time to cut-off
+  std::optional<double> cutoff_at_s;  // set once: command the engine cut-off at this time
+};
+
+// What the guidance reports about its solution (summary.json).
+struct OrbitGuidanceStatus {
+  bool started = false, cutoff_commanded = false;
+  double start_s = 0.0, cutoff_s = 0.0;
+  double t_go_at_start_s = 0.0;        // first converged time to go
+  int major_cycles = 0;
+  bool converged = false;              // the last major cycle's T iteration converged
+  bool insufficient = false;           // the required burn exceeds the propellant left
+  Vec3 plane_normal_I = Vec3::Zero();  // target plane, fixed at the start
+  double target_inclination_rad = 0.0; // of that plane
+};
+
+class OrbitGuidance {
+ public:
+  OrbitGuidance(OrbitGuidanceParams p, const dynamics::EarthParams& earth);
+
+  // The closed loop starts at t_s (the guided stage's ignition + start_delay_s).
+  void Arm(double t_s) { arm_s_ = t_s; }
+  // From the start time on, the guidance commands the attitude (after its cut-off it holds
+  // the last thrust direction).
+  bool active(double t_s) const { return arm_s_.has_value() && t_s >= *arm_s_ - 1e-9; }
+  bool armed() const { return arm_s_.has_value(); }
+  bool done() const { return done_; }
+
+  // One control tick: s the state the flight software believes (navigation or truth),
+  // accel_m_s2 the measured thrust acceleration (|specific force|), burn_left_s the
+  // propellant left over the mass flow (for the performance check), dt_s the tick.
+  OrbitGuidanceCommand Update(const FlightState& s, double accel_m_s2, double burn_left_s, double dt_s);
+
+  const OrbitGuidanceParams& params() const { return p_; }
+  const OrbitGuidanceStatus& status() const { return st_; }
+
+ private:
+  struct Solution {
+    double A = 0, B = 0, An = 0, Bn = 0, T = 0;
+    bool converged = false;
+  };
+  // The major cycle: iterates T and the steering coefficients at the state (r, v).
+  Solution Solve(const Vec3& r, const Vec3& v, double accel, double T_guess) const;
+  Vec3 PlaneNormal(const Vec3& r, const Vec3& v) const;
+
+  OrbitGuidanceParams p_;
+  dynamics::Earth earth_;
+  std::optional<double> arm_s_;
+  bool done_ = false;
+  bool terminal_ = false;
+  Solution sol_;
+  double cycle_start_s_ = 0.0;
+  Vec3 n_I_ = Vec3::Zero();
+  Vec3 last_dir_I_ = Vec3::Zero();
+  OrbitGuidanceStatus st_;
+};
+
+}  // namespace rocketsim::gnc
