@@ -9,6 +9,7 @@ set(ROCKETSIM_SHIPPED_SCENARIOS
   paper_gyro_step
   paper_gyro_low_noise
   analysis_base
+  orbit_insertion
   analysis_gyro_ramp
   analysis_gyro_step
   analysis_accel_ramp
@@ -82,6 +83,7 @@ add_library(rocketsim_scenarios STATIC
   aero_loader.cpp
   runner.cpp
   closed_loop.cpp
+  orbit_report.cpp
   fdi_monitor.cpp
   campaign.cpp
   campaign_windows.cpp

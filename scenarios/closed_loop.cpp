@@ -116,6 +116,13 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir, const 
       n_ticks_(std::lround(s.duration_s * s.tick_rate_hz)) {
   truth_.Outputs(&out_);
   out_detail_ = 2;
+  if (s.guidance.enabled && s.guidance.orbit) {
+    orbit_ = std::make_unique<gnc::OrbitGuidance>(*s.guidance.orbit, s.truth.environment.earth);
+    const auto& st = s.truth.vehicle.stages;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      if (st[i].name == s.guidance.orbit->stage) orbit_stage_ = static_cast<int>(i);
+    }
+  }
   if (!s.imu) return;
   imu_ = std::make_unique<sensors::Imu>(*s.imu, ImuSeed(s.seed));
   auto csv = [&](sensors::SensorKind kind) {
@@ -181,7 +188,18 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
   const double t_next = TickTime(k_ + 1);
   if (s_.guidance.enabled) {
     const gnc::FlightState fs = FeedbackState();
-    const gnc::GuidanceCommand gc = guidance_.Update(fs);
+    gnc::GuidanceCommand gc = guidance_.Update(fs);
+    if (orbit_ && orbit_->active(fs.t_s)) {
+      // The thrust acceleration as the accelerometers measure it (the fault-tolerant estimate
+      // on navigation), and the propellant left for the performance check.
+      const double accel = (s_.feedback == Feedback::Truth || !nav_ ? f_avg_ : f_hat_).norm();
+      const auto& st = truth_.model().vehicle().stages[static_cast<std::size_t>(orbit_stage_)];
+      const double mdot = dynamics::MassFlow(*st.engine, 0.0);
+      const double left = truth_.state()[dynamics::StateLayout::kProp + orbit_stage_] / mdot;
+      const gnc::OrbitGuidanceCommand oc = orbit_->Update(fs, accel, left, dt_);
+      gc.attitude = oc.attitude;
+      if (oc.cutoff_at_s) truth_.CommandCutoff(orbit_stage_, *oc.cutoff_at_s);
+    }
     const gnc::VehicleKnowledge know = s_.feedback == Feedback::Navigation && model_
                                            ? model_->knowledge()
                                            : KnowledgeFromTruth(outputs(dynamics::OutputDetail::Flight), truth_);
@@ -194,8 +212,17 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     w_model_ = model_->w_pred();
     f_model_ = model_->f_pred();
   }
+  const std::size_t first_new = events->size();
   truth_.Advance(t_next, cmd_, events);
   ++k_;
+  if (orbit_ && !orbit_->armed()) {
+    for (std::size_t i = first_new; i < events->size(); ++i) {
+      const dynamics::SimEvent& e = (*events)[i];
+      if (e.type == "ignition" && e.detail == s_.guidance.orbit->stage) {
+        orbit_->Arm(e.t_s + s_.guidance.orbit->start_delay_s);
+      }
+    }
+  }
   has_sample_ = false;
   if (!truth_.terminated()) {
     dynamics::Vec3 dtheta, dv;

@@ -28,6 +28,7 @@
 #include "fdi/channel.h"
 #include "gnc/autopilot.h"
 #include "gnc/guidance.h"
+#include "gnc/orbit_guidance.h"
 #include "gnc/navigation.h"
 #include "gnc/onboard_model.h"
 #include "scenarios/fdi_monitor.h"
@@ -126,6 +127,8 @@ class ClosedLoop {
   const Eigen::Vector3d& f_model() const { return f_model_; }
   const Eigen::Vector3d& w_hat() const { return w_hat_; }
   const Eigen::Vector3d& f_hat() const { return f_hat_; }
+  // The closed-loop orbit guidance (null without guidance.orbit).
+  const gnc::OrbitGuidance* orbit_guidance() const { return orbit_.get(); }
   // Ticks on which a channel had fewer than 3 trusted sensors and navigation used the
   // onboard model's prediction instead.
   long model_substitution_ticks() const { return substitutions_; }
@@ -142,6 +145,8 @@ class ClosedLoop {
   const Scenario& s_;
   dynamics::TruthSimulation truth_;
   gnc::Guidance guidance_;
+  std::unique_ptr<gnc::OrbitGuidance> orbit_;  // guidance.orbit (null: none)
+  int orbit_stage_ = -1;                        // its guided stage
   gnc::Autopilot autopilot_;
   std::unique_ptr<sensors::Imu> imu_;
   std::unique_ptr<FdiMonitor> fdi_gyro_, fdi_accel_;

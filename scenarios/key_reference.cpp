@@ -32,6 +32,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Variants() 
                             "fdi.accel.threshold=40", "fdi.accel.pfa=null", "fdi.gyro.absorption_guard={enabled: true, threshold: 50}",
                             "fdi.gyro.persistence={m: 2, n: 3}"}},
       {"paper_accel_step", {"fdi.accel.exclude=[2]", "imu.gyro.model=ideal", "imu.gyro.noise_1sigma_deg_h=0.01", "imu.accel.model=ideal", "imu.accel.vrw_m_s_sqrt_h=0.01", "fdi.gyro.absorption_guard={enabled: true, pfa: 0.001}"}},
+      {"orbit_insertion", {"guidance.orbit.inclination_deg=20"}},
   };
   return v;
 }
@@ -51,6 +52,7 @@ std::string UnitOfKey(const std::string& key) {
   // Longest suffix first.
   static const std::vector<std::pair<std::string, std::string>> kUnits = {
       {"_deg_h_per_s", "deg/h/s"}, {"_mg_per_s", "mg/s"}, {"_kg_m2", "kg m^2"}, {"_m3_s2", "m^3/s^2"},
+      {"_km", "km"},
       {"_rad_s", "rad/s"},         {"_deg_s", "deg/s"},   {"_deg_h", "deg/h"},  {"_m_s2", "m/s^2"},
       {"_kg_s", "kg/s"},           {"_m_s", "m/s"},       {"_per_rad", "1/rad"}, {"_ppm", "ppm"},
       {"_deg", "deg"},             {"_rad", "rad"},       {"_hz", "Hz"},       {"_kg", "kg"},

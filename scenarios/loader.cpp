@@ -222,8 +222,50 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
       g.weaves.push_back(wv);
     }
   }
+  if (auto o = n.OptionalChild("orbit")) {
+    gnc::OrbitGuidanceParams op;
+    op.enabled = true;
+    op.stage = o->String("stage");
+    op.start_delay_s = o->NumberOr("start_delay_s", 2.0, Range::Closed(0.0, 1e4));
+    op.target.perigee_alt_m = o->Number("perigee_alt_km", Range::Closed(80.0, 1e5)) * 1e3;
+    op.target.apogee_alt_m = o->Number("apogee_alt_km", Range::Closed(80.0, 1e6)) * 1e3;
+    if (op.target.apogee_alt_m < op.target.perigee_alt_m) {
+      o->Child("apogee_alt_km").Fail("must be >= perigee_alt_km (insertion is at perigee)");
+    }
+    if (o->Has("inclination_deg")) {
+      op.target.inclination_rad = o->Number("inclination_deg", Range::Closed(0.0, 180.0)) * kDegToRad;
+    }
+    op.cycle_s = o->NumberOr("cycle_s", 0.5, Range::Closed(0.01, 10.0));
+    op.terminal_s = o->NumberOr("terminal_s", 4.0, Range::Closed(0.1, 60.0));
+    op.max_turn_rate_rad_s = o->NumberOr("max_turn_rate_deg_s", 3.0, Range::OpenClosed(0.0, 90.0)) * kDegToRad;
+    o->Finish();
+    g.orbit = op;
+  }
   n.Finish();
   return g;
+}
+
+// Completes guidance.orbit from the vehicle (the guided stage's exhaust velocity and
+// tail-off) and the environment (GM, the equatorial radius the altitudes are measured from).
+void CompleteOrbitGuidance(const Node& root, Scenario* s) {
+  if (!s->guidance.orbit) return;
+  gnc::OrbitGuidanceParams& op = *s->guidance.orbit;
+  const Node o = root.Child("guidance").Child("orbit");
+  const auto& stages = s->nominal_vehicle.stages;
+  const auto it = std::find_if(stages.begin(), stages.end(), [&](const auto& st) { return st.name == op.stage; });
+  std::vector<std::string> names;
+  for (const auto& st : stages) names.push_back(st.name);
+  if (it == stages.end()) o.Child("stage").Fail("no stage of that name (stages: " + Join(names) + ")");
+  if (!it->engine || it->boosters) o.Child("stage").Fail("must name a stage with an engine that is not a booster group");
+  const dynamics::EngineParams& e = *it->engine;
+  const double mdot = dynamics::MassFlow(e, 0.0);
+  op.exhaust_velocity_m_s = dynamics::VacuumThrust(e, 0.0) / mdot;
+  op.tail_off_s = e.tail_off_s;
+  op.mu_m3_s2 = s->truth.environment.gravity.gm_m3_s2;
+  const auto& earth = s->truth.environment.earth;
+  op.reference_radius_m = earth.shape == dynamics::EarthParams::Shape::Sphere ? earth.sphere_radius_m
+                                                                               : earth.equatorial_radius_m;
+  if (!s->autopilot.enabled) o.Fail("closed-loop guidance needs the autopilot (autopilot.enabled: true)");
 }
 
 gnc::AutopilotParams ReadAutopilot(const Node& n) {
@@ -684,6 +726,18 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
       o->Child("trajectory_rate_hz").Fail("must divide tick_rate_hz (" + std::to_string(s.tick_rate_hz) + ") evenly");
     }
     s.output.kml = o->BoolOr("kml", true);
+    if (o->Has("orbit_elements_after")) {
+      const Node e = o->Child("orbit_elements_after");
+      const std::string v = o->String("orbit_elements_after");
+      static const std::vector<std::string> types = {"launch", "ignition", "cutoff", "burnout", "separation", "apogee"};
+      const auto colon = v.find(':');
+      s.output.orbit_after_event = v.substr(0, colon);
+      s.output.orbit_after_detail = colon == std::string::npos ? "" : v.substr(colon + 1);
+      if (std::find(types.begin(), types.end(), s.output.orbit_after_event) == types.end()) {
+        e.Fail("must be launch or <event>[:<stage>] with event one of " + Join(types) + ", e.g. ignition:stage2; found '" + v + "'");
+      }
+      if (s.output.orbit_after_event == "launch" && !s.output.orbit_after_detail.empty()) e.Fail("launch takes no stage");
+    }
     // output.files is read at the end, once the sections it refers to are known.
   } else if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
     root.Child("tick_rate_hz").Fail("must be a multiple of the default trajectory rate 10 Hz");
@@ -733,6 +787,7 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
     if (!fdi_on) s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
     f->Finish();
   }
+  CompleteOrbitGuidance(root, &s);
   if (s.autopilot.enabled && !s.guidance.enabled) {
     root.Child("autopilot").Fail("an enabled autopilot needs a guidance programme (guidance.mode: program)");
   }

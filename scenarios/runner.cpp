@@ -12,6 +12,7 @@
 #include "output/writers.h"
 #include "scenarios/closed_loop.h"
 #include "scenarios/fdi_monitor.h"
+#include "scenarios/orbit_report.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::scenarios {
@@ -35,7 +36,12 @@ const std::vector<std::string>& TrajectoryColumns() {
       "speed_m_s", "airspeed_m_s", "gravity_m_s2", "density_kg_m3", "pressure_Pa",
       "temperature_K", "speed_of_sound_m_s", "cg_x_m", "aero_force_x_N", "aero_force_y_N",
       "aero_force_z_N", "wind_north_m_s", "wind_east_m_s", "wind_down_m_s"};
-  return cols;
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> c = cols;
+    c.insert(c.end(), OrbitColumns().begin(), OrbitColumns().end());
+    return c;
+  }();
+  return all;
 }
 
 void TrajectoryRow(const ModelOutputs& o, std::vector<double>* row) {
@@ -343,6 +349,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   }
   json events = json::array();
   FlightExtremes extremes;
+  OrbitReport orbit(s);
 
   const long decimation = std::lround(s.tick_rate_hz / s.output.trajectory_rate_hz);
   std::vector<double> row;
@@ -352,6 +359,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   auto record = [&](const ModelOutputs& o) {
     if (traj || traj_table) {
       TrajectoryRow(o, &row);
+      orbit.AppendColumns(o, &row);
       if (traj) traj->Row(row);
       if (traj_table) traj_table->Row(row);
     }
@@ -381,6 +389,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         break;
       }
       loop.Step(&new_events);
+      orbit.AfterTick(loop, new_events);
       if (loop.has_sample()) {
         const sensors::ImuSample& sample = loop.sample();
         for (FdiMonitor* m : {fdi_gyro, fdi_accel}) {
@@ -484,6 +493,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
                             {"aero_axial_scale", s.dispersions.aero_axial_scale},
                             {"aero_normal_scale", s.dispersions.aero_normal_scale},
                             {"aero_moment_scale", s.dispersions.aero_moment_scale}};
+  summary["orbit"] = orbit.Json(loop);
   summary["final_state"] = FinalState(loop.outputs());
   summary["extremes"] = extremes.Json();
   const auto st = truth.stats();

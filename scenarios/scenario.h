@@ -25,6 +25,10 @@ struct OutputParams {
   bool kml = true;
   bool trajectory = true;  // trajectory.csv
   bool events = true;      // events.csv
+  // trajectory.csv's orbit columns start with the first event of this type (and detail, if
+  // not empty); type "launch": from the start.
+  std::string orbit_after_event = "launch";
+  std::string orbit_after_detail;
 };
 
 // The files `output.files` (and `rocketsim run --outputs`) can choose; summary.json is always

@@ -78,6 +78,8 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   e.nozzle_exit_area_m2 = n.NumberOr("nozzle_exit_area_m2", 0.0, Range::Closed(0.0, 100.0));
   e.gimbal_point_m = n.Vector3("gimbal_point_m");
   if (n.Has("nozzle_exit_m")) e.nozzle_exit_m = n.Vector3("nozzle_exit_m");
+  // Thrust decay after a commanded cut-off (guidance.orbit's engine cut-off); 0: at once.
+  e.tail_off_s = n.NumberOr("tail_off_s", 0.0, Range::Closed(0.0, 60.0));
   const Node ign = n.Child("ignition");
   const bool at = ign.Has("time_s"), after = ign.Has("after_separation_s");
   if (at == after) ign.Fail("give exactly one of time_s and after_separation_s");

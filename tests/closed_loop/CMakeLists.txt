@@ -8,3 +8,6 @@ rocketsim_test(test_allocations
 rocketsim_test(test_run_outputs
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_run_outputs.cpp ${PROJECT_SOURCE_DIR}/tests/dynamics/nesc_csv.cpp
   LIBS rocketsim_scenarios)
+rocketsim_test(test_orbit_insertion
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_insertion.cpp
+  LIBS rocketsim_scenarios)

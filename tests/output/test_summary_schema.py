@@ -53,6 +53,7 @@ RUNS = {
     "impact": (["run", "nesc_01", "--set", "duration_s=60"], 0),
     "campaign": (["run", "--campaign", "fdi_rates", "--index", "0", "--set", "duration_s=260"], 0),
     "selected": (["run", "paper_accel_step", "--set", "duration_s=2", "--outputs", "trajectory,fdi"], 0),
+    "orbit": (["run", "orbit_insertion", "--set", "duration_s=400", "--outputs", "events"], 0),
 }
 
 
@@ -247,6 +248,14 @@ class SummarySchemaTest(unittest.TestCase):
         self.assertEqual(s["status"], "ok")
         self.assertEqual(s["duration_s"], 260)
         self.assertIn("fdi", s)
+        # Without guidance.orbit the orbit is null; with it, the insertion and its errors.
+        for name in ("fdi_fault", "imu_no_fdi", "no_imu", "impact"):
+            self.assertIsNone(self.summary(name)["orbit"], name)
+        o = self.summary("orbit")["orbit"]
+        self.assertEqual((o["stage"], o["state_source"]), ("stage2", "navigation"))
+        self.assertEqual(o["insertion"]["by"], "guidance")
+        self.assertTrue(o["guidance"]["cutoff_commanded"])
+        self.assertIn("cutoff", [e["event"] for e in self.summary("orbit")["events"]])
 
         s = self.summary("interrupted")
         self.assertEqual((s["status"], s["terminated_by"]), ("interrupted", "interrupt"))
