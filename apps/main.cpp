@@ -6,7 +6,7 @@
 //   rocketsim plot RUN_DIR [--out DIR]
 //   rocketsim compare RUN_DIR... [--out DIR] [--raw] [--tmin T] [--tmax T]
 //   rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]
-//   rocketsim run --campaign CAMPAIGN --index I [--set ...] [--out DIR]
+//   rocketsim run --campaign CAMPAIGN --index I [--config NAME] [--set ...] [--out DIR]
 //   rocketsim fdi design --noise-sigma S [--axes A] [--pfa P] [--pd D] ...
 //   rocketsim fdi replay DATA.csv --config CONFIG [--set ...] [--out DIR]
 // Exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure (outputs kept,
@@ -78,6 +78,10 @@ int main(int argc, char** argv) {
                                        "Fly run --index of a Monte Carlo campaign alone (its flying configuration, "
                                        "with all its files; --set applies to the campaign's scenario)");
   run->add_option("--index", run_index, "Run index within --campaign")->needs(campaign_opt)->check(CLI::NonNegativeNumber);
+  std::string run_config;
+  run->add_option("--config", run_config,
+                  "With --campaign: the configuration to fly (default: the campaign's fly:, with fly: each the first)")
+      ->needs(campaign_opt);
 
   std::string check_scenario;
   auto* check = app.add_subcommand(
@@ -211,7 +215,14 @@ int main(int argc, char** argv) {
         throw InputError(run_campaign, 0, "runs", "--index " + std::to_string(run_index) + " is beyond the campaign's " +
                                                       std::to_string(c.runs) + " runs");
       }
-      s = rocketsim::scenarios::CampaignRunScenario(c, run_index);
+      int config = -1;
+      for (std::size_t k = 0; k < c.configs.size(); ++k) {
+        if (c.configs[k].name == run_config) config = static_cast<int>(k);
+      }
+      if (!run_config.empty() && config < 0) {
+        throw InputError(run_campaign, 0, "configurations", "--config '" + run_config + "' names none of its configurations");
+      }
+      s = rocketsim::scenarios::CampaignRunScenario(c, run_index, nullptr, config);
     } else {
       s = Load(scenario, sets, seed);
     }

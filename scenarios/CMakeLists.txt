@@ -29,7 +29,7 @@ foreach(name ${ROCKETSIM_SHIPPED_SCENARIOS})
   string(APPEND _entries "    {\"${name}\", R\"rocketsim_yaml(${_text})rocketsim_yaml\"},\n")
 endforeach()
 # Shipped Monte Carlo campaigns (scenarios/campaigns/*.yaml), as "campaigns/<name>".
-set(ROCKETSIM_SHIPPED_CAMPAIGNS fdi_rates noise_ratio_sweep)
+set(ROCKETSIM_SHIPPED_CAMPAIGNS fdi_rates mission_outcome noise_ratio_sweep)
 foreach(name ${ROCKETSIM_SHIPPED_CAMPAIGNS})
   set(_file ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${name}.yaml)
   list(APPEND _deps ${_file})
@@ -86,6 +86,7 @@ add_library(rocketsim_scenarios STATIC
   orbit_report.cpp
   fdi_monitor.cpp
   campaign.cpp
+  campaign_mission.cpp
   campaign_windows.cpp
   warnings.cpp
   key_reference.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -13,8 +14,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "montecarlo/stats.h"
+#include "scenarios/campaign_mission.h"
 #include "scenarios/campaign_windows.h"
 #include "scenarios/closed_loop.h"
+#include "scenarios/orbit_report.h"
 #include "scenarios/yaml_reader.h"
 #include "sensors/random.h"
 
@@ -160,8 +163,10 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     }
     cf.sensor_lo = static_cast<int>(sn[0]);
     cf.sensor_hi = static_cast<int>(sn[1]);
-    for (const auto& s : Strings(*f, "types", {"step", "ramp"})) {
-      cf.types.push_back(s == "step" ? sensors::FaultType::Step : sensors::FaultType::Ramp);
+    for (const auto& s : Strings(*f, "types", {"step", "ramp", "stuck"})) {
+      cf.types.push_back(s == "step"   ? sensors::FaultType::Step
+                         : s == "ramp" ? sensors::FaultType::Ramp
+                                       : sensors::FaultType::Stuck);
     }
     cf.onset_s = ReadRange(*f, "onset_s", Range::Closed(0.0, 1e6));
     const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
@@ -203,6 +208,9 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     sw->Finish();
   }
   c.sample_windows = ReadSampleWindows(root);
+  c.mission = ReadMission(root);
+  const std::string fly = root.String("fly");
+  c.fly_each = fly == "each";
 
   const Node cfgs = root.Child("configurations");
   if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
@@ -238,8 +246,16 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
                              (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +
                              ": " + e.what());
       }
-      if (!sc.imu || !sc.fdi_gyro.enabled || !sc.fdi_accel.enabled) {
-        n.Fail("the scenario with this configuration must have an imu and both FDI channels enabled");
+      // A monitor needs both channels; a configuration that flies its own vehicle may fly
+      // without FDI (the reference of a mission outcome).
+      if (!sc.imu) n.Fail("the scenario with this configuration must have an imu");
+      if (!c.fly_each && (!sc.fdi_gyro.enabled || !sc.fdi_accel.enabled)) {
+        n.Fail("the scenario with this configuration must have both FDI channels enabled (only `fly: each` "
+               "lets a configuration fly without FDI)");
+      }
+      if (c.mission.enabled && !(sc.guidance.enabled && sc.guidance.orbit)) {
+        root.Child("mission").Fail("the campaign's scenario has no closed-loop orbit guidance (guidance.orbit) whose "
+                                   "insertion it could score");
       }
       const int n_g = static_cast<int>(sc.imu->gyro_axes.rows());
       const int n_a = static_cast<int>(sc.imu->accel_axes.rows());
@@ -254,12 +270,16 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     }
     c.configs.push_back(std::move(cc));
   }
-  const std::string fly = root.String("fly");
-  c.fly = -1;
+  c.fly = c.fly_each ? 0 : -1;
   for (std::size_t i = 0; i < c.configs.size(); ++i) {
-    if (c.configs[i].name == fly) c.fly = static_cast<int>(i);
+    if (c.configs[i].name == fly) {
+      if (c.fly_each) root.Child("fly").Fail("'each' is ambiguous: a configuration has that name");
+      c.fly = static_cast<int>(i);
+    }
   }
-  if (c.fly < 0) root.Child("fly").Fail("must name one of the configurations ('" + fly + "' is none)");
+  if (c.fly < 0) {
+    root.Child("fly").Fail("must name one of the configurations or be 'each' ('" + fly + "' is none)");
+  }
   root.Finish();
   return c;
 }
@@ -286,14 +306,16 @@ RunDraw DrawRun(const Campaign& c, long index) {
     s.onset_s = f.onset_s.Draw(u_onset);
     const bool g = s.kind == sensors::SensorKind::Gyro;
     const double g0_mg = 1e-3 * dynamics::kG0;
-    if (s.type == sensors::FaultType::Step) {
+    if (s.type == sensors::FaultType::Stuck) {
+      d.size = std::numeric_limits<double>::quiet_NaN();  // none: the output holds its last value
+    } else if (s.type == sensors::FaultType::Step) {
       d.size = (g ? f.step_gyro_deg_h : f.step_accel_mg).Draw(u_size);
       d.unit = g ? "deg_h" : "mg";
     } else {
       d.size = (g ? f.ramp_gyro_deg_h_per_s : f.ramp_accel_mg_per_s).Draw(u_size);
       d.unit = g ? "deg_h_per_s" : "mg_per_s";
     }
-    s.magnitude = d.size * (g ? sensors::kDegPerHourToRadPerS : g0_mg);
+    s.magnitude = s.type == sensors::FaultType::Stuck ? 0.0 : d.size * (g ? sensors::kDegPerHourToRadPerS : g0_mg);
   }
   const dynamics::Dispersions& sg = c.dispersion_sigma;
   dynamics::Dispersions& x = d.dispersions;
@@ -312,9 +334,9 @@ RunDraw DrawRun(const Campaign& c, long index) {
   return d;
 }
 
-Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw) {
+Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw, int config) {
   const RunDraw d = DrawRun(c, index);
-  Scenario s = c.configs[static_cast<std::size_t>(c.fly)].scenarios[c.SweepIndex(index)];
+  Scenario s = c.configs[static_cast<std::size_t>(config < 0 ? c.fly : config)].scenarios[c.SweepIndex(index)];
   s.name = c.name + "_run" + std::to_string(index);
   s.seed = d.seed;
   s.imu->faults.clear();
@@ -377,10 +399,94 @@ std::string CampaignRunsHeader(const Campaign& c) {
          "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
          "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
          "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset" +
-         SampleWindowColumns(c);
+         SampleWindowColumns(c) + MissionColumns(c);
 }
 
+namespace {
+
+// Flies a loop to its end; false when the flight failed (an exception).
+bool FlyToEnd(ClosedLoop& loop, OrbitReport* orbit) {
+  try {
+    std::vector<dynamics::SimEvent> events;
+    while (!loop.finished()) {
+      loop.Step(&events);
+      if (orbit) orbit->AfterTick(loop, events);
+      events.clear();
+    }
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
+
+void SetWindows(const Campaign& c, const RunDraw& d, FdiMonitor* m) {
+  if (!m) return;
+  m->SetReferenceWindow(d.reference_start_s, d.reference_start_s + 10.0);
+  if (!c.sample_windows.empty()) m->SetSampleWindows(SampleWindowTimes(c, d));
+}
+
+// A channel's figures; a channel without FDI (a configuration flying without it) never
+// alarms, detects or isolates and has no decision samples.
+FdiMonitor::CampaignFigures FiguresOf(const Campaign& c, const FdiMonitor* m) {
+  if (m) return m->Figures();
+  FdiMonitor::CampaignFigures f;
+  f.windows.resize(c.sample_windows.size());
+  return f;
+}
+
+// One runs.csv row of configuration k. `ins`: the flown row's insertion (null: a monitor's
+// row, or a failed flight).
+std::string RunRow(const Campaign& c, long index, const RunDraw& d, std::size_t k, bool flown,
+                   const FdiMonitor::CampaignFigures& fg, const FdiMonitor::CampaignFigures& fa, double nav_end,
+                   bool ok, const Insertion* ins) {
+  const bool g = d.spec.kind == sensors::SensorKind::Gyro;
+  const FdiMonitor::CampaignFigures& ff = g ? fg : fa;  // the faulty channel's
+  std::ostringstream r;
+  r << index << ',' << c.configs[k].name << ','
+    << (c.sweep.values.empty() ? "" : Number(c.sweep.values[c.SweepIndex(index)])) << ',' << d.seed << ','
+    << (flown ? 1 : 0) << ',' << (d.fault ? 1 : 0) << ',';
+  if (d.fault) {
+    const bool detected = ff.detected_s >= 0.0;
+    r << sensors::ToString(d.spec.kind) << ',' << d.spec.sensor_index + 1 << ',' << sensors::ToString(d.spec.type)
+      << ',' << Number(d.size) << ',' << d.unit << ',' << Number(d.spec.onset_s) << ',' << (detected ? 1 : 0)
+      << ',' << (detected ? Number(ff.detected_s) : "") << ','
+      << (detected ? Number(ff.detected_s - d.spec.onset_s) : "") << ',' << ff.isolated_sensor << ','
+      << (ff.isolated_sensor == d.spec.sensor_index + 1 ? 1 : 0) << ',';
+  } else {
+    r << ",0,,0,,,0,,,0,0,";
+  }
+  const long fa_samples = fg.fa_samples + fa.fa_samples, samples = fg.samples + fa.samples;
+  r << fa_samples << ',' << samples << ',' << (fa_samples > 0 ? 1 : 0) << ','
+    << Number(std::max(fg.peak_fault_free, fa.peak_fault_free)) << ','
+    << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ',' << Number(nav_end) << ','
+    << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples << ',' << fa.fa_samples << ','
+    << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0) << SampleWindowCells(c, d, fg, fa)
+    << MissionCells(c, ok ? ins : nullptr) << '\n';
+  return r.str();
+}
+
+// `fly: each`: every configuration flies its own vehicle on the run's draws.
+std::string FlyEach(const Campaign& c, long index) {
+  std::string rows;
+  for (std::size_t k = 0; k < c.configs.size(); ++k) {
+    RunDraw d;
+    const Scenario s = CampaignRunScenario(c, index, &d, static_cast<int>(k));
+    ClosedLoop loop(s);
+    loop.DisableShadowNavigation();
+    SetWindows(c, d, loop.fdi_gyro());
+    SetWindows(c, d, loop.fdi_accel());
+    OrbitReport orbit(s);
+    const bool ok = FlyToEnd(loop, c.mission.enabled ? &orbit : nullptr);
+    rows += RunRow(c, index, d, k, true, FiguresOf(c, loop.fdi_gyro()), FiguresOf(c, loop.fdi_accel()),
+                   loop.nav_error().position_ned_m.norm(), ok, &orbit.insertion());
+  }
+  return rows;
+}
+
+}  // namespace
+
 std::string FlyCampaignRun(const Campaign& c, long index) {
+  if (c.fly_each) return FlyEach(c, index);
   RunDraw d;
   const Scenario s = CampaignRunScenario(c, index, &d);
   ClosedLoop loop(s);
@@ -398,21 +504,11 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
   loop.AddMonitors(g, a);
   for (std::size_t k = 0; k < c.configs.size(); ++k) {
     const bool flown = static_cast<int>(k) == c.fly;
-    for (FdiMonitor* m : {flown ? loop.fdi_gyro() : loop.monitor_gyro(k), flown ? loop.fdi_accel() : loop.monitor_accel(k)}) {
-      m->SetReferenceWindow(d.reference_start_s, d.reference_start_s + 10.0);
-      if (!c.sample_windows.empty()) m->SetSampleWindows(SampleWindowTimes(c, d));
-    }
+    SetWindows(c, d, flown ? loop.fdi_gyro() : loop.monitor_gyro(k));
+    SetWindows(c, d, flown ? loop.fdi_accel() : loop.monitor_accel(k));
   }
-  bool ok = true;
-  try {
-    std::vector<dynamics::SimEvent> events;
-    while (!loop.finished()) {
-      loop.Step(&events);
-      events.clear();
-    }
-  } catch (const std::exception&) {
-    ok = false;
-  }
+  OrbitReport orbit(s);
+  const bool ok = FlyToEnd(loop, c.mission.enabled ? &orbit : nullptr);
   const double nav_end = loop.nav_error().position_ned_m.norm();
   std::string rows;
   for (std::size_t k = 0; k < c.configs.size(); ++k) {
@@ -420,30 +516,8 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
     const bool flown = static_cast<int>(k) == c.fly;
     const FdiMonitor* mg = flown ? loop.fdi_gyro() : loop.monitor_gyro(k);
     const FdiMonitor* ma = flown ? loop.fdi_accel() : loop.monitor_accel(k);
-    const FdiMonitor::CampaignFigures fg = mg->Figures(), fa = ma->Figures();
-    const bool g = d.spec.kind == sensors::SensorKind::Gyro;
-    const FdiMonitor::CampaignFigures& ff = g ? fg : fa;  // the faulty channel's
-    std::ostringstream r;
-    r << index << ',' << c.configs[k].name << ','
-      << (c.sweep.values.empty() ? "" : Number(c.sweep.values[c.SweepIndex(index)])) << ',' << d.seed << ',' << (flown ? 1 : 0) << ',' << (d.fault ? 1 : 0) << ',';
-    if (d.fault) {
-      const bool detected = ff.detected_s >= 0.0;
-      r << sensors::ToString(d.spec.kind) << ',' << d.spec.sensor_index + 1 << ',' << sensors::ToString(d.spec.type)
-        << ',' << Number(d.size) << ',' << d.unit << ',' << Number(d.spec.onset_s) << ',' << (detected ? 1 : 0)
-        << ',' << (detected ? Number(ff.detected_s) : "") << ','
-        << (detected ? Number(ff.detected_s - d.spec.onset_s) : "") << ',' << ff.isolated_sensor << ','
-        << (ff.isolated_sensor == d.spec.sensor_index + 1 ? 1 : 0) << ',';
-    } else {
-      r << ",0,,0,,,0,,,0,0,";
-    }
-    const long fa_samples = fg.fa_samples + fa.fa_samples, samples = fg.samples + fa.samples;
-    r << fa_samples << ',' << samples << ',' << (fa_samples > 0 ? 1 : 0) << ','
-      << Number(std::max(fg.peak_fault_free, fa.peak_fault_free)) << ','
-      << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ','
-      << Number(nav_end) << ',' << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples << ','
-      << fa.fa_samples << ',' << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0)
-      << SampleWindowCells(c, d, fg, fa) << '\n';
-    rows += r.str();
+    rows += RunRow(c, index, d, k, flown, FiguresOf(c, mg), FiguresOf(c, ma), nav_end, ok,
+                   flown ? &orbit.insertion() : nullptr);
   }
   return rows;
 }
@@ -484,6 +558,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
     long fa_g = 0, n_g = 0, fa_a = 0, n_a = 0;
     std::vector<double> delays, peak_ff, peak_after;
     SampleWindowTotals windows;
+    MissionTotals mission;  // over flown rows
   };
   std::map<std::string, Acc> acc;
   std::map<std::pair<std::string, std::string>, Acc> by_value;  // (config, sweep value)
@@ -516,6 +591,13 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
         throw std::runtime_error(runs_csv_path + ": " + e.what() + " in row: " + line);
       }
     }
+    if (c.mission.enabled && get("flown") == "1") {
+      try {
+        a.mission.Add(get("fault") == "1", [&](const std::string& k) -> const std::string& { return get(k.c_str()); });
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(runs_csv_path + ": " + e.what() + " in row: " + line);
+      }
+    }
     if (get("fault") == "1") {
       ++a.faulty;
       if (get("excluded_at_onset") == "1") {
@@ -535,7 +617,8 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   std::vector<double> scales;
   for (int e = -8; e <= 40; ++e) scales.push_back(std::pow(10.0, e / 8.0));  // 0.1 .. 1e5
   json configs = json::array();
-  for (const auto& cc : c.configs) {
+  for (std::size_t ci = 0; ci < c.configs.size(); ++ci) {
+    const CampaignConfig& cc = c.configs[ci];
     const Acc& a = acc[cc.name];
     const long ok = a.runs - a.failed;
     const long at = a.faulty - a.excluded;  // faults the configuration could still see
@@ -569,7 +652,8 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
     }
     configs.push_back({{"name", cc.name},
                        {"by_sweep_value", sweep},
-                       {"flies", cc.name == c.configs[static_cast<std::size_t>(c.fly)].name},
+                       {"flies", c.Flies(ci)},
+                       {"mission", c.mission.enabled && c.Flies(ci) ? a.mission.Json() : json(nullptr)},
                        {"runs", a.runs},
                        {"failed_runs", a.failed},
                        {"faulty_runs", a.faulty},
@@ -605,6 +689,8 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
           {"sweep", c.sweep.values.empty() ? json(nullptr)
                                            : json({{"name", c.sweep.name}, {"keys", c.sweep.keys},
                                                    {"base", c.sweep.base}, {"values", c.sweep.values}})},
+          {"fly", c.fly_each ? std::string("each") : c.configs[static_cast<std::size_t>(c.fly)].name},
+          {"mission_tolerances", MissionTolerancesJson(c)},
           {"runs_planned", c.runs},
           {"runs_completed", static_cast<long>(run_ids.size())},
           {"notes", notes},
@@ -638,11 +724,12 @@ std::string CampaignTable(const json& summary) {
                   rate(c["per_sample_false_alarm"]).c_str(), dm, dp);
     o << buf;
   }
-  o << "(* flies the vehicle; failed: flights that ended in an error (runs.csv status), left out of\n"
+  o << "(* flies the vehicle (with `fly: each`, every configuration its own); failed: flights that ended in an error (runs.csv status), left out of\n"
        "every rate; excl: faults on a sensor that configuration had already excluded at the onset,\n"
        "left out of missed and isolation rates; rates as fractions, 95 % Wilson intervals in\n"
        "summary.json)\n";
   o << SampleWindowTable(summary);
+  o << MissionTable(summary);
   if (!summary["sweep"].is_null()) {
     o << "\nby " << summary["sweep"]["name"].get<std::string>() << ":\n";
     std::snprintf(buf, sizeof buf, "%-12s %10s %6s %12s %12s %12s %12s\n", "config", "value", "runs",

@@ -1,8 +1,9 @@
 // Monte Carlo campaigns: a base scenario, per-run random draws (the sensors'
 // Table 1 errors through the run's seed, fault presence, channel, sensor, type, size and
-// onset, vehicle dispersions), and the FDI configurations compared side by side as monitors
-// on the same sensor stream of the same flight (paired comparisons); one configuration
-// flies the vehicle.
+// onset, vehicle dispersions), and the FDI configurations compared side by side: as monitors
+// on the same sensor stream of the same flight (paired comparisons) while one configuration
+// flies the vehicle, or (`fly: each`) each flying its own vehicle on the same draws, so that
+// each one's isolations and navigation decide its own mission outcome (`mission`).
 //
 // Run i is a pure function of the campaign file and i: its random draws come from
 // DeriveSeed(campaign seed, i), so any split over threads or MPI ranks gives the same rows.
@@ -60,6 +61,13 @@ struct CampaignSampleWindow {
   bool after_onset() const { return from_onset_s >= 0.0; }
 };
 
+// Insertion tolerances of the mission outcome (`mission`; enabled false: none): a run
+// succeeds when its guided stage's thrust ends with |truth - target| within each.
+struct CampaignMission {
+  bool enabled = false;
+  double perigee_alt_m = 0.0, apogee_alt_m = 0.0, inclination_rad = 0.0;
+};
+
 struct Campaign {
   std::string name, description, file;
   std::string scenario;                   // base scenario name or path
@@ -70,9 +78,12 @@ struct Campaign {
   dynamics::Dispersions dispersion_sigma;  // 1-sigma of normal draws, per component
   std::vector<CampaignConfig> configs;
   int fly = 0;                             // index of the configuration that flies
+  bool fly_each = false;                   // `fly: each`: every configuration flies its own
+  CampaignMission mission;                 // enabled false: no mission outcome
   CampaignSweep sweep;                     // values empty: no sweep
   std::vector<CampaignSampleWindow> sample_windows;  // empty: none (no w_* columns)
   nlohmann::json document;                 // the campaign file as canonical JSON (YamlToJson)
+  bool Flies(std::size_t config) const { return fly_each || static_cast<int>(config) == fly; }
   std::size_t SweepIndex(long run) const {
     return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();
   }
@@ -116,13 +127,14 @@ struct RunDraw {
 };
 RunDraw DrawRun(const Campaign& c, long index);
 
-// The flying configuration's scenario for run `index` (what `rocketsim run --campaign C
-// --index i` flies).
-Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr);
+// Configuration `config`'s scenario for run `index` (-1: the flying configuration, with
+// `fly: each` the first; what `rocketsim run --campaign C --index i [--config NAME]` flies).
+Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr, int config = -1);
 
 // runs.csv header (without the newline) and the rows of one run (one per configuration,
 // each ending with '\n'). A run whose flight fails still gives its rows (status failed).
-// The header ends with four columns per sample window, none without windows.
+// The header ends with four columns per sample window, none without windows, then the
+// mission columns (campaign_mission.h), none without `mission`.
 std::string CampaignRunsHeader(const Campaign& c);
 std::string FlyCampaignRun(const Campaign& c, long index);
 

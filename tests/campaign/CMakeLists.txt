@@ -1,6 +1,6 @@
 rocketsim_test(test_campaign
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt.cpp
-          ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_windows.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_windows.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mission.cpp
   LIBS rocketsim_scenarios rocketsim_montecarlo)
 
 # With MPI: the same campaign on 2 ranks and on 2 threads gives the same files.

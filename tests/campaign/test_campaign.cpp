@@ -75,7 +75,7 @@ std::string WriteFile(const std::string& name, const std::string& text) {
 }
 
 TEST(CampaignLoad, ShippedAndSmallCampaignsLoad) {
-  for (const char* name : {"fdi_rates", "noise_ratio_sweep"}) {
+  for (const char* name : {"fdi_rates", "noise_ratio_sweep", "mission_outcome"}) {
     SCOPED_TRACE(name);
     const Campaign c = LoadCampaign(name);
     EXPECT_GE(c.configs.size(), 2u);
