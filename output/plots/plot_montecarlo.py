@@ -16,6 +16,11 @@ writes into OUT (default DIR/plots/):
     mc_delay_hist.png
         histogram of the detection delay delay_s of the detected faults, one panel per
         configuration, median and 95th percentile marked
+    mc_insertion_scatter.png
+        only for a campaign with a mission outcome (runs.csv column mission_success): perigee
+        against apogee altitude error (truth - target) of each configuration's flown runs,
+        filled for fault-free and open for faulty runs, the tolerance box of summary.json,
+        and per configuration the success count with its 95 % Wilson interval
     mc_roc.png
         ROC per configuration from the per-run peaks of the decision statistic / threshold:
         false-alarm rate = fraction of runs with peak_fault_free > k, detection rate =
@@ -143,7 +148,8 @@ def text(s):
 class Row:
     """One (run, configuration) row of runs.csv, with the cells the figures use."""
     __slots__ = ("run", "config", "fault", "channel", "ftype", "size", "unit", "detected",
-                 "delay", "iso_ok", "mission_fa", "peak_ff", "peak_af")
+                 "delay", "iso_ok", "mission_fa", "peak_ff", "peak_af", "has_fault", "flown",
+                 "mission", "inserted", "perigee_err", "apogee_err", "success")
 
     def __init__(self, d):
         self.run = text(d.get("run"))
@@ -160,6 +166,14 @@ class Row:
         self.mission_fa = flag(d.get("mission_false_alarm"))
         self.peak_ff = num(d.get("peak_fault_free"))
         self.peak_af = num(d.get("peak_after_fault"))
+        # Mission outcome (campaigns with `mission`; empty cells on a monitor's row).
+        self.has_fault = flag(d.get("fault"))
+        self.flown = flag(d.get("flown"))
+        self.mission = text(d.get("mission_success")) in ("0", "1")
+        self.inserted = flag(d.get("inserted"))
+        self.perigee_err = num(d.get("perigee_err_m"))
+        self.apogee_err = num(d.get("apogee_err_m"))
+        self.success = flag(d.get("mission_success"))
 
 
 def read_runs(path):
@@ -616,6 +630,56 @@ def plot_roc(out_dir, summary, configs, rows_by_config, np, plt, written):
 # Main
 # --------------------------------------------------------------------------------------
 
+def plot_insertion_scatter(out_dir, summary, configs, rows_by_config, np, plt, written):
+    """mc_insertion_scatter.png: perigee against apogee altitude error of each configuration's
+    flown runs, on symmetric-log axes (linear within the tolerance); False without mission
+    columns."""
+    scored = {c: [r for r in rows_by_config[c] if r.mission] for c in configs}
+    plotted = [c for c in configs if scored[c]]
+    if not plotted:
+        return False
+    tol = summary.get("mission_tolerances") if isinstance(summary.get("mission_tolerances"), dict) else {}
+    tp, ta = tol.get("perigee_alt_m"), tol.get("apogee_alt_m")
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    lin = min(v for v in (tp, ta, 1000.0) if isinstance(v, (int, float)) and v > 0) / 1e3
+    for i, c in enumerate(configs):
+        if c not in plotted:
+            continue
+        color, marker = style(i)
+        rs = scored[c]
+        ins = [r for r in rs if r.inserted and finite(r.perigee_err) and finite(r.apogee_err)]
+        k = sum(1 for r in rs if r.success)
+        _, lo, hi = wilson(k, len(rs))
+        label = "%s: success %d/%d (%.3f, 95 %% [%.3f, %.3f]); %d not inserted" % (
+            c, k, len(rs), k / len(rs), lo, hi, sum(1 for r in rs if not r.inserted))
+        for faulty, fill in ((False, color), (True, "none")):
+            pts = [r for r in ins if r.has_fault == faulty]
+            if not pts:
+                continue
+            ax.scatter([r.perigee_err / 1e3 for r in pts], [r.apogee_err / 1e3 for r in pts], s=22,
+                       marker=marker, facecolors=fill, edgecolors=color, linewidths=1.0, label=label)
+            label = None  # one legend entry per configuration
+        if label is not None:  # nothing inserted: the entry alone
+            ax.scatter([], [], marker=marker, edgecolors=color, facecolors="none", label=label)
+    if isinstance(tp, (int, float)) and isinstance(ta, (int, float)):
+        ax.plot([-tp / 1e3, tp / 1e3, tp / 1e3, -tp / 1e3, -tp / 1e3],
+                [-ta / 1e3, -ta / 1e3, ta / 1e3, ta / 1e3, -ta / 1e3], color="red", linewidth=1.2,
+                label="tolerance (perigee +-%g km, apogee +-%g km)" % (tp / 1e3, ta / 1e3))
+    ax.set_xscale("symlog", linthresh=lin)
+    ax.set_yscale("symlog", linthresh=lin)
+    ax.axhline(0.0, color="0.6", linewidth=0.6)
+    ax.axvline(0.0, color="0.6", linewidth=0.6)
+    ax.set_xlabel("perigee altitude error, truth - target [km] (symmetric log, linear within +-%g km)" % lin)
+    ax.set_ylabel("apogee altitude error [km]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8, framealpha=0.9,
+              title="filled: fault-free runs, open: faulty runs", title_fontsize=8)
+    fig.suptitle("%sinsertion errors per configuration" % title_prefix(summary))
+    fig.tight_layout()
+    save(fig, os.path.join(out_dir, "mc_insertion_scatter.png"), plt, written)
+    return True
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="plot_montecarlo.py",
@@ -690,6 +754,9 @@ def main(argv=None):
                 written)
         attempt("mc_roc.png", plot_roc, out_dir, summary, configs, rows_by_config, np, plt,
                 written)
+
+    attempt("mc_insertion_scatter.png", plot_insertion_scatter, out_dir, summary, configs,
+            rows_by_config, np, plt, written)
 
     print_table(configs, stats)
     print()

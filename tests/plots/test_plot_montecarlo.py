@@ -212,6 +212,38 @@ class PlotMonteCarloTest(unittest.TestCase):
                                       "fa_mission": "0.000", "median_delay_s": "2.850"})
         self.assertEqual(table["A"]["faulty"], "20")   # A's rows are all scored
 
+    def test_mission_columns_give_the_insertion_scatter(self):
+        # Mission columns on A's and B's rows (C's are empty: a monitor): the scatter is
+        # written, with each flying configuration's success count in its legend; without the
+        # columns (the test above) it is not.
+        rows = campaign_rows()
+        mission = ["inserted", "insertion_by", "perigee_err_m", "apogee_err_m",
+                   "inclination_err_deg", "margin_dv_m_s", "mission_success"]
+        for r in rows:
+            run = int(r["run"])
+            if r["config"] == "C":
+                r.update({k: "" for k in mission})
+                continue
+            inserted = run % 10 != 9
+            err = (run - 20) * 500.0 if r["config"] == "A" else (run - 20) * 3000.0
+            r.update({"inserted": "1" if inserted else "0",
+                      "insertion_by": "guidance" if inserted else "",
+                      "perigee_err_m": g(-err) if inserted else "",
+                      "apogee_err_m": g(err) if inserted else "",
+                      "inclination_err_deg": "0.001" if inserted else "",
+                      "margin_dv_m_s": "100" if inserted else "",
+                      "mission_success": "1" if inserted and abs(err) <= 5000.0 else "0"})
+        summary = {"campaign": "m", "configurations": [{"name": c} for c in "ABC"],
+                   "mission_tolerances": {"perigee_alt_m": 5000.0, "apogee_alt_m": 5000.0,
+                                          "inclination_deg": 0.05}}
+        d = self.make_dir("mission", rows, summary=summary, columns=COLUMNS + mission)
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        self.assert_png(os.path.join(d, "plots", "mc_insertion_scatter.png"))
+        _, _, paths = parse_output(r.stdout)
+        self.assertIn(os.path.join(d, "plots", "mc_insertion_scatter.png"), paths)
+
     def test_full_campaign_default_out_dir(self):
         d = self.make_dir("full", campaign_rows())
         r = run_script([d])
