@@ -130,7 +130,8 @@ OrbitGuidance::Solution OrbitGuidance::Solve(const Vec3& r_I, const Vec3& v_I, d
   return s;
 }
 
-OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, double burn_left_s, double dt) {
+OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, double burn_left_s, double dt,
+                                           const Vec3& f_B) {
   const double t = s.t_s;
   const Vec3& r_I = s.p_IB_I;
   const Vec3& v_I = s.v_IB_I;
@@ -190,6 +191,27 @@ OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, d
   cmd.attitude.yaw_rad = std::atan2(u_N.y(), u_N.x());
   cmd.attitude.pitch_rad = std::atan2(-u_N.z(), std::hypot(u_N.x(), u_N.y()));
   cmd.attitude.roll_rad = 0.0;
+  // Thrust, not body axis: the measured thrust direction in the axes of the attitude last
+  // commanded, t = R_cmd^T R_NB f_B / |f_B| (the engine's trim off the body axis and the
+  // autopilot's standing attitude error together), filtered; the attitude is turned by the
+  // rotation Q that takes t onto the x axis, so that R_cmd' t = R_cmd Q t = u_N. The filter
+  // holds from the cut-off on (the tail-off's thrust keeps its direction).
+  if (p_.thrust_trim_time_constant_s > 0.0 && thrusting && f_B.norm() > 1e-3) {
+    const Vec3 t_B = (has_last_cmd_ ? Mat3(last_cmd_NB_.transpose() * s.R_NB) : Mat3::Identity()) * f_B.normalized();
+    thrust_B_ = thrust_B_.isZero() ? t_B
+                                   : (thrust_B_ + dt / (p_.thrust_trim_time_constant_s + dt) * (t_B - thrust_B_)).normalized();
+  }
+  if (!thrust_B_.isZero()) {
+    const double angle = std::acos(std::clamp(thrust_B_.x(), -1.0, 1.0));
+    st_.thrust_trim_rad = angle;
+    if (angle > 1e-12) {
+      const Vec3 axis = thrust_B_.cross(Vec3::UnitX()).normalized();
+      const Mat3 Q = Eigen::AngleAxisd(std::min(angle, p_.max_thrust_trim_rad), axis).toRotationMatrix();
+      cmd.attitude = dynamics::Euler321FromRotation(dynamics::RotationFromEuler321(cmd.attitude) * Q);
+    }
+  }
+  last_cmd_NB_ = dynamics::RotationFromEuler321(cmd.attitude);
+  has_last_cmd_ = true;
 
   // Cut-off on the energy of the target orbit (the semi-major axis), within this tick.
   if (thrusting && terminal_) {

@@ -35,6 +35,14 @@ struct OrbitGuidanceParams {
   double terminal_s = 4.0;         // time to go below which the steering is held and the
                                    // cut-off is timed on the energy
   double max_turn_rate_rad_s = 3.0 * dynamics::kDegToRad;  // of the commanded thrust direction
+  // The thrust is steered, not the body axis: the measured specific force's direction in
+  // the axes of the attitude last commanded (an engine trimmed off the axis to put its
+  // thrust through the centre of mass, the autopilot's standing attitude error), low-pass
+  // filtered with this time constant (0: steer the body axis), turns the commanded
+  // attitude so that the thrust points where the guidance wants it; at most
+  // max_thrust_trim_rad.
+  double thrust_trim_time_constant_s = 2.0;
+  double max_thrust_trim_rad = 2.0 * dynamics::kDegToRad;
   // Set by the loader from the vehicle and the environment:
   double exhaust_velocity_m_s = 0.0;  // of the guided stage's engine (Isp_vac g0)
   double tail_off_s = 0.0;            // of that engine (EngineParams::tail_off_s)
@@ -60,6 +68,7 @@ struct OrbitGuidanceStatus {
   bool insufficient = false;           // the required burn exceeds the propellant left
   Vec3 plane_normal_I = Vec3::Zero();  // target plane, fixed at the start
   double target_inclination_rad = 0.0; // of that plane
+  double thrust_trim_rad = 0.0;        // last angle between the filtered thrust and the body axis
 };
 
 class OrbitGuidance {
@@ -76,8 +85,11 @@ class OrbitGuidance {
 
   // One control tick: s the state the flight software believes (navigation or truth),
   // accel_m_s2 the measured thrust acceleration (|specific force|), burn_left_s the
-  // propellant left over the mass flow (for the performance check), dt_s the tick.
-  OrbitGuidanceCommand Update(const FlightState& s, double accel_m_s2, double burn_left_s, double dt_s);
+  // propellant left over the mass flow (for the performance check), dt_s the tick;
+  // specific_force_B the measured specific force in body axes (zero: not known, the body
+  // axis is steered).
+  OrbitGuidanceCommand Update(const FlightState& s, double accel_m_s2, double burn_left_s, double dt_s,
+                              const Vec3& specific_force_B = Vec3::Zero());
 
   const OrbitGuidanceParams& params() const { return p_; }
   const OrbitGuidanceStatus& status() const { return st_; }
@@ -100,6 +112,9 @@ class OrbitGuidance {
   double cycle_start_s_ = 0.0;
   Vec3 n_I_ = Vec3::Zero();
   Vec3 last_dir_I_ = Vec3::Zero();
+  Vec3 thrust_B_ = Vec3::Zero();  // filtered thrust direction in commanded axes (zero: none yet)
+  Mat3 last_cmd_NB_ = Mat3::Identity();  // the attitude last commanded
+  bool has_last_cmd_ = false;
   OrbitGuidanceStatus st_;
 };
 

@@ -192,11 +192,11 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     if (orbit_ && orbit_->active(fs.t_s)) {
       // The thrust acceleration as the accelerometers measure it (the fault-tolerant estimate
       // on navigation), and the propellant left for the performance check.
-      const double accel = (s_.feedback == Feedback::Truth || !nav_ ? f_avg_ : f_hat_).norm();
+      const Eigen::Vector3d& f_B = s_.feedback == Feedback::Truth || !nav_ ? f_avg_ : f_hat_;
       const auto& st = truth_.model().vehicle().stages[static_cast<std::size_t>(orbit_stage_)];
       const double mdot = dynamics::MassFlow(*st.engine, 0.0);
       const double left = truth_.state()[dynamics::StateLayout::kProp + orbit_stage_] / mdot;
-      const gnc::OrbitGuidanceCommand oc = orbit_->Update(fs, accel, left, dt_);
+      const gnc::OrbitGuidanceCommand oc = orbit_->Update(fs, f_B.norm(), left, dt_, f_B);
       gc.attitude = oc.attitude;
       if (oc.cutoff_at_s) truth_.CommandCutoff(orbit_stage_, *oc.cutoff_at_s);
     }

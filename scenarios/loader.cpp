@@ -238,6 +238,8 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
     op.cycle_s = o->NumberOr("cycle_s", 0.5, Range::Closed(0.01, 10.0));
     op.terminal_s = o->NumberOr("terminal_s", 4.0, Range::Closed(0.1, 60.0));
     op.max_turn_rate_rad_s = o->NumberOr("max_turn_rate_deg_s", 3.0, Range::OpenClosed(0.0, 90.0)) * kDegToRad;
+    op.thrust_trim_time_constant_s = o->NumberOr("thrust_trim_time_constant_s", 2.0, Range::Closed(0.0, 1e3));
+    op.max_thrust_trim_rad = o->NumberOr("max_thrust_trim_deg", 2.0, Range::Closed(0.0, 10.0)) * kDegToRad;
     o->Finish();
     g.orbit = op;
   }

@@ -121,6 +121,7 @@ json OrbitReport::Json(const ClosedLoop& loop) const {
     gj["major_cycles"] = st->major_cycles;
     gj["converged"] = st->converged;
     gj["insufficient_propellant"] = st->insufficient;
+    gj["thrust_trim_deg"] = st->thrust_trim_rad * kRadToDeg;
   }
   if (st && st->cutoff_commanded) gj["cutoff_s"] = st->cutoff_s;
   j["guidance"] = gj;

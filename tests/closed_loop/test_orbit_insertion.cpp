@@ -108,12 +108,10 @@ TEST(OrbitInsertion, OnNavigationReachesTheTargetOrbit) {
 
 // analysis_base's dispersions (thrust +1.5 %, Isp -0.5 %, dry mass +2 %, CG offset,
 // aerodynamics 5-10 %) and the same with the performance-reducing signs: the vehicle still
-// reaches the orbit by a commanded cut-off; the margin absorbs the loss. The insertion is
-// within 5 km (the mission tolerance of the shipped mission_outcome campaign), not the 1 km
-// of the nominal vehicle: the 1.4 cm lateral CG offset needs a trim gimbal angle of about
-// 0.2 deg, a thrust direction off the body axis that the guidance (which steers the body
-// axis) does not see and cannot correct in its terminal phase (measured on 2026-12-23:
-// -1.7 / +2.4 km and -1.9 / +2.9 km in perigee / apogee, docs/verification/orbit_insertion.md).
+// reaches the orbit by a commanded cut-off; the margin absorbs the loss. The 1.4 cm lateral
+// CG offset holds the engine trimmed and the autopilot at a standing attitude error: the
+// guidance steers the measured thrust, not the body axis (with the body axis steered it
+// costs about 2 km in perigee and apogee: docs/verification/orbit_insertion.md).
 TEST(OrbitInsertion, DispersedVehiclesStillReachTheOrbit) {
   const std::vector<std::string> base = {"duration_s=420",
                                          "dispersions.cg_offset_m=[0.05,0.01,-0.01]",
@@ -129,8 +127,8 @@ TEST(OrbitInsertion, DispersedVehiclesStillReachTheOrbit) {
     SCOPED_TRACE(perf[0]);
     ASSERT_TRUE(f.ins.reached);
     EXPECT_EQ(f.ins.by, "guidance");
-    EXPECT_LT(std::fabs(f.ins.perigee_err_m), 5000.0);
-    EXPECT_LT(std::fabs(f.ins.apogee_err_m), 5000.0);
+    EXPECT_LT(std::fabs(f.ins.perigee_err_m), 2000.0);
+    EXPECT_LT(std::fabs(f.ins.apogee_err_m), 2000.0);
     EXPECT_LT(std::fabs(f.ins.inclination_err_rad * kRadToDeg), 0.01);
     EXPECT_GT(f.ins.propellant_left_kg, 50.0);
   }

@@ -23,6 +23,10 @@ struct Vehicle {
   double mass_kg = 20000.0;
   double prop_kg = 16000.0;
   double tail_off_s = 0.0;
+  // The thrust direction in body axes (an engine trimmed off the axis); off the x axis the
+  // body follows the commanded attitude exactly and the thrust is R_IN R_NB thrust_B.
+  Vec3 thrust_B = Vec3::UnitX();
+  double trim_time_constant_s = 2.0;  // OrbitGuidanceParams::thrust_trim_time_constant_s
 };
 
 struct Flight {
@@ -51,12 +55,16 @@ Flight Fly(const OrbitTarget& target, Vehicle veh, Vec3 r, Vec3 v, double dt_gui
   p.target = target;
   p.exhaust_velocity_m_s = veh.ve_m_s;
   p.tail_off_s = veh.tail_off_s;
+  p.thrust_trim_time_constant_s = veh.trim_time_constant_s;
   p.mu_m3_s2 = kMu;
   p.reference_radius_m = kRe;
   OrbitGuidance g(p, earth);
+  const dynamics::Earth frame(earth);
+  const bool off_axis = veh.thrust_B != Vec3::UnitX();
   g.Arm(0.0);
   const double mdot = veh.thrust_N / veh.ve_m_s;
   Vec3 u = v.normalized();  // thrust along the velocity before the first command
+  Mat3 R_NB = Mat3::Identity();  // the body's attitude: the last command (perfect tracking)
   double t = 0.0, cutoff = -1.0;
   Flight f;
   const int sub = 10;
@@ -71,10 +79,17 @@ Flight Fly(const OrbitTarget& target, Vehicle veh, Vec3 r, Vec3 v, double dt_gui
     s.t_s = t;
     s.p_IB_I = r;
     s.v_IB_I = v;
-    s.R_NB = Mat3::Identity();
+    s.R_NB = R_NB;
     const double accel = factor(t) * veh.thrust_N / veh.mass_kg;
-    const OrbitGuidanceCommand c = g.Update(s, accel, veh.prop_kg / mdot, dt_guid);
+    const OrbitGuidanceCommand c = g.Update(s, accel, veh.prop_kg / mdot, dt_guid, accel * veh.thrust_B);
     u = c.thrust_dir_I;
+    R_NB = dynamics::RotationFromEuler321(c.attitude);
+    if (off_axis) {
+      const Mat3 R_IE = frame.R_IE(t);
+      const dynamics::Geodetic gd = frame.EcefToGeodetic(R_IE.transpose() * r);
+      const Mat3 R_IN = R_IE * dynamics::Earth::R_EN(gd.lat_rad, gd.lon_rad);
+      u = R_IN * dynamics::RotationFromEuler321(c.attitude) * veh.thrust_B;
+    }
     if (c.cutoff_at_s && cutoff < 0.0) cutoff = *c.cutoff_at_s;
     const double h = dt_guid / sub;
     for (int i = 0; i < sub; ++i) {
@@ -151,6 +166,26 @@ TEST(OrbitGuidance, PolarTarget) {
   t.inclination_rad = 90.0 * kDeg;
   const Flight f = Fly(t, Vehicle{}, r, v);
   ExpectInsertion(f, t, 90.0 * kDeg);
+}
+
+// An engine thrusting 0.3 deg off the body axis (pitch and yaw): steering the measured
+// thrust direction reaches the target as with an aligned engine; steering the body axis
+// leaves the angle as a bias that the terminal phase, with its steering held, cannot correct.
+TEST(OrbitGuidance, OffAxisThrustIsSteeredNotTheBodyAxis) {
+  Vec3 r, v;
+  InitialState(120e3, 3500.0, 8.0 * kDeg, 28.5 * kDeg, 0.3, &r, &v);
+  OrbitTarget t;
+  t.perigee_alt_m = t.apogee_alt_m = 200e3;
+  Vehicle veh;
+  veh.thrust_B = Vec3(1.0, 0.0037, -0.0037).normalized();  // 0.3 deg off the axis
+  const Flight f = Fly(t, veh, r, v);
+  ExpectInsertion(f, t, 28.5 * kDeg);
+  EXPECT_NEAR(f.status.thrust_trim_rad, 0.3 * kDeg, 0.001 * kDeg);
+  veh.trim_time_constant_s = 0.0;
+  const Flight body = Fly(t, veh, r, v);
+  const double err = std::max(std::fabs(body.insertion.perigee_alt_m - 200e3), std::fabs(body.insertion.apogee_alt_m - 200e3));
+  const double err_trim = std::max(std::fabs(f.insertion.perigee_alt_m - 200e3), std::fabs(f.insertion.apogee_alt_m - 200e3));
+  EXPECT_GT(err, 3.0 * err_trim) << "body axis " << err << " m, thrust " << err_trim << " m";
 }
 
 TEST(OrbitGuidance, ReportsInsufficientPropellantAndDoesNotCutOff) {
