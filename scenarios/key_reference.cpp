@@ -32,7 +32,9 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& Variants() 
                             "fdi.accel.threshold=40", "fdi.accel.pfa=null", "fdi.gyro.absorption_guard={enabled: true, threshold: 50}",
                             "fdi.gyro.persistence={m: 2, n: 3}"}},
       {"paper_accel_step", {"fdi.accel.exclude=[2]", "imu.gyro.model=ideal", "imu.gyro.noise_1sigma_deg_h=0.01", "imu.accel.model=ideal", "imu.accel.vrw_m_s_sqrt_h=0.01", "fdi.gyro.absorption_guard={enabled: true, pfa: 0.001}"}},
-      {"orbit_insertion", {"guidance.orbit.inclination_deg=20"}},
+      {"orbit_insertion", {"guidance.orbit.inclination_deg=20", "guidance.orbit.perigee_alt_km=null",
+                           "guidance.orbit.apogee_alt_km=null", "guidance.orbit.semi_major_axis_km=6728",
+                           "guidance.orbit.eccentricity=0.01"}},
   };
   return v;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "scenarios/scenario.h"
 #include "scenarios/section_readers.h"
@@ -137,7 +138,9 @@ dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
   return ic;
 }
 
-gnc::GuidanceParams ReadGuidance(const Node& n) {
+// orbit_ae: guidance.orbit's semi-major axis and eccentricity when the target is given so
+// (first 0 otherwise).
+gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit_ae) {
   gnc::GuidanceParams g;
   g.enabled = n.ChoiceOr("mode", "program", {"program", "none"}) == "program";
   if (!g.enabled) {
@@ -227,10 +230,20 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
     op.enabled = true;
     op.stage = o->String("stage");
     op.start_delay_s = o->NumberOr("start_delay_s", 2.0, Range::Closed(0.0, 1e4));
-    op.target.perigee_alt_m = o->Number("perigee_alt_km", Range::Closed(80.0, 1e5)) * 1e3;
-    op.target.apogee_alt_m = o->Number("apogee_alt_km", Range::Closed(80.0, 1e6)) * 1e3;
-    if (op.target.apogee_alt_m < op.target.perigee_alt_m) {
-      o->Child("apogee_alt_km").Fail("must be >= perigee_alt_km (insertion is at perigee)");
+    // The target orbit's size and shape: perigee and apogee altitude, or semi-major axis and
+    // eccentricity (converted once the reference radius is known: CompleteOrbitGuidance).
+    if (o->Has("semi_major_axis_km") || o->Has("eccentricity")) {
+      for (const char* k : {"perigee_alt_km", "apogee_alt_km"}) {
+        if (o->Has(k)) o->Child(k).Fail("give either perigee_alt_km and apogee_alt_km or semi_major_axis_km and eccentricity");
+      }
+      orbit_ae->first = o->Number("semi_major_axis_km", Range::Closed(6000.0, 1e6)) * 1e3;
+      orbit_ae->second = o->Number("eccentricity", Range::Closed(0.0, 0.99));
+    } else {
+      op.target.perigee_alt_m = o->Number("perigee_alt_km", Range::Closed(80.0, 1e5)) * 1e3;
+      op.target.apogee_alt_m = o->Number("apogee_alt_km", Range::Closed(80.0, 1e6)) * 1e3;
+      if (op.target.apogee_alt_m < op.target.perigee_alt_m) {
+        o->Child("apogee_alt_km").Fail("must be >= perigee_alt_km (insertion is at perigee)");
+      }
     }
     if (o->Has("inclination_deg")) {
       op.target.inclination_rad = o->Number("inclination_deg", Range::Closed(0.0, 180.0)) * kDegToRad;
@@ -249,7 +262,7 @@ gnc::GuidanceParams ReadGuidance(const Node& n) {
 
 // Completes guidance.orbit from the vehicle (the guided stage's exhaust velocity and
 // tail-off) and the environment (GM, the equatorial radius the altitudes are measured from).
-void CompleteOrbitGuidance(const Node& root, Scenario* s) {
+void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae, Scenario* s) {
   if (!s->guidance.orbit) return;
   gnc::OrbitGuidanceParams& op = *s->guidance.orbit;
   const Node o = root.Child("guidance").Child("orbit");
@@ -267,6 +280,15 @@ void CompleteOrbitGuidance(const Node& root, Scenario* s) {
   const auto& earth = s->truth.environment.earth;
   op.reference_radius_m = earth.shape == dynamics::EarthParams::Shape::Sphere ? earth.sphere_radius_m
                                                                                : earth.equatorial_radius_m;
+  if (orbit_ae.first > 0.0) {
+    const auto [a, ecc] = orbit_ae;
+    op.target.perigee_alt_m = a * (1.0 - ecc) - op.reference_radius_m;
+    op.target.apogee_alt_m = a * (1.0 + ecc) - op.reference_radius_m;
+    if (op.target.perigee_alt_m < 80e3) {
+      o.Child("eccentricity").Fail("the perigee a (1 - e) lies " + std::to_string(op.target.perigee_alt_m / 1e3) +
+                                   " km above the equatorial radius: at least 80 km");
+    }
+  }
   if (!s->autopilot.enabled) o.Fail("closed-loop guidance needs the autopilot (autopilot.enabled: true)");
 }
 
@@ -748,8 +770,9 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
   if (auto i = root.OptionalChild("integrator")) s.truth.integration = ReadIntegrator(*i);
   s.truth.initial = ReadInitial(root.Child("initial"), &s.truth.ground_alt_m);
   s.truth.vehicle = ReadVehicle(root.Child("vehicle"));
+  std::pair<double, double> orbit_ae{0.0, 0.0};
   if (auto g = root.OptionalChild("guidance")) {
-    s.guidance = ReadGuidance(*g);
+    s.guidance = ReadGuidance(*g, &orbit_ae);
   } else {
     s.guidance.enabled = false;
   }
@@ -789,7 +812,7 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
     if (!fdi_on) s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
     f->Finish();
   }
-  CompleteOrbitGuidance(root, &s);
+  CompleteOrbitGuidance(root, orbit_ae, &s);
   if (s.autopilot.enabled && !s.guidance.enabled) {
     root.Child("autopilot").Fail("an enabled autopilot needs a guidance programme (guidance.mode: program)");
   }

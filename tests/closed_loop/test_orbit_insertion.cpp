@@ -12,6 +12,7 @@
 #include "scenarios/closed_loop.h"
 #include "scenarios/orbit_report.h"
 #include "scenarios/scenario.h"
+#include "scenarios/yaml_reader.h"
 
 namespace {
 
@@ -131,6 +132,42 @@ TEST(OrbitInsertion, DispersedVehiclesStillReachTheOrbit) {
     EXPECT_LT(std::fabs(f.ins.apogee_err_m), 2000.0);
     EXPECT_LT(std::fabs(f.ins.inclination_err_rad * kRadToDeg), 0.01);
     EXPECT_GT(f.ins.propellant_left_kg, 50.0);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The target as semi-major axis and eccentricity: the same perigee and apogee altitudes
+// above the equatorial radius; mixing both forms, or a perigee below 80 km, is refused with
+// the key.
+TEST(OrbitInsertion, TargetAsSemiMajorAxisAndEccentricity) {
+  const std::vector<std::string> ae = {"guidance.orbit.perigee_alt_km=null", "guidance.orbit.apogee_alt_km=null",
+                                       "guidance.orbit.semi_major_axis_km=6728.137", "guidance.orbit.eccentricity=0.01"};
+  const Scenario s = LoadScenarioFile("orbit_insertion", ae);
+  const double a = 6728137.0, re = 6378137.0;
+  EXPECT_NEAR(s.guidance.orbit->target.perigee_alt_m, a * 0.99 - re, 1e-6);
+  EXPECT_NEAR(s.guidance.orbit->target.apogee_alt_m, a * 1.01 - re, 1e-6);
+  struct Case {
+    std::vector<std::string> sets;
+    std::string key, rule;
+  };
+  const std::vector<Case> cases = {
+      {{"guidance.orbit.apogee_alt_km=null", "guidance.orbit.semi_major_axis_km=6728.137", "guidance.orbit.eccentricity=0.01"},
+       "guidance.orbit.perigee_alt_km", "give either"},
+      {{ae[0], ae[1], ae[2], "guidance.orbit.eccentricity=0.05"}, "guidance.orbit.eccentricity", "at least 80 km"},
+      {{ae[0], ae[1], ae[2]}, "guidance.orbit.eccentricity", ""},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.key + " " + c.rule);
+    try {
+      LoadScenarioFile("orbit_insertion", c.sets);
+      ADD_FAILURE() << "accepted";
+    } catch (const rocketsim::scenarios::InputError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_NE(e.rule().find(c.rule), std::string::npos) << e.rule();
+    }
   }
 }
 
