@@ -78,6 +78,7 @@ configure_file(${_embed_cpp}.in ${_embed_cpp} COPYONLY)
 add_library(rocketsim_scenarios STATIC
   yaml_reader.cpp
   loader.cpp
+  guidance_loader.cpp
   vehicle_loader.cpp
   mass_table_loader.cpp
   aero_loader.cpp
