@@ -79,12 +79,7 @@ std::vector<std::string> ConfigOverrides(const Node& n) {
   return out;
 }
 
-std::string Number(double v) {
-  if (std::isnan(v)) return "";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string Number(double v) { return CsvNumber(v); }
 
 std::string ResolveScenario(const std::string& campaign_file, const std::string& name) {
   const std::filesystem::path p = std::filesystem::path(campaign_file).parent_path() / name;
@@ -533,12 +528,21 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return out;
 }
 
-json Rate(long k, long n) {
+json Rate(long k, long n) { return RateJson(k, n); }
+
+}  // namespace
+
+json RateJson(long k, long n) {
   const auto w = montecarlo::WilsonInterval(k, n);
   return {{"k", k}, {"n", n}, {"rate", n > 0 ? json(w.rate) : json(nullptr)}, {"ci95", {w.lo, w.hi}}};
 }
 
-}  // namespace
+std::string CsvNumber(double v) {
+  if (std::isnan(v)) return "";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   std::ifstream in(runs_csv_path);

@@ -146,4 +146,10 @@ nlohmann::json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_
 // A fixed-width table of the summary's main figures, one line per configuration.
 std::string CampaignTable(const nlohmann::json& summary);
 
+// A rate as the campaign summary gives it: {k, n, rate (null when n = 0), ci95: [lo, hi]}
+// with the 95 % Wilson score interval.
+nlohmann::json RateJson(long k, long n);
+// A number as runs.csv writes it: shortest round-trip form, "" for NaN.
+std::string CsvNumber(double v);
+
 }  // namespace rocketsim::scenarios

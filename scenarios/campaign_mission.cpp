@@ -14,16 +14,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string Number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string Number(double v) { return CsvNumber(v); }
 
-json Rate(long k, long n) {
-  const auto w = montecarlo::WilsonInterval(k, n);
-  return {{"k", k}, {"n", n}, {"rate", n > 0 ? json(w.rate) : json(nullptr)}, {"ci95", {w.lo, w.hi}}};
-}
+json Rate(long k, long n) { return RateJson(k, n); }
 
 double Value(const std::string& text, const std::string& column) {
   double v = 0.0;

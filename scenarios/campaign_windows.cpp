@@ -24,17 +24,9 @@ bool ValidName(const std::string& s) {
   return true;
 }
 
-std::string Number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string Number(double v) { return CsvNumber(v); }
 
-// {k, n, rate, ci95} as the campaign summary's other rates.
-json Rate(long k, long n) {
-  const auto w = montecarlo::WilsonInterval(k, n);
-  return {{"k", k}, {"n", n}, {"rate", n > 0 ? json(w.rate) : json(nullptr)}, {"ci95", {w.lo, w.hi}}};
-}
+json Rate(long k, long n) { return RateJson(k, n); }
 
 long Count(const std::string& text, const std::string& column) {
   long v = 0;

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -178,6 +180,36 @@ TEST(CampaignMission, StuckAccelerometerEndsTheMissionWithoutFdiNotWithIt) {
   EXPECT_EQ(off.at("mission_success"), "0");
   // The navigation without FDI carries the stuck output's error: far larger than with it.
   EXPECT_GT(std::stod(off.at("nav_error_end_m")), 10.0 * std::stod(ls.at("nav_error_end_m")));
+}
+
+// fly: NAME with mission: the flown row carries the insertion, a monitor's row empty cells;
+// the summary's mission figures are the flown configuration's, counted from runs.csv.
+TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
+  const std::string text = Replace(Replace(kCampaign, "  - {name: off, enabled: false}\nfly: each", "  - {name: raw, decide: raw}\nfly: ls"),
+                                   "probability: 1.0", "probability: 0.0");
+  const Campaign c = ParseCampaign(text, "mission_test.yaml", 1);
+  const std::string rows = rocketsim::scenarios::FlyCampaignRun(c, 0);
+  const auto r = Rows(c, rows);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].at("flown"), "1");
+  EXPECT_EQ(r[0].at("mission_success"), "1");
+  EXPECT_EQ(r[1].at("flown"), "0");
+  for (const char* k : {"inserted", "insertion_by", "perigee_err_m", "mission_success"}) EXPECT_EQ(r[1].at(k), "") << k;
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "mission_runs.csv").string();
+  std::ofstream(path) << rocketsim::scenarios::CampaignRunsHeader(c) << "\n" << rows;
+  const nlohmann::json sum = rocketsim::scenarios::SummarizeCampaign(c, path);
+  EXPECT_EQ(sum["fly"], "ls");
+  EXPECT_DOUBLE_EQ(sum["mission_tolerances"]["perigee_alt_m"].get<double>(), 5000.0);
+  const auto& ls = sum["configurations"][0];
+  EXPECT_EQ(ls["mission"]["success"]["k"], 1);
+  EXPECT_EQ(ls["mission"]["success_fault_free_runs"]["n"], 1);
+  EXPECT_EQ(ls["mission"]["insertion_errors"]["perigee_alt_m"]["n"], 1);
+  EXPECT_NEAR(ls["mission"]["insertion_errors"]["perigee_alt_m"]["max_abs"].get<double>(),
+              std::fabs(std::stod(r[0].at("perigee_err_m"))), 1e-9);
+  EXPECT_TRUE(sum["configurations"][1]["mission"].is_null());
+  const std::string table = rocketsim::scenarios::CampaignTable(sum);
+  EXPECT_NE(table.find("mission outcome"), std::string::npos) << table;
+  std::filesystem::remove(path);
 }
 
 }  // namespace
