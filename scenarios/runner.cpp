@@ -245,7 +245,7 @@ std::string Digest(const json& s) {
     const std::string detail = e["detail"].get<std::string>();
     std::snprintf(line, sizeof line, "%s%s%s at %.2f s", type.c_str(), detail.empty() ? "" : " ", detail.c_str(),
                   e["t_s"].get<double>());
-    if (type == "ignition" || type == "burnout" || type == "separation" || type == "apogee") {
+    if (type == "ignition" || type == "cutoff" || type == "burnout" || type == "separation" || type == "apogee") {
       staging += (staging.empty() ? "" : ", ") + std::string(line);
     } else if (type.rfind("fdi_", 0) == 0 || type.rfind("fault_", 0) == 0) {
       fdi += "    " + std::string(line) + "\n";
@@ -253,6 +253,28 @@ std::string Digest(const json& s) {
   }
   if (!staging.empty()) d += "  events: " + staging + "\n";
   if (!fdi.empty()) d += "  faults and FDI:\n" + fdi;
+  if (s.contains("orbit") && !s["orbit"].is_null()) {
+    const json& o = s["orbit"];
+    if (o["insertion"].is_null()) {
+      d += "  orbit: the guided stage's thrust had not ended\n";
+    } else {
+      const json& i = o["insertion"];
+      const json& t = i["truth"];
+      const json& e = i["errors"];
+      char apo[64] = "unbound";
+      if (!t["apogee_alt_m"].is_null()) {
+        std::snprintf(apo, sizeof apo, "%.2f km (%+.0f m)", t["apogee_alt_m"].get<double>() / 1e3,
+                      e["apogee_alt_m"].get<double>());
+      }
+      std::snprintf(line, sizeof line,
+                    "  orbit at the end of thrust (%.2f s, %s): perigee %.2f km (%+.0f m), apogee %s, "
+                    "inclination %.4f deg (%+.4f); %.0f kg of propellant left (%.0f m/s)\n",
+                    i["t_s"].get<double>(), i["by"].get<std::string>().c_str(), t["perigee_alt_m"].get<double>() / 1e3,
+                    e["perigee_alt_m"].get<double>(), apo, t["i_deg"].get<double>(), e["inclination_deg"].get<double>(),
+                    i["propellant_left_kg"].get<double>(), i["margin_dv_m_s"].get<double>());
+      d += line;
+    }
+  }
   if (s.contains("navigation")) {
     const json& e = s["navigation"]["end_error"];
     std::snprintf(line, sizeof line, "  navigation error at the end: %.2f m, %.4f m/s, %.5f deg\n",

@@ -386,9 +386,19 @@ TEST_F(Cli, RunPrintsADigestUnlessQuiet) {
   EXPECT_NE(r.out.find("fault_start accel 1 step at 30.00 s"), std::string::npos) << Describe(r);
   EXPECT_NE(r.out.find("fdi_isolation accel sensor 1 at 30.00 s"), std::string::npos) << Describe(r);
   EXPECT_NE(r.out.find("  navigation error at the end: "), std::string::npos) << Describe(r);
+  EXPECT_EQ(r.out.find("  orbit"), std::string::npos) << Describe(r);  // no orbit guidance
   const Result q = Run("run paper_accel_step --set duration_s=2 --set fdi.csv=false --out q --quiet");
   ASSERT_EQ(q.status, 0) << Describe(q);
   EXPECT_EQ(Lines(q.out).size(), 1u) << Describe(q);
+  // With orbit guidance: the cut-off among the events, and the orbit at the end of thrust.
+  const Result o = Run("run orbit_insertion --set duration_s=370 --outputs events --out o");
+  ASSERT_EQ(o.status, 0) << Describe(o);
+  EXPECT_NE(o.out.find(", cutoff stage2 at "), std::string::npos) << Describe(o);
+  EXPECT_NE(o.out.find("  orbit at the end of thrust ("), std::string::npos) << Describe(o);
+  EXPECT_NE(o.out.find(" s, guidance): perigee "), std::string::npos) << Describe(o);
+  const Result early = Run("run orbit_insertion --set duration_s=200 --outputs events --out e");
+  ASSERT_EQ(early.status, 0) << Describe(early);
+  EXPECT_NE(early.out.find("  orbit: the guided stage's thrust had not ended"), std::string::npos) << Describe(early);
 }
 
 // A file with base: and no name of its own is named after itself, so it does not write into
