@@ -1,5 +1,6 @@
 #include "scenarios/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -271,7 +272,7 @@ std::string Digest(const json& s) {
                     "inclination %.4f deg (%+.4f); %.0f kg of propellant left (%.0f m/s)\n",
                     i["t_s"].get<double>(), i["by"].get<std::string>().c_str(), t["perigee_alt_m"].get<double>() / 1e3,
                     e["perigee_alt_m"].get<double>(), apo, t["i_deg"].get<double>(), e["inclination_deg"].get<double>(),
-                    i["propellant_left_kg"].get<double>(), i["margin_dv_m_s"].get<double>());
+                    std::max(0.0, i["propellant_left_kg"].get<double>()), std::max(0.0, i["margin_dv_m_s"].get<double>()));
       d += line;
     }
   }
