@@ -519,15 +519,6 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
 
 namespace {
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
 json Rate(long k, long n) { return RateJson(k, n); }
 
 }  // namespace
@@ -535,6 +526,15 @@ json Rate(long k, long n) { return RateJson(k, n); }
 json RateJson(long k, long n) {
   const auto w = montecarlo::WilsonInterval(k, n);
   return {{"k", k}, {"n", n}, {"rate", n > 0 ? json(w.rate) : json(nullptr)}, {"ci95", {w.lo, w.hi}}};
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
 }
 
 std::string CsvNumber(double v) {
@@ -550,7 +550,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   std::string line;
   std::getline(in, line);
   if (line != CampaignRunsHeader(c)) throw std::runtime_error(runs_csv_path + ": unexpected header");
-  std::vector<std::string> head = SplitCsv(line);
+  std::vector<std::string> head = SplitCsvLine(line);
   std::map<std::string, int> col;
   for (std::size_t i = 0; i < head.size(); ++i) col[head[i]] = static_cast<int>(i);
   struct Acc {
@@ -569,7 +569,7 @@ json SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
   std::set<long> run_ids;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const auto v = SplitCsv(line);
+    const auto v = SplitCsvLine(line);
     if (v.size() != head.size()) throw std::runtime_error(runs_csv_path + ": malformed row: " + line);
     auto get = [&](const char* k) -> const std::string& { return v[static_cast<std::size_t>(col.at(k))]; };
     run_ids.insert(std::stol(get("run")));

@@ -151,5 +151,8 @@ std::string CampaignTable(const nlohmann::json& summary);
 nlohmann::json RateJson(long k, long n);
 // A number as runs.csv writes it: shortest round-trip form, "" for NaN.
 std::string CsvNumber(double v);
+// The cells of one runs.csv line (no quoting: no cell holds a comma); a trailing comma is a
+// last, empty cell.
+std::vector<std::string> SplitCsvLine(const std::string& line);
 
 }  // namespace rocketsim::scenarios

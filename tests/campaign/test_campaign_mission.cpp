@@ -57,14 +57,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 // runs.csv rows of a run as maps column -> cell.
 std::vector<std::map<std::string, std::string>> Rows(const Campaign& c, const std::string& rows) {
-  auto split = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::string cell;
-    std::istringstream in(line);
-    while (std::getline(in, cell, ',')) out.push_back(cell);
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
-  };
+  const auto split = rocketsim::scenarios::SplitCsvLine;
   const auto head = split(rocketsim::scenarios::CampaignRunsHeader(c));
   std::vector<std::map<std::string, std::string>> out;
   std::istringstream in(rows);

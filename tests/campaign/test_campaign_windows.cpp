@@ -65,14 +65,7 @@ int RunCli(const std::string& args, const std::string& log = "/dev/null") {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
+std::vector<std::string> Split(const std::string& line) { return rocketsim::scenarios::SplitCsvLine(line); }
 
 // A CSV (comment lines skipped) as rows of column name -> text.
 std::vector<std::map<std::string, std::string>> ReadCsv(const std::string& text) {
