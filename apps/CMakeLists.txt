@@ -3,7 +3,7 @@ set(_scripts kPlotScript plot_run kCompareScript compare_runs kMonteCarloPlotScr
 set(_embedded "")
 while(_scripts)
   list(POP_FRONT _scripts _symbol _name)
-  rocketsim_embed_text(${_symbol} ${PROJECT_SOURCE_DIR}/output/plots/${_name}.py
+  rocketsim_embed_text(${_symbol} ${PROJECT_SOURCE_DIR}/plots/${_name}.py
                        ${CMAKE_CURRENT_BINARY_DIR}/embedded_${_name}.cpp)
   list(APPEND _embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_${_name}.cpp)
 endwhile()
@@ -21,6 +21,6 @@ target_compile_definitions(rocketsim PRIVATE ROCKETSIM_VERSION="${PROJECT_VERSIO
 # embeds both; the installed copies are for reading and for running the scripts directly).
 include(GNUInstallDirs)
 install(TARGETS rocketsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/output/plots/plot_run.py ${PROJECT_SOURCE_DIR}/output/plots/compare_runs.py
-              ${PROJECT_SOURCE_DIR}/output/plots/plot_montecarlo.py
+install(FILES ${PROJECT_SOURCE_DIR}/plots/plot_run.py ${PROJECT_SOURCE_DIR}/plots/compare_runs.py
+              ${PROJECT_SOURCE_DIR}/plots/plot_montecarlo.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rocketsim/plots)

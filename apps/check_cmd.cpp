@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "dynamics/truth_simulation.h"
-#include "scenarios/campaign.h"
+#include "montecarlo/campaign.h"
+#include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_draw.h"
 #include "scenarios/key_reference.h"
 #include "scenarios/warnings.h"
 #include "scenarios/yaml_reader.h"
@@ -15,7 +17,7 @@ namespace {
 constexpr int kExitInput = 2;
 }
 
-void PrintWarnings(const scenarios::Scenario& s) {
+void PrintWarnings(const flight::Scenario& s) {
   for (const auto& w : scenarios::ScenarioWarnings(s)) {
     std::cerr << "rocketsim: warning: " << s.source << ": key '" << w.key << "': " << w.message << "\n";
   }
@@ -23,11 +25,11 @@ void PrintWarnings(const scenarios::Scenario& s) {
 
 int Check(const std::string& path_or_name, const std::vector<std::string>& sets, bool print) {
   try {
-    if (scenarios::IsCampaign(path_or_name)) {
+    if (montecarlo::IsCampaign(path_or_name)) {
       if (print) throw scenarios::InputError(path_or_name, 0, "", "--print prints a scenario; this is a campaign");
-      const auto c = scenarios::LoadCampaign(path_or_name, 0, sets);
+      const auto c = montecarlo::LoadCampaign(path_or_name, 0, sets);
       // A campaign often cuts its flights short on purpose: no burn-after-the-end warning.
-      const auto run0 = scenarios::CampaignRunScenario(c, 0);
+      const auto run0 = montecarlo::CampaignRunScenario(c, 0);
       for (const auto& w : scenarios::ScenarioWarnings(run0)) {
         if (w.key.rfind("vehicle.stages", 0) == 0) continue;
         std::cerr << "rocketsim: warning: " << c.file << " (its scenario " << run0.source << "): key '" << w.key

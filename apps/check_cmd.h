@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::apps {
 
 // "rocketsim: warning: FILE: key 'K': message" on stderr for each of the scenario's warnings.
-void PrintWarnings(const scenarios::Scenario& s);
+void PrintWarnings(const flight::Scenario& s);
 
 // Exit status: 0 valid (warnings do not change it), 2 invalid.
 int Check(const std::string& path_or_name, const std::vector<std::string>& sets, bool print);

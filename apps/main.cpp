@@ -22,14 +22,16 @@
 #include <vector>
 
 #include "output/writers.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "flight/runner.h"
+#include "scenarios/loader.h"
 #include "apps/check_cmd.h"
 #include "apps/fdi_cmd.h"
 #include "apps/montecarlo_cmd.h"
 #include "apps/python_scripts.h"
 #include "apps/stop_signals.h"
-#include "scenarios/campaign.h"
+#include "montecarlo/campaign.h"
+#include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_draw.h"
 #include "scenarios/yaml_reader.h"
 
 namespace {
@@ -38,7 +40,7 @@ constexpr const char* kDefaultScenario = "paper_accel_step";
 constexpr int kExitInput = 2;
 constexpr int kExitRuntime = 3;
 
-rocketsim::scenarios::Scenario Load(const std::string& path, const std::vector<std::string>& sets,
+rocketsim::flight::Scenario Load(const std::string& path, const std::vector<std::string>& sets,
                                     long long seed) {
   auto s = rocketsim::scenarios::LoadScenarioFile(path, sets);
   if (seed >= 0) s.seed = static_cast<std::uint64_t>(seed);
@@ -201,7 +203,7 @@ int main(int argc, char** argv) {
   }
 
   // run
-  rocketsim::scenarios::Scenario s;
+  rocketsim::flight::Scenario s;
   try {
     if (!run_campaign.empty()) {
       if (run_index < 0) throw InputError(run_campaign, 0, "", "--campaign needs --index");
@@ -210,7 +212,7 @@ int main(int argc, char** argv) {
       // (after the campaign's own set:, so that --set still decides).
       std::vector<std::string> all_files = {"fdi.csv=true", "output.kml=true"};
       all_files.insert(all_files.end(), sets.begin(), sets.end());
-      const auto c = rocketsim::scenarios::LoadCampaign(run_campaign, 0, all_files);
+      const auto c = rocketsim::montecarlo::LoadCampaign(run_campaign, 0, all_files);
       if (run_index >= c.runs) {
         throw InputError(run_campaign, 0, "runs", "--index " + std::to_string(run_index) + " is beyond the campaign's " +
                                                       std::to_string(c.runs) + " runs");
@@ -222,7 +224,7 @@ int main(int argc, char** argv) {
       if (!run_config.empty() && config < 0) {
         throw InputError(run_campaign, 0, "configurations", "--config '" + run_config + "' names none of its configurations");
       }
-      s = rocketsim::scenarios::CampaignRunScenario(c, run_index, nullptr, config);
+      s = rocketsim::montecarlo::CampaignRunScenario(c, run_index, nullptr, config);
     } else {
       s = Load(scenario, sets, seed);
     }
@@ -240,13 +242,13 @@ int main(int argc, char** argv) {
   }
   rocketsim::apps::PrintWarnings(s);
   if (out_dir.empty()) out_dir = "runs/" + s.name;
-  rocketsim::scenarios::RunOptions opt;
+  rocketsim::flight::RunOptions opt;
   opt.out_dir = out_dir;
   opt.progress = isatty(fileno(stderr)) != 0;
   rocketsim::apps::InstallStopHandlers();
   opt.stop = &rocketsim::apps::StopRequested();
   try {
-    const auto r = rocketsim::scenarios::RunScenario(s, opt);
+    const auto r = rocketsim::flight::RunScenario(s, opt);
     if (r.interrupted) {
       std::cerr << "rocketsim: interrupted at t = " << r.sim_time_s << " s (outputs kept in " << out_dir
                 << ", summary.json status \"interrupted\")\n";

@@ -20,7 +20,10 @@
 #include "montecarlo/mpi_runner.h"
 #include "montecarlo/runs_file.h"
 #include "output/writers.h"
-#include "scenarios/campaign.h"
+#include "montecarlo/campaign.h"
+#include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_run.h"
+#include "montecarlo/campaign_summary.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::apps {
@@ -76,10 +79,10 @@ namespace {
 int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   namespace fs = std::filesystem;
   const bool root = mpi.IsRoot();
-  scenarios::Campaign c;
+  montecarlo::Campaign c;
   std::string error;
   try {
-    c = scenarios::LoadCampaign(o.campaign, o.runs);
+    c = montecarlo::LoadCampaign(o.campaign, o.runs);
   } catch (const scenarios::InputError& e) {
     error = e.what();
   } catch (const std::invalid_argument& e) {
@@ -102,7 +105,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     const fs::path id_path = fs::path(dir) / "campaign.json";
     nlohmann::json identity;
     try {
-      identity = scenarios::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
+      identity = montecarlo::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
     } catch (const std::exception& e) {
       error = e.what();
       status = 2;
@@ -124,7 +127,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
         error = dir + " has runs.csv but no readable campaign.json (made by an older rocketsim, or not a campaign "
                       "directory): cannot tell which campaign it holds, so it is not resumed (nothing was changed)";
         status = 2;
-      } else if (const auto diffs = scenarios::IdentityDifferences(was, identity); !diffs.empty()) {
+      } else if (const auto diffs = montecarlo::IdentityDifferences(was, identity); !diffs.empty()) {
         error = dir + " holds another campaign, or this one with other settings, so it is not resumed (nothing was "
                       "changed); it differs at:";
         for (const auto& d : diffs) error += "\n  " + d;
@@ -135,7 +138,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
       try {
         output::CreateDirectories(dir);
         if (!have_runs) output::WriteJsonFile(id_path.string(), identity);
-        done = montecarlo::PrepareRunsFile(runs_csv, scenarios::CampaignRunsHeader(c), static_cast<int>(c.configs.size()));
+        done = montecarlo::PrepareRunsFile(runs_csv, montecarlo::CampaignRunsHeader(c), static_cast<int>(c.configs.size()));
       } catch (const std::exception& e) {
         error = e.what();
         status = o.resume ? 2 : 3;
@@ -181,7 +184,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   InstallStopHandlers();
   try {
     montecarlo::RunIndicesDistributed(
-        mpi, todo, o.jobs, [&](long i) { return scenarios::FlyCampaignRun(c, i); },
+        mpi, todo, o.jobs, [&](long i) { return montecarlo::FlyCampaignRun(c, i); },
         [&](long, const std::string& rows) {
           out << rows;
           out.flush();
@@ -200,9 +203,9 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   if (!root) return 0;
   out.close();
   try {
-    const nlohmann::json summary = scenarios::SummarizeCampaign(c, runs_csv.string());
+    const nlohmann::json summary = montecarlo::SummarizeCampaign(c, runs_csv.string());
     output::WriteJsonFile((fs::path(dir) / "summary.json").string(), summary);
-    std::cout << scenarios::CampaignTable(summary);
+    std::cout << montecarlo::CampaignTable(summary);
     std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
     if (StopRequested().load()) {
       std::cerr << "rocketsim: interrupted after " << summary["runs_completed"].get<long>() << " of " << c.runs

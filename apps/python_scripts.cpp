@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <iostream>
 
-extern const char* const kPlotScript;  // output/plots/plot_run.py, embedded at build time
-extern const char* const kCompareScript;  // output/plots/compare_runs.py, embedded at build time
-extern const char* const kMonteCarloPlotScript;  // output/plots/plot_montecarlo.py, embedded
+extern const char* const kPlotScript;  // plots/plot_run.py, embedded at build time
+extern const char* const kCompareScript;  // plots/compare_runs.py, embedded at build time
+extern const char* const kMonteCarloPlotScript;  // plots/plot_montecarlo.py, embedded
 
 namespace rocketsim::apps {
 

@@ -1,4 +1,4 @@
-// `rocketsim plot` and `rocketsim compare`: the embedded plot scripts (output/plots/*.py),
+// `rocketsim plot` and `rocketsim compare`: the embedded plot scripts (plots/*.py),
 // run with PythonInterpreter().
 #pragma once
 

@@ -13,8 +13,9 @@
 #include <vector>
 
 #include "dynamics/truth_simulation.h"
-#include "scenarios/campaign.h"
-#include "scenarios/scenario.h"
+#include "montecarlo/campaign.h"
+#include "montecarlo/campaign_file.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -40,9 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     if (mode == 2) {
-      (void)rocketsim::scenarios::ParseCampaign(text, "fuzz_campaign.yaml");
+      (void)rocketsim::montecarlo::ParseCampaign(text, "fuzz_campaign.yaml");
     } else {
-      const rocketsim::scenarios::Scenario s = rocketsim::scenarios::LoadScenario(text, "fuzz.yaml", sets);
+      const rocketsim::flight::Scenario s = rocketsim::scenarios::LoadScenario(text, "fuzz.yaml", sets);
       try {
         rocketsim::dynamics::TruthSimulation probe(s.truth);
       } catch (const std::exception&) {  // NOLINT(bugprone-empty-catch): exit 2 in `check`

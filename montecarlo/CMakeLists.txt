@@ -1,12 +1,20 @@
-# Generic Monte Carlo building blocks: statistics (binomial intervals, percentiles, histograms,
-# ROC), a deterministic parallel executor, resume support for a streamed runs.csv and the
-# optional MPI layer that spreads the runs over `mpirun -np K` ranks.
+# Monte Carlo campaigns (the campaign file, per-run draws, the runs' rows, per-sample windows,
+# mission scoring, the summary) beside their engine: statistics (binomial intervals,
+# percentiles, histograms, ROC), a deterministic parallel executor, resume support for a
+# streamed runs.csv and the optional MPI layer that spreads the runs over `mpirun -np K` ranks.
 add_library(rocketsim_montecarlo STATIC
+  campaign_file.cpp
+  campaign_draw.cpp
+  campaign_run.cpp
+  campaign_summary.cpp
+  campaign_mission.cpp
+  campaign_windows.cpp
   stats.cpp
   executor.cpp
   runs_file.cpp
   mpi_runner.cpp)
 target_include_directories(rocketsim_montecarlo PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rocketsim_montecarlo PUBLIC rocketsim_flight rocketsim_scenarios)
 target_link_libraries(rocketsim_montecarlo PRIVATE Boost::headers)
 
 # MPI (Debian: libopenmpi-dev openmpi-bin). Only the C API is used, from C++. FindMPI's C

@@ -1,5 +1,5 @@
-# Output writers (CSV, events, KML, JSON). The plot scripts in plots/ are embedded into the
-# command line by apps/CMakeLists.txt.
+# Output writers (CSV, events, KML, JSON, run ids). The plot scripts (top-level plots/) are
+# embedded into the command line by apps/CMakeLists.txt.
 add_library(rocketsim_output STATIC
   csv_writer.cpp
   writers.cpp

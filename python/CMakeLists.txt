@@ -3,7 +3,7 @@
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import rocketsim"
 set(_pkg ${PROJECT_BINARY_DIR}/python/rocketsim)
 pybind11_add_module(_rocketsim rocketsim_module.cpp)
-target_link_libraries(_rocketsim PRIVATE rocketsim_scenarios)
+target_link_libraries(_rocketsim PRIVATE rocketsim_montecarlo)
 target_include_directories(_rocketsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_rocketsim PRIVATE rocketsim_montecarlo)
 # The program string of campaign.json, as the command line writes it (so that either can

@@ -20,11 +20,14 @@
 #include "montecarlo/executor.h"
 #include "montecarlo/runs_file.h"
 #include "output/writers.h"
-#include "scenarios/campaign.h"
-#include "scenarios/closed_loop.h"
-#include "scenarios/fdi_monitor.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "montecarlo/campaign.h"
+#include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_run.h"
+#include "montecarlo/campaign_summary.h"
+#include "flight/closed_loop.h"
+#include "flight/fdi_monitor.h"
+#include "flight/runner.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 #ifndef ROCKETSIM_VERSION
@@ -35,7 +38,7 @@
 #endif
 
 namespace py = pybind11;
-using rocketsim::scenarios::Scenario;
+using rocketsim::flight::Scenario;
 
 namespace {
 
@@ -75,15 +78,15 @@ std::shared_ptr<Scenario> Load(const std::string& path_or_name, const std::vecto
 py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string& out_dir, long long seed) {
   Scenario s = *scenario;
   if (seed >= 0) s.seed = static_cast<std::uint64_t>(seed);
-  rocketsim::scenarios::RunTables tables;
-  rocketsim::scenarios::RunOptions opt;
+  rocketsim::flight::RunTables tables;
+  rocketsim::flight::RunOptions opt;
   opt.write_files = !out_dir.empty();
   opt.out_dir = out_dir;
   opt.tables = &tables;
-  rocketsim::scenarios::RunResult r;
+  rocketsim::flight::RunResult r;
   {
     py::gil_scoped_release release;
-    r = rocketsim::scenarios::RunScenario(s, opt);
+    r = rocketsim::flight::RunScenario(s, opt);
   }
   py::dict t;
   t["trajectory"] = Columns(tables.trajectory);
@@ -103,7 +106,7 @@ py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string
 // text, campaign table text).
 py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std::string& out_dir, py::object progress) {
   namespace fs = std::filesystem;
-  const rocketsim::scenarios::Campaign c = rocketsim::scenarios::LoadCampaign(campaign, runs);
+  const rocketsim::montecarlo::Campaign c = rocketsim::montecarlo::LoadCampaign(campaign, runs);
   const fs::path dir(out_dir);
   const fs::path runs_csv = dir / "runs.csv";
   if (fs::exists(runs_csv)) {
@@ -112,8 +115,8 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
   rocketsim::output::CreateDirectories(dir.string());
   rocketsim::output::WriteJsonFile(
       (dir / "campaign.json").string(),
-      rocketsim::scenarios::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
-  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::scenarios::CampaignRunsHeader(c),
+      rocketsim::montecarlo::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
+  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::montecarlo::CampaignRunsHeader(c),
                                          static_cast<int>(c.configs.size()));
   std::ofstream out(runs_csv, std::ios::app | std::ios::binary);
   if (!out) throw std::runtime_error("cannot append to " + runs_csv.string());
@@ -128,7 +131,7 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
     std::thread worker([&] {
       try {
         rocketsim::montecarlo::RunIndices(
-            todo, jobs, [&](long i) { return rocketsim::scenarios::FlyCampaignRun(c, i); },
+            todo, jobs, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
             [&](long, const std::string& rows) {
               out << rows;
               out.flush();
@@ -161,12 +164,12 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
   }
   out.close();
   if (failure) std::rethrow_exception(failure);
-  const nlohmann::json summary = rocketsim::scenarios::SummarizeCampaign(c, runs_csv.string());
+  const nlohmann::json summary = rocketsim::montecarlo::SummarizeCampaign(c, runs_csv.string());
   rocketsim::output::WriteJsonFile((dir / "summary.json").string(), summary);
   if (python_error) throw std::move(*python_error);
   if (!progress.is_none()) progress(done.load(), c.runs);
   return py::make_tuple(summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-                        rocketsim::scenarios::CampaignTable(summary));
+                        rocketsim::montecarlo::CampaignTable(summary));
 }
 
 // The closed loop one tick at a time (rocketsim.Flight).
@@ -233,7 +236,7 @@ class Flight {
   }
 
   py::object Fdi(const std::string& channel) const {
-    const rocketsim::scenarios::FdiMonitor* m = channel == "gyro"    ? loop_.fdi_gyro()
+    const rocketsim::flight::FdiMonitor* m = channel == "gyro"    ? loop_.fdi_gyro()
                                                 : channel == "accel" ? loop_.fdi_accel()
                                                                      : nullptr;
     if (channel != "gyro" && channel != "accel") throw py::value_error("channel must be 'gyro' or 'accel'");
@@ -311,7 +314,7 @@ class Flight {
 
  private:
   std::shared_ptr<const Scenario> s_;
-  rocketsim::scenarios::ClosedLoop loop_;
+  rocketsim::flight::ClosedLoop loop_;
   std::vector<rocketsim::dynamics::SimEvent> events_;
 };
 

@@ -66,7 +66,7 @@ void RefuseFlightRegressors(ReplayConfig* c, const YAML::Node& root) {
 
 ReplayConfig FromScenario(const std::string& path_or_name, const std::vector<std::string>& overrides,
                           const YAML::Node& own_root) {
-  const scenarios::Scenario s = scenarios::LoadScenarioFile(path_or_name, overrides);
+  const flight::Scenario s = scenarios::LoadScenarioFile(path_or_name, overrides);
   ReplayConfig c;
   c.name = s.name;
   c.file = s.source;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::replay {
 
@@ -27,7 +27,7 @@ struct ReplayConfig {
   bool from_scenario = false;
   SampleForm samples = SampleForm::Rate;
   sensors::ImuConfig imu;   // rate_hz, axes, R_BC, error parameters, faults known in the data
-  scenarios::Scenario::FdiChannelSpec gyro, accel;  // enabled: replayed
+  flight::Scenario::FdiChannelSpec gyro, accel;  // enabled: replayed
   bool fdi_csv = true;      // write fdi_<channel>.csv
 };
 

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "output/writers.h"
-#include "scenarios/closed_loop.h"
-#include "scenarios/fdi_monitor.h"
-#include "scenarios/runner.h"
+#include "flight/closed_loop.h"
+#include "flight/fdi_monitor.h"
+#include "flight/runner.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::replay {
@@ -92,7 +92,7 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
   struct Channel {
     sensors::SensorKind kind;
     const ChannelData* data;
-    std::unique_ptr<scenarios::FdiMonitor> monitor;
+    std::unique_ptr<flight::FdiMonitor> monitor;
     Timeline timeline;
   };
   std::vector<Channel> channels;
@@ -102,8 +102,8 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
     if (!spec.enabled) continue;
     const std::string name = sensors::ToString(kind);
     channels.push_back({kind, gyro ? &d.gyro : &d.accel,
-                        std::make_unique<scenarios::FdiMonitor>(
-                            kind, scenarios::MakeChannelConfig(spec.config, kind, imu, c.imu), c.imu.faults,
+                        std::make_unique<flight::FdiMonitor>(
+                            kind, flight::MakeChannelConfig(spec.config, kind, imu, c.imu), c.imu.faults,
                             files && c.fdi_csv ? dir + "fdi_" + name + ".csv" : "", id_line),
                         {}});
   }
@@ -152,7 +152,7 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
                      {"fault_columns", {{"gyro", d.gyro.has_fault_columns}, {"accel", d.accel.has_fault_columns}}}};
   // The faults known to be in the data, where a run's summary has them (rocketsim plot
   // marks them).
-  summary["imu"] = {{"rate_hz", c.imu.rate_hz}, {"faults", scenarios::FaultListJson(c.imu.faults)}};
+  summary["imu"] = {{"rate_hz", c.imu.rate_hz}, {"faults", flight::FaultListJson(c.imu.faults)}};
   json faults = json::array(), fa = json::object(), fin = json::object(), timelines = json::object();
   for (const Channel& ch : channels) {
     const std::string name = sensors::ToString(ch.kind);

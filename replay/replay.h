@@ -1,7 +1,7 @@
 // An FDI replay: the FDI of one or both channels (parity, raw and compensated GLT,
 // isolation, reconfiguration; the compensation's regressor from least squares) run on
 // recorded samples instead of inside a flight. Each sample goes through the same channel
-// and monitor code as in a flight (scenarios::FdiMonitor), so a flight's imu.csv replayed
+// and monitor code as in a flight (flight::FdiMonitor), so a flight's imu.csv replayed
 // with its own scenario gives that flight's fdi_<channel>.csv rows and FDI events exactly.
 #pragma once
 

@@ -1,5 +1,5 @@
-# Scenarios: YAML loader and validator, shipped scenario files (embedded in the binary),
-# the closed-loop runner.
+# Scenarios: the shipped scenario and campaign files (embedded in the binary), and the YAML
+# loaders and validators that turn them into plain structs (flight::Scenario).
 set(ROCKETSIM_SHIPPED_SCENARIOS
   ascent_nominal
   ascent_boosters
@@ -42,7 +42,7 @@ file(WRITE ${_embed_cpp}.in
 #include <string>
 #include <utility>
 #include <vector>
-#include \"scenarios/scenario.h\"
+#include \"scenarios/loader.h\"
 namespace rocketsim::scenarios {
 namespace {
 const std::vector<std::pair<std::string, std::string>>& Table() {
@@ -82,19 +82,11 @@ add_library(rocketsim_scenarios STATIC
   vehicle_loader.cpp
   mass_table_loader.cpp
   aero_loader.cpp
-  runner.cpp
-  closed_loop.cpp
-  orbit_report.cpp
-  fdi_monitor.cpp
-  campaign.cpp
-  campaign_mission.cpp
-  campaign_windows.cpp
   warnings.cpp
   key_reference.cpp
   ${_embed_cpp})
 target_include_directories(rocketsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_dynamics rocketsim_gnc rocketsim_output
-                      rocketsim_sensors rocketsim_fdi rocketsim_montecarlo yaml-cpp)
+target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_flight yaml-cpp)
 target_link_libraries(rocketsim_scenarios PRIVATE Boost::boost)
 
 

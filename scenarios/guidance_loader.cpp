@@ -131,7 +131,7 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   return g;
 }
 
-void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae, Scenario* s) {
+void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae, flight::Scenario* s) {
   if (!s->guidance.orbit) return;
   gnc::OrbitGuidanceParams& op = *s->guidance.orbit;
   const Node o = root.Child("guidance").Child("orbit");

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {

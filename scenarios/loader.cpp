@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "scenarios/guidance_loader.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/section_readers.h"
 #include "scenarios/vehicle_loader.h"
 #include "sensors/geometry.h"
@@ -342,9 +342,9 @@ double EffectiveNoiseSigma(const sensors::SensorErrorParams& p, double rate_hz) 
 
 }  // namespace
 
-Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
+flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
                                          double tick_rate_hz) {
-  Scenario::FdiChannelSpec spec;
+  flight::Scenario::FdiChannelSpec spec;
   spec.enabled = n.BoolOr("enabled", true);
   fdi::ChannelConfig& c = spec.config;
   const bool has_pfa = n.Has("pfa"), has_thr = n.Has("threshold");
@@ -431,9 +431,9 @@ dynamics::Dispersions ReadDispersions(const Node& n) {
   return d;
 }
 
-void ReadNavigation(const Node& n, Scenario* s) {
+void ReadNavigation(const Node& n, flight::Scenario* s) {
   const std::string fb = n.ChoiceOr("feedback", "navigation", {"navigation", "truth"});
-  s->feedback = fb == "truth" ? Scenario::Feedback::Truth : Scenario::Feedback::Navigation;
+  s->feedback = fb == "truth" ? flight::Scenario::Feedback::Truth : flight::Scenario::Feedback::Navigation;
   if (auto a = n.OptionalChild("alignment")) {
     s->alignment.attitude_rad = a->Vector3Or("attitude_deg", Vec3::Zero()) * dynamics::kDegToRad;
     s->alignment.position_ned_m = a->Vector3Or("position_ned_m", Vec3::Zero());
@@ -528,17 +528,17 @@ YAML::Node ResolveDocument(const Node& root, const std::string& file, const std:
 }
 
 // output.files: exactly the files listed are written (summary.json always is).
-void ReadOutputFiles(const Node& o, Scenario* s) {
-  o.Declare("files", "list of: " + Join(OutputFileNames()), "each at most once; summary.json is always written");
+void ReadOutputFiles(const Node& o, flight::Scenario* s) {
+  o.Declare("files", "list of: " + Join(flight::OutputFileNames()), "each at most once; summary.json is always written");
   const Node list = o.Child("files");
-  if (!list.IsSequence()) list.Fail("must be a list of file kinds (" + Join(OutputFileNames()) + "), e.g. [trajectory, fdi]");
+  if (!list.IsSequence()) list.Fail("must be a list of file kinds (" + Join(flight::OutputFileNames()) + "), e.g. [trajectory, fdi]");
   std::set<std::string> chosen;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Node e = list.Element(i);
     const std::string name = e.IsScalar() ? e.raw().Scalar() : "";
     bool known = false;
-    for (const auto& k : OutputFileNames()) known = known || k == name;
-    if (!known) e.Fail("must be one of: " + Join(OutputFileNames()) + ", found '" + name + "'");
+    for (const auto& k : flight::OutputFileNames()) known = known || k == name;
+    if (!known) e.Fail("must be one of: " + Join(flight::OutputFileNames()) + ", found '" + name + "'");
     if (!chosen.insert(name).second) e.Fail("'" + name + "' is listed twice");
   }
   s->output.trajectory = chosen.count("trajectory") > 0;
@@ -551,13 +551,13 @@ void ReadOutputFiles(const Node& o, Scenario* s) {
   if (s->fdi_csv && !(s->fdi_gyro.enabled || s->fdi_accel.enabled)) list.Fail("lists fdi, but no FDI channel is enabled");
 }
 
-Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
+flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
                                const std::vector<std::string>& overrides) {
   Node root = Node::Parse(text, file);
   const YAML::Node raw = ResolveDocument(root, file, overrides);
   // Without base: and overrides the nodes are this file's own, with their lines.
   root = Node(raw, file, "");
-  Scenario s;
+  flight::Scenario s;
   s.source = file;
   {
     YAML::Emitter emit;
@@ -622,7 +622,7 @@ Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
     s.dispersions = ReadDispersions(*d);
     s.truth.vehicle = dynamics::ApplyDispersions(s.nominal_vehicle, s.dispersions);
   }
-  s.feedback = s.imu ? Scenario::Feedback::Navigation : Scenario::Feedback::Truth;
+  s.feedback = s.imu ? flight::Scenario::Feedback::Navigation : flight::Scenario::Feedback::Truth;
   if (auto nav = root.OptionalChild("navigation")) {
     if (!s.imu) nav->Fail("navigation needs an imu section (without one the flight software flies on truth)");
     ReadNavigation(*nav, &s);
@@ -659,7 +659,7 @@ sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConf
   return ReadFault(n, imu);
 }
 
-Scenario LoadScenario(const std::string& text, const std::string& file,
+flight::Scenario LoadScenario(const std::string& text, const std::string& file,
                       const std::vector<std::string>& overrides) {
   try {
     return LoadScenarioUnchecked(text, file, overrides);
@@ -688,7 +688,7 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
   return YamlToJson(ResolveDocument(root, file, overrides));
 }
 
-Scenario LoadScenarioFile(const std::string& path_or_name, const std::vector<std::string>& overrides) {
+flight::Scenario LoadScenarioFile(const std::string& path_or_name, const std::vector<std::string>& overrides) {
   // A regular file of that name wins; otherwise a shipped scenario (so a folder called
   // like a scenario, e.g. a previous run's output, does not shadow it).
   std::ifstream in;

@@ -3,7 +3,7 @@
 // configuration file as a scenario does, with the same rules and messages.
 #pragma once
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -17,7 +17,7 @@ enum class ImuSectionUse { Flight, Replay };
 sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use);
 
 // fdi.gyro (gyro true) or fdi.accel of a configuration whose IMU is `imu`.
-Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
+flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
                                          double tick_rate_hz);
 
 }  // namespace rocketsim::scenarios

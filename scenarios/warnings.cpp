@@ -35,7 +35,7 @@ double BurnDuration(const dynamics::EngineParams& e, double propellant_kg) {
   return used >= propellant_kg ? t : std::numeric_limits<double>::infinity();
 }
 
-void FaultWarnings(const Scenario& s, double t_end, std::vector<Warning>* out) {
+void FaultWarnings(const flight::Scenario& s, double t_end, std::vector<Warning>* out) {
   if (!s.imu) return;
   for (std::size_t i = 0; i < s.imu->faults.size(); ++i) {
     const auto& f = s.imu->faults[i];
@@ -50,7 +50,7 @@ void FaultWarnings(const Scenario& s, double t_end, std::vector<Warning>* out) {
   }
 }
 
-void PfaWarning(const Scenario& s, const Scenario::FdiChannelSpec& spec, const char* channel,
+void PfaWarning(const flight::Scenario& s, const flight::Scenario::FdiChannelSpec& spec, const char* channel,
                 std::vector<Warning>* out) {
   if (!spec.enabled || !s.imu) return;
   const fdi::ChannelConfig& c = spec.config;
@@ -75,7 +75,7 @@ void PfaWarning(const Scenario& s, const Scenario::FdiChannelSpec& spec, const c
   out->push_back({key, msg});
 }
 
-void OutputRateWarning(const Scenario& s, std::vector<Warning>* out) {
+void OutputRateWarning(const flight::Scenario& s, std::vector<Warning>* out) {
   if (!s.output.trajectory) return;
   const double rows = s.duration_s * s.output.trajectory_rate_hz;
   if (rows >= 10.0) return;
@@ -84,7 +84,7 @@ void OutputRateWarning(const Scenario& s, std::vector<Warning>* out) {
                       Num(s.duration_s) + " s flight: staging, manoeuvres and faults fall between rows (events.csv still has them)"});
 }
 
-void BurnWarning(const Scenario& s, double t_end, std::vector<Warning>* out) {
+void BurnWarning(const flight::Scenario& s, double t_end, std::vector<Warning>* out) {
   const auto& stages = s.truth.vehicle.stages;
   double prev_sep = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < stages.size(); ++i) {
@@ -121,7 +121,7 @@ double ExpectedFalseAlarms(double threshold, int dof, int m, int n, double n_sam
   return n_samples * p_alarm;
 }
 
-std::vector<Warning> ScenarioWarnings(const Scenario& s) {
+std::vector<Warning> ScenarioWarnings(const flight::Scenario& s) {
   std::vector<Warning> w;
   const double t_end = s.truth.initial.t0_s + s.duration_s;
   FaultWarnings(s, t_end, &w);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::scenarios {
 
@@ -24,7 +24,7 @@ struct Warning {
 // - a trajectory output interval so long that the flight has fewer than 10 rows (staging,
 //   manoeuvres and faults fall between them);
 // - a stage whose nominal burn (its propellant at its mass flow) ends after duration_s.
-std::vector<Warning> ScenarioWarnings(const Scenario& s);
+std::vector<Warning> ScenarioWarnings(const flight::Scenario& s);
 
 // Expected number of alarm decisions per flight on pure noise: n_samples times the
 // probability that at least m of n chi-square(dof) samples exceed the threshold (samples

@@ -15,8 +15,8 @@
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "flight/runner.h"
+#include "scenarios/loader.h"
 
 namespace {
 
@@ -25,15 +25,15 @@ using rocketsim::scenarios::LoadScenarioFile;
 // Flies scenario s once per benchmark iteration into a temporary directory and reports the
 // real-time factor (simulated seconds per wall second), the right-hand-side evaluations per
 // flight and the peak resident memory of the process.
-void FlyEachIteration(benchmark::State& state, const rocketsim::scenarios::Scenario& s,
+void FlyEachIteration(benchmark::State& state, const rocketsim::flight::Scenario& s,
                       const std::string& tag) {
   const std::string dir = (std::filesystem::temp_directory_path() / ("rocketsim_bench_" + tag)).string();
   double sim_s = 0.0;
   long rhs = 0;
   for (auto _ : state) {
-    rocketsim::scenarios::RunOptions opt;
+    rocketsim::flight::RunOptions opt;
     opt.out_dir = dir;
-    const auto r = rocketsim::scenarios::RunScenario(s, opt);
+    const auto r = rocketsim::flight::RunScenario(s, opt);
     if (!r.ok) state.SkipWithError(r.reason.c_str());
     sim_s += r.sim_time_s;
     rhs = r.rhs_evals;
@@ -89,7 +89,7 @@ void BM_AscentBoostersFlight(benchmark::State& state) {
   auto s = LoadScenarioFile("ascent_boosters");
   s.imu.reset();
   s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
-  s.feedback = rocketsim::scenarios::Scenario::Feedback::Truth;
+  s.feedback = rocketsim::flight::Scenario::Feedback::Truth;
   FlyEachIteration(state, s, "boosters");
 }
 BENCHMARK(BM_AscentBoostersFlight)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();

@@ -9,14 +9,14 @@
 #include "dynamics/truth_simulation.h"
 #include "gnc/navigation.h"
 #include "gnc/onboard_model.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace {
 
 using rocketsim::scenarios::LoadScenarioFile;
 
 struct MidFlight {
-  rocketsim::scenarios::Scenario s = LoadScenarioFile("ascent_nominal");
+  rocketsim::flight::Scenario s = LoadScenarioFile("ascent_nominal");
   rocketsim::dynamics::TruthSimulation sim{s.truth};
   rocketsim::dynamics::ModelOutputs out;
   MidFlight() {

@@ -16,12 +16,14 @@
 #include <vector>
 
 #include "montecarlo/executor.h"
-#include "scenarios/campaign.h"
+#include "montecarlo/campaign.h"
+#include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_run.h"
 
 namespace {
 
 void BM_FdiRatesCampaign(benchmark::State& state) {
-  const auto c = rocketsim::scenarios::LoadCampaign("fdi_rates");
+  const auto c = rocketsim::montecarlo::LoadCampaign("fdi_rates");
   const int jobs = static_cast<int>(state.range(0));
   std::vector<long> idx;
   for (long i = 0; i < 32; ++i) idx.push_back(i);
@@ -29,7 +31,7 @@ void BM_FdiRatesCampaign(benchmark::State& state) {
   std::size_t bytes = 0;
   for (auto _ : state) {
     rocketsim::montecarlo::RunIndices(
-        idx, jobs, [&](long i) { return rocketsim::scenarios::FlyCampaignRun(c, i); },
+        idx, jobs, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
         [&](long, const std::string& rows) { bytes += rows.size(); });
     runs += static_cast<long>(idx.size());
   }
@@ -40,17 +42,17 @@ void BM_FdiRatesCampaign(benchmark::State& state) {
 }
 BENCHMARK(BM_FdiRatesCampaign)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
-double FlyRunsSeconds(const rocketsim::scenarios::Campaign& c, const std::vector<long>& idx,
+double FlyRunsSeconds(const rocketsim::montecarlo::Campaign& c, const std::vector<long>& idx,
                       int jobs, std::size_t* bytes) {
   const auto t0 = std::chrono::steady_clock::now();
   rocketsim::montecarlo::RunIndices(
-      idx, jobs, [&](long i) { return rocketsim::scenarios::FlyCampaignRun(c, i); },
+      idx, jobs, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
       [&](long, const std::string& rows) { *bytes += rows.size(); });
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void BM_FdiRatesSpeedup(benchmark::State& state) {
-  const auto c = rocketsim::scenarios::LoadCampaign("fdi_rates");
+  const auto c = rocketsim::montecarlo::LoadCampaign("fdi_rates");
   std::vector<long> idx;
   for (long i = 0; i < 32; ++i) idx.push_back(i);
   std::size_t bytes = 0;

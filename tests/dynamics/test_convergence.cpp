@@ -35,10 +35,11 @@
 
 #include "dynamics/math.h"
 #include "nesc_csv.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "flight/runner.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::flight;
 namespace {
 
 using nlohmann::json;

@@ -17,9 +17,10 @@
 
 #include <gtest/gtest.h>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::flight;
 namespace {
 
 TEST(DynamicsEvents, NoSpuriousImpactAtLiftOffFromAPadAtGroundAltitude) {

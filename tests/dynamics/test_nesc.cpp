@@ -36,7 +36,7 @@
 
 #include "dynamics/truth_simulation.h"
 #include "nesc_csv.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::dynamics {
 namespace {
@@ -113,7 +113,7 @@ std::vector<Column> AirDataColumns() {
 
 // Flies the shipped scenario and returns the outputs at t = k * kDt, k = 0..kSteps.
 std::vector<ModelOutputs> Fly(const std::string& scenario) {
-  const scenarios::Scenario s = scenarios::LoadScenarioFile(scenario);
+  const flight::Scenario s = scenarios::LoadScenarioFile(scenario);
   TruthSimulation sim(s.truth);
   std::vector<ModelOutputs> out(kSteps + 1);
   std::vector<SimEvent> events;

@@ -10,7 +10,7 @@
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::dynamics {
 namespace {

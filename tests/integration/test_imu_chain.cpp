@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "flight/runner.h"
+#include "scenarios/loader.h"
 #include "sensors/geometry.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rocketsim::scenarios::LoadScenarioFile;
-using rocketsim::scenarios::RunScenario;
+using rocketsim::flight::RunScenario;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -47,7 +47,7 @@ std::string RunFlight(const std::vector<std::string>& sets, const std::string& t
   const std::string dir = (fs::temp_directory_path() / ("rocketsim_imu_chain_" + tag)).string();
   fs::remove_all(dir);
   auto s = LoadScenarioFile("ascent_nominal", sets);
-  rocketsim::scenarios::RunOptions o;
+  rocketsim::flight::RunOptions o;
   o.out_dir = dir;
   const auto r = RunScenario(s, o);
   EXPECT_TRUE(r.ok) << r.reason;

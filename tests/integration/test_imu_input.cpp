@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace {

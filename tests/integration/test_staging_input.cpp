@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/vehicle.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace {

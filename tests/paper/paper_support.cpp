@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "dynamics/truth_simulation.h"
-#include "scenarios/closed_loop.h"
-#include "scenarios/runner.h"
+#include "flight/closed_loop.h"
+#include "flight/runner.h"
 #include "sensors/random.h"
 
 namespace rocketsim::paper {
@@ -65,10 +65,10 @@ Flight RunFlight(const std::string& scenario, const std::vector<std::string>& ov
   fs::remove_all(f.dir);
   std::vector<std::string> sets = overrides;
   sets.push_back("output.kml=false");
-  const scenarios::Scenario s = scenarios::LoadScenarioFile(scenario, sets);
-  scenarios::RunOptions o;
+  const flight::Scenario s = scenarios::LoadScenarioFile(scenario, sets);
+  flight::RunOptions o;
   o.out_dir = f.dir;
-  const scenarios::RunResult r = scenarios::RunScenario(s, o);
+  const flight::RunResult r = flight::RunScenario(s, o);
   EXPECT_TRUE(r.ok) << scenario << ": " << r.reason;
   std::ifstream js(f.dir + "/summary.json");
   f.summary = nlohmann::json::parse(js);
@@ -114,7 +114,7 @@ std::vector<double> BlockMeans(const std::vector<double>& v, std::size_t width) 
 
 fdi::ChannelConfig FilledConfig(const fdi::ChannelConfig& spec, sensors::SensorKind kind,
                                 const sensors::Imu& imu, const sensors::ImuConfig& imu_config) {
-  return scenarios::MakeChannelConfig(spec, kind, imu, imu_config);
+  return flight::MakeChannelConfig(spec, kind, imu, imu_config);
 }
 
 namespace {
@@ -141,16 +141,16 @@ fdi::VecN TrueB1(const fdi::Channel& ch, const sensors::Imu& imu, sensors::Senso
   return ch.V() * TrustedEntries(ch, imu.errors(kind).bias);
 }
 
-long FlyWhiteBox(const scenarios::Scenario& s, std::vector<ProbeImu>* probes) {
+long FlyWhiteBox(const flight::Scenario& s, std::vector<ProbeImu>* probes) {
   // The flight's own closed loop (the same tick as the runner's), without its IMU and so
   // flown on truth (the runner's flight on navigation differs by the navigation errors
   // only): the probe IMUs sample the same truth with their own configurations.
-  scenarios::Scenario flight = s;
+  flight::Scenario flight = s;
   flight.imu.reset();
-  flight.feedback = scenarios::Scenario::Feedback::Truth;
-  scenarios::ClosedLoop loop(flight);
+  flight.feedback = flight::Scenario::Feedback::Truth;
+  flight::ClosedLoop loop(flight);
   for (ProbeImu& p : *probes) {
-    p.imu = std::make_unique<sensors::Imu>(p.config, scenarios::ImuSeed(s.seed));
+    p.imu = std::make_unique<sensors::Imu>(p.config, flight::ImuSeed(s.seed));
     for (ProbeChannel& c : p.channels) {
       c.config = FilledConfig(c.config, c.kind, *p.imu, p.config);
       c.channel = std::make_unique<fdi::Channel>(c.config);

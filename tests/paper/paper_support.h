@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fdi/channel.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::paper {
@@ -77,7 +77,7 @@ struct ProbeImu {
 // DeriveSeed(s.seed, 0x1AB5)) but on truth feedback, sampling every probe IMU on the same truth every tick and
 // feeding its channels (truth-regressor channels get the true interval average, as the
 // runner's monitors do). Returns the number of IMU ticks.
-long FlyWhiteBox(const scenarios::Scenario& s, std::vector<ProbeImu>* probes);
+long FlyWhiteBox(const flight::Scenario& s, std::vector<ProbeImu>* probes);
 
 // The channel configuration of scenario spec `spec` for `kind`, filled from `imu` the way
 // runner.cpp's make_monitor does.

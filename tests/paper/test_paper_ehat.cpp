@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "paper_support.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 
 namespace rocketsim::paper {
 namespace {
@@ -22,7 +22,7 @@ namespace {
 TEST(PaperEhat, ConvergesToTrueErrorTerms) {
   using Src = fdi::ChannelConfig::RegressorSource;
   for (int seed : {1, 2, 3}) {
-    const scenarios::Scenario s = scenarios::LoadScenarioFile(
+    const flight::Scenario s = scenarios::LoadScenarioFile(
         "paper_no_fault", {"seed=" + std::to_string(seed), "output.kml=false"});
     ASSERT_TRUE(s.imu.has_value());
     std::vector<ProbeImu> probes(1);

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "paper_support.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::paper {
@@ -111,7 +111,7 @@ TEST(PaperGyro, NoiseToMotionRatioAndGain) {
                                      {"Table 1 x100", 100 * s1},
                                      {"0.01 deg/sqrt(h) ARW at 100 Hz", s_arw}};
   for (int seed : {1, 2, 3}) {
-    const scenarios::Scenario s = scenarios::LoadScenarioFile(
+    const flight::Scenario s = scenarios::LoadScenarioFile(
         "paper_no_fault", {"seed=" + std::to_string(seed), "output.kml=false"});
     ASSERT_TRUE(s.imu.has_value());
     std::vector<ProbeImu> probes;

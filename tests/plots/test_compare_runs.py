@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tests for output/plots/compare_runs.py and `rocketsim compare` (standard library only).
+"""Tests for plots/compare_runs.py and `rocketsim compare` (standard library only).
 
 Run:  /usr/bin/python3 tests/plots/test_compare_runs.py [-v]
 Builds synthetic run directories (small fdi_<channel>.csv, summary.json, events.csv) in a
@@ -20,7 +20,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "output", "plots", "compare_runs.py"))
+SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "plots", "compare_runs.py"))
 PYTHON = "/usr/bin/python3"
 BINARY = os.environ.get("ROCKETSIM_BINARY", "")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tests for output/plots/plot_montecarlo.py (self-contained; standard library only).
+"""Tests for plots/plot_montecarlo.py (self-contained; standard library only).
 
 Run:  /usr/bin/python3 tests/plots/test_plot_montecarlo.py [-v]
 Builds synthetic Monte Carlo output directories (runs.csv as docs/montecarlo.md
@@ -20,7 +20,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "output", "plots",
+SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "plots",
                                        "plot_montecarlo.py"))
 PYTHON = "/usr/bin/python3"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

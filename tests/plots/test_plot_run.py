@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tests for output/plots/plot_run.py (self-contained; standard library only).
+"""Tests for plots/plot_run.py (self-contained; standard library only).
 
 Run:  /usr/bin/python3 tests/plots/test_plot_run.py [-v]
 Builds synthetic run directories in a temporary directory, runs the plot script as a
@@ -22,7 +22,7 @@ import unittest
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "output", "plots", "plot_run.py"))
+SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "plots", "plot_run.py"))
 PYTHON = "/usr/bin/python3"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_PNG_BYTES = 20000   # a 10x7 in, 120 dpi figure with curves is far larger

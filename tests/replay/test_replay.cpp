@@ -13,7 +13,7 @@
 
 #include "fdi/design.h"
 #include "replay/replay.h"
-#include "scenarios/runner.h"
+#include "flight/runner.h"
 #include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 #include "tests/scenarios/cli_support.h"
@@ -51,10 +51,10 @@ class Replay : public test::Cli {};
 void FlyAndReplay(const fs::path& dir, const std::string& scenario, const std::vector<std::string>& sets) {
   std::vector<std::string> all = {"duration_s=45", "imu.csv=true", "fdi.csv=true"};
   all.insert(all.end(), sets.begin(), sets.end());
-  const scenarios::Scenario s = scenarios::LoadScenarioFile(scenario, all);
-  scenarios::RunOptions ro;
+  const flight::Scenario s = scenarios::LoadScenarioFile(scenario, all);
+  flight::RunOptions ro;
   ro.out_dir = (dir / "flight").string();
-  ASSERT_TRUE(scenarios::RunScenario(s, ro).ok);
+  ASSERT_TRUE(flight::RunScenario(s, ro).ok);
   const ReplayConfig c = LoadReplayConfig(scenario, all);
   const ReplayData d = ReadReplayData((dir / "flight" / "imu.csv").string(), c);
   ReplayOptions o;

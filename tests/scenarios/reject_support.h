@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios::test {
@@ -16,7 +16,7 @@ namespace rocketsim::scenarios::test {
 inline InputError RejectScenario(const std::string& text, const std::string& file,
                                  const std::vector<std::string>& overrides = {}) {
   try {
-    const Scenario s = LoadScenario(text, file, overrides);
+    const flight::Scenario s = LoadScenario(text, file, overrides);
     ADD_FAILURE() << "accepted (scenario '" << s.name << "')";
   } catch (const InputError& e) {
     return e;

@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "reject_support.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::flight;
 namespace {
 
 using dynamics::AeroParams;

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "tests/scenarios/cli_support.h"
 
 namespace {

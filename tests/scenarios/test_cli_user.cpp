@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/key_reference.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "scenarios/warnings.h"
 #include "scenarios/yaml_reader.h"
 #include "tests/scenarios/cli_support.h"

@@ -10,6 +10,7 @@
 #include "reject_support.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::flight;
 namespace {
 
 constexpr const char* kFile = "hostile.yaml";

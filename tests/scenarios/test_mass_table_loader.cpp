@@ -11,11 +11,12 @@
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/vehicle.h"
-#include "scenarios/scenario.h"
+#include "scenarios/loader.h"
 #include "reject_support.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::flight;
 namespace {
 
 constexpr const char* kFile = "table.yaml";

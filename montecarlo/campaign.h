@@ -1,0 +1,92 @@
+// Monte Carlo campaigns: a base scenario, per-run random draws (the sensors'
+// Table 1 errors through the run's seed, fault presence, channel, sensor, type, size and
+// onset, vehicle dispersions), and the FDI configurations compared side by side: as monitors
+// on the same sensor stream of the same flight (paired comparisons) while one configuration
+// flies the vehicle, or (`fly: each`) each flying its own vehicle on the same draws, so that
+// each one's isolations and navigation decide its own mission outcome (`mission`).
+//
+// Run i is a pure function of the campaign file and i: its random draws come from
+// DeriveSeed(campaign seed, i), so any split over threads or MPI ranks gives the same rows.
+// runs.csv columns: docs/montecarlo.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "flight/scenario.h"
+
+namespace rocketsim::montecarlo {
+
+struct UniformRange {
+  double lo = 0.0, hi = 0.0;
+  double Draw(double u) const { return lo + (hi - lo) * u; }
+};
+
+struct CampaignFaults {
+  double probability = 0.0;                       // a fault in a run
+  std::vector<sensors::SensorKind> channels;      // drawn uniformly
+  int sensor_lo = 1, sensor_hi = 6;               // 1-based, inclusive, drawn uniformly
+  std::vector<sensors::FaultType> types;          // Step and/or Ramp, drawn uniformly
+  UniformRange onset_s;
+  // Magnitudes in external units, uniform: steps deg/h and mg; ramps deg/h/s and mg/s.
+  UniformRange step_gyro_deg_h, step_accel_mg, ramp_gyro_deg_h_per_s, ramp_accel_mg_per_s;
+};
+
+struct CampaignConfig {
+  std::string name;
+  std::vector<std::string> overrides;  // applied to the base scenario (fdi.<channel>.<key>=...)
+  // The base with them (its fdi specs are this config's), one per sweep value (one without
+  // a sweep).
+  std::vector<flight::Scenario> scenarios;
+};
+
+// An optional sweep: run i flies sweep value values[i % values.size()], which sets every
+// key k_j to base_j * value (e.g. both sensor types' noise as multiples of Table 1).
+struct CampaignSweep {
+  std::string name;
+  std::vector<std::string> keys;
+  std::vector<double> base;
+  std::vector<double> values;
+};
+
+// A per-sample counting window, [onset + from_onset_s, onset + to_onset_s) of each run's
+// drawn fault onset (per_sample_windows; what is counted: docs/montecarlo.md). It lies wholly
+// before the onset (to_onset_s <= 0) or wholly after it (from_onset_s >= 0).
+struct CampaignSampleWindow {
+  std::string name;  // [a-z0-9_]+, unique: the runs.csv columns w_<name>_...
+  double from_onset_s = 0.0, to_onset_s = 0.0;
+  bool after_onset() const { return from_onset_s >= 0.0; }
+};
+
+// Insertion tolerances of the mission outcome (`mission`; enabled false: none): a run
+// succeeds when its guided stage's thrust ends with |truth - target| within each.
+struct CampaignMission {
+  bool enabled = false;
+  double perigee_alt_m = 0.0, apogee_alt_m = 0.0, inclination_rad = 0.0;
+};
+
+struct Campaign {
+  std::string name, description, file;
+  std::string scenario;                   // base scenario name or path
+  std::vector<std::string> scenario_set;  // its overrides
+  long runs = 0;
+  std::uint64_t seed = 1;
+  CampaignFaults faults;
+  dynamics::Dispersions dispersion_sigma;  // 1-sigma of normal draws, per component
+  std::vector<CampaignConfig> configs;
+  int fly = 0;                             // index of the configuration that flies
+  bool fly_each = false;                   // `fly: each`: every configuration flies its own
+  CampaignMission mission;                 // enabled false: no mission outcome
+  CampaignSweep sweep;                     // values empty: no sweep
+  std::vector<CampaignSampleWindow> sample_windows;  // empty: none (no w_* columns)
+  nlohmann::json document;                 // the campaign file as canonical JSON (YamlToJson)
+  bool Flies(std::size_t config) const { return fly_each || static_cast<int>(config) == fly; }
+  std::size_t SweepIndex(long run) const {
+    return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();
+  }
+};
+
+}  // namespace rocketsim::montecarlo

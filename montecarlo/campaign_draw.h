@@ -1,0 +1,35 @@
+// The random draws of one campaign run (a pure function of the campaign and the run index)
+// and the scenario each configuration flies for it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "montecarlo/campaign.h"
+
+namespace rocketsim::montecarlo {
+
+struct RunDraw {
+  std::uint64_t seed = 0;    // the run's scenario seed (sensor errors and noise)
+  bool fault = false;
+  sensors::FaultSpec spec;
+  double size = 0.0;         // in `unit`
+  std::string unit;          // deg_h, mg, deg_h_per_s, mg_per_s
+  dynamics::Dispersions dispersions;
+  // The 10 s reference window of the fault-free peak (peak_fault_free): the 10 s before the
+  // onset in a faulty run; in a fault-free run the 10 s from the onset drawn all the same,
+  // so that both peaks of the ROC span windows of one length and one placement.
+  double reference_start_s = 0.0;
+  // The onset drawn for the run: the fault's onset, in a fault-free run the one drawn all the
+  // same (where the per-sample windows are placed).
+  double drawn_onset_s = 0.0;
+};
+RunDraw DrawRun(const Campaign& c, long index);
+
+// Configuration `config`'s scenario for run `index` (-1: the flying configuration, with
+// `fly: each` the first; what `rocketsim run --campaign C --index i [--config NAME]` flies).
+flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr, int config = -1);
+
+}  // namespace rocketsim::montecarlo

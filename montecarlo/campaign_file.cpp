@@ -1,0 +1,326 @@
+#include "montecarlo/campaign_file.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "montecarlo/campaign_mission.h"
+#include "montecarlo/campaign_summary.h"
+#include "montecarlo/campaign_windows.h"
+#include "scenarios/loader.h"
+#include "scenarios/yaml_reader.h"
+
+namespace rocketsim::montecarlo {
+
+using nlohmann::json;
+
+namespace {
+
+
+std::vector<std::string> Strings(const scenarios::Node& parent, const std::string& key,
+                                 const std::vector<std::string>& allowed) {
+  const scenarios::Node n = parent.Child(key);
+  if (!n.IsSequence() || n.size() == 0) n.Fail("must be a non-empty list");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const scenarios::Node e = n.Element(i);
+    if (!e.IsScalar()) e.Fail("must be a string");
+    const std::string v = e.raw().Scalar();
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string a;
+      for (const auto& x : allowed) a += (a.empty() ? "" : ", ") + x;
+      e.Fail("must be one of " + a + ", found '" + v + "'");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+UniformRange ReadRange(const scenarios::Node& n, const std::string& key, scenarios::Range r) {
+  const std::vector<double> v = n.Numbers(key, 2, false, r);
+  if (v.size() != 2 || v[1] < v[0]) n.Child(key).Fail("must be [low, high] with low <= high");
+  return {v[0], v[1]};
+}
+
+std::string Emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+// A configuration's overrides: its keys apply to both channels' fdi sections, those under
+// `gyro:` / `accel:` to one.
+std::vector<std::string> ConfigOverrides(const scenarios::Node& n) {
+  std::vector<std::string> out;
+  for (const auto& kv : n.raw()) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "name") continue;
+    if (key == "gyro" || key == "accel") {
+      if (!kv.second.IsMap()) n.Child(key).Fail("must be a map of FDI channel keys");
+      for (const auto& c : kv.second) {
+        out.push_back("fdi." + key + "." + c.first.as<std::string>() + "=" + Emit(c.second));
+      }
+      continue;
+    }
+    for (const char* ch : {"gyro", "accel"}) out.push_back(std::string("fdi.") + ch + "." + key + "=" + Emit(kv.second));
+  }
+  return out;
+}
+
+std::string Number(double v) { return CsvNumber(v); }
+
+std::string ResolveScenario(const std::string& campaign_file, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(campaign_file).parent_path() / name;
+  if (std::filesystem::is_regular_file(p)) return p.string();
+  return name;
+}
+
+}  // namespace
+
+Campaign LoadCampaign(const std::string& path, long runs, const std::vector<std::string>& extra_set) {
+  std::string text;
+  std::string file = path;
+  if (std::filesystem::is_regular_file(path)) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  } else {
+    // A shipped campaign by name (scenarios/campaigns/<name>.yaml, embedded).
+    // (`rocketsim list` names them campaigns/<name>.)
+    std::string name = path.rfind("campaigns/", 0) == 0 ? path.substr(10) : path;
+    if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
+    text = scenarios::EmbeddedScenarioText("campaigns/" + name);
+    if (text.empty() || name.find('/') != std::string::npos) {
+      throw scenarios::InputError(path, 0, "", "no such campaign file, and no shipped campaign of that name (shipped: " + scenarios::Join(scenarios::EmbeddedCampaignNames()) + ")");
+    }
+    file = "embedded:campaigns/" + name + ".yaml";
+  }
+  return ParseCampaign(text, file, runs, extra_set);
+}
+
+bool IsCampaign(const std::string& path_or_name) {
+  if (std::filesystem::is_regular_file(path_or_name)) {
+    try {
+      const YAML::Node doc = YAML::LoadFile(path_or_name);
+      return doc.IsMap() && doc["configurations"];
+    } catch (const YAML::Exception&) {
+      return false;  // the scenario loader reports the syntax error
+    }
+  }
+  std::string name = path_or_name;
+  if (name.rfind("campaigns/", 0) == 0) name = name.substr(10);
+  if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
+  if (name.find('/') != std::string::npos) return false;
+  return !scenarios::EmbeddedScenarioText("campaigns/" + name).empty() && scenarios::EmbeddedScenarioText(name).empty();
+}
+
+Campaign ParseCampaign(const std::string& text, const std::string& file, long runs,
+                       const std::vector<std::string>& extra_set) {
+  const scenarios::Node root = scenarios::Node::Parse(text, file);
+  Campaign c;
+  c.document = scenarios::YamlToJson(root.raw());
+  c.file = file;
+  c.name = root.String("name");
+  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty()) root.Child("name").Fail(rule);
+  c.description = root.StringOr("description", "");
+  c.scenario = root.String("scenario");
+  if (root.Has("set")) c.scenario_set = Strings(root, "set", {});
+  // At most a million flights (at 10 flights/s, 28 hours on this machine's two cores; the
+  // list of runs to do is made before the first one flies).
+  constexpr long kMaxRuns = 1000000;
+  c.runs = root.Integer("runs", scenarios::Range::Closed(1, kMaxRuns));
+  if (runs > kMaxRuns) throw scenarios::InputError("--runs", 0, "runs", "must be in [1, 1000000], found " + std::to_string(runs));
+  if (runs > 0) c.runs = runs;
+  c.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, scenarios::Range::Closed(0, 2e9)));
+
+  if (auto f = root.OptionalChild("faults")) {
+    CampaignFaults& cf = c.faults;
+    cf.probability = f->NumberOr("probability", 0.5, scenarios::Range::Closed(0.0, 1.0));
+    for (const auto& s : Strings(*f, "channels", {"gyro", "accel"})) {
+      cf.channels.push_back(s == "gyro" ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
+    }
+    const std::vector<double> sn = f->Numbers("sensors", 2, false, scenarios::Range::Closed(1, 12));
+    if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) || sn[1] != std::floor(sn[1])) {
+      f->Child("sensors").Fail("must be [first, last], whole sensor numbers, first <= last");
+    }
+    cf.sensor_lo = static_cast<int>(sn[0]);
+    cf.sensor_hi = static_cast<int>(sn[1]);
+    for (const auto& s : Strings(*f, "types", {"step", "ramp", "stuck"})) {
+      cf.types.push_back(s == "step"   ? sensors::FaultType::Step
+                         : s == "ramp" ? sensors::FaultType::Ramp
+                                       : sensors::FaultType::Stuck);
+    }
+    cf.onset_s = ReadRange(*f, "onset_s", scenarios::Range::Closed(0.0, 1e6));
+    const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
+    const bool a = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
+    auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr, UniformRange* ar) {
+      const bool used = std::count(cf.types.begin(), cf.types.end(),
+                                   std::string(type) == "step" ? sensors::FaultType::Step
+                                                               : sensors::FaultType::Ramp) > 0;
+      if (!used) return;
+      const scenarios::Node s = f->Child(type);
+      // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
+      if (g) *gr = ReadRange(s, gkey, scenarios::Range::Closed(0.0, 1e6));
+      if (a) *ar = ReadRange(s, akey, scenarios::Range::Closed(0.0, 1e6));
+      s.Finish();
+    };
+    sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
+    sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s, &cf.ramp_accel_mg_per_s);
+    f->Finish();
+  }
+  if (auto d = root.OptionalChild("dispersions")) {
+    dynamics::Dispersions& s = c.dispersion_sigma;
+    const scenarios::Range r = scenarios::Range::Closed(0.0, 0.5);
+    s.thrust_scale = d->NumberOr("thrust_scale", 0.0, r);
+    s.isp_scale = d->NumberOr("isp_scale", 0.0, r);
+    s.dry_mass_scale = d->NumberOr("dry_mass_scale", 0.0, r);
+    s.cg_offset_m = d->Vector3Or("cg_offset_m", Eigen::Vector3d::Zero(), scenarios::Range::Closed(0.0, 1.0));
+    s.aero_axial_scale = d->NumberOr("aero_axial_scale", 0.0, r);
+    s.aero_normal_scale = d->NumberOr("aero_normal_scale", 0.0, r);
+    s.aero_moment_scale = d->NumberOr("aero_moment_scale", 0.0, r);
+    d->Finish();
+  }
+
+  if (auto sw = root.OptionalChild("sweep")) {
+    c.sweep.name = sw->String("name");
+    c.sweep.keys = Strings(*sw, "keys", {});
+    c.sweep.base = sw->Numbers("base", 1);
+    c.sweep.values = sw->Numbers("values", 1, true, scenarios::Range::Positive());
+    if (c.sweep.base.size() != c.sweep.keys.size()) sw->Child("base").Fail("needs one base value per key");
+    sw->Finish();
+  }
+  c.sample_windows = ReadSampleWindows(root);
+  c.mission = ReadMission(root);
+  const std::string fly = root.String("fly");
+  c.fly_each = fly == "each";
+
+  const scenarios::Node cfgs = root.Child("configurations");
+  if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
+  std::vector<std::string> base_set = c.scenario_set;
+  base_set.push_back("output.kml=false");
+  base_set.insert(base_set.end(), extra_set.begin(), extra_set.end());
+  const std::string scenario_path = ResolveScenario(file, c.scenario);
+  for (std::size_t i = 0; i < cfgs.size(); ++i) {
+    const scenarios::Node n = cfgs.Element(i);
+    if (!n.IsMap()) n.Fail("must be a map with a name and FDI channel keys");
+    CampaignConfig cc;
+    cc.name = n.String("name");
+    if (cc.name.empty() || cc.name.find_first_of(",\"\n ") != std::string::npos) {
+      n.Child("name").Fail("must be a non-empty name without spaces, commas or quotes");
+    }
+    for (const auto& o : c.configs) {
+      if (o.name == cc.name) n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
+    }
+    cc.overrides = ConfigOverrides(n);
+    const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
+    for (std::size_t v = 0; v < n_values; ++v) {
+      std::vector<std::string> set = base_set;
+      for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
+        set.push_back(c.sweep.keys[k] + "=" + Number(c.sweep.base[k] * c.sweep.values[v]));
+      }
+      set.insert(set.end(), cc.overrides.begin(), cc.overrides.end());
+      flight::Scenario sc;
+      try {
+        sc = scenarios::LoadScenarioFile(scenario_path, set);
+      } catch (const scenarios::InputError& e) {
+        throw scenarios::InputError(file, n.line(), n.path(),
+                         "scenario '" + c.scenario + "' with this configuration" +
+                             (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +
+                             ": " + e.what());
+      }
+      // A monitor needs both channels; a configuration that flies its own vehicle may fly
+      // without FDI (the reference of a mission outcome).
+      if (!sc.imu) n.Fail("the scenario with this configuration must have an imu");
+      if (!c.fly_each && (!sc.fdi_gyro.enabled || !sc.fdi_accel.enabled)) {
+        n.Fail("the scenario with this configuration must have both FDI channels enabled (only `fly: each` "
+               "lets a configuration fly without FDI)");
+      }
+      if (c.mission.enabled && !(sc.guidance.enabled && sc.guidance.orbit)) {
+        root.Child("mission").Fail("the campaign's scenario has no closed-loop orbit guidance (guidance.orbit) whose "
+                                   "insertion it could score");
+      }
+      const int n_g = static_cast<int>(sc.imu->gyro_axes.rows());
+      const int n_a = static_cast<int>(sc.imu->accel_axes.rows());
+      if (c.faults.sensor_hi > std::min(n_g, n_a)) {
+        root.Child("faults").Child("sensors").Fail("the IMU has only " + std::to_string(std::min(n_g, n_a)) + " sensors of a type");
+      }
+      if (c.faults.onset_s.hi >= sc.duration_s) {
+        root.Child("faults").Child("onset_s").Fail("onsets must fall inside the flight (duration_s " +
+                                                   Number(sc.duration_s) + ")");
+      }
+      cc.scenarios.push_back(std::move(sc));
+    }
+    c.configs.push_back(std::move(cc));
+  }
+  c.fly = c.fly_each ? 0 : -1;
+  for (std::size_t i = 0; i < c.configs.size(); ++i) {
+    if (c.configs[i].name == fly) {
+      if (c.fly_each) root.Child("fly").Fail("'each' is ambiguous: a configuration has that name");
+      c.fly = static_cast<int>(i);
+    }
+  }
+  if (c.fly < 0) {
+    root.Child("fly").Fail("must name one of the configurations or be 'each' ('" + fly + "' is none)");
+  }
+  root.Finish();
+  return c;
+}
+nlohmann::json CampaignIdentity(const Campaign& c, const std::string& program) {
+  nlohmann::json doc = c.document;
+  doc.erase("runs");
+  std::vector<std::string> set = c.scenario_set;
+  set.push_back("output.kml=false");
+  return {{"campaign", doc},
+          {"scenario", scenarios::ResolvedScenarioDocument(ResolveScenario(c.file, c.scenario), set)},
+          {"program", program}};
+}
+
+namespace {
+std::string Short(const nlohmann::json& j) {
+  if (j.is_null()) return "(absent)";
+  std::string s = j.is_string() ? j.get<std::string>() : j.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+void Diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
+          std::vector<std::string>* out, std::size_t max) {
+  if (out->size() >= max || a == b) return;
+  if (a.is_object() && b.is_object()) {
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a.items()) keys.insert(k);
+    for (const auto& [k, v] : b.items()) keys.insert(k);
+    for (const auto& k : keys) {
+      Diff(a.contains(k) ? a[k] : nlohmann::json(), b.contains(k) ? b[k] : nlohmann::json(),
+           path.empty() ? k : path + "." + k, out, max);
+    }
+    return;
+  }
+  if (a.is_array() && b.is_array() && a.size() == b.size()) {
+    for (std::size_t i = 0; i < a.size(); ++i) Diff(a[i], b[i], path + "[" + std::to_string(i) + "]", out, max);
+    return;
+  }
+  out->push_back(path + ": " + Short(a) + " -> " + Short(b));
+}
+}  // namespace
+
+std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nlohmann::json& now, std::size_t max) {
+  std::vector<std::string> out;
+  Diff(was, now, "", &out, max);
+  return out;
+}
+
+
+}  // namespace rocketsim::montecarlo

@@ -1,0 +1,188 @@
+#include "montecarlo/campaign_windows.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "montecarlo/stats.h"
+#include "montecarlo/campaign_draw.h"
+#include "montecarlo/campaign_summary.h"
+
+namespace rocketsim::montecarlo {
+
+namespace {
+
+using nlohmann::json;
+
+// Window offsets within a million seconds of the onset (finite).
+const scenarios::Range kOffsetRange = scenarios::Range::Closed(-1e6, 1e6);
+
+bool ValidName(const std::string& s) {
+  if (s.empty() || s.size() > 40) return false;
+  for (const char ch : s) {
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_')) return false;
+  }
+  return true;
+}
+
+std::string Number(double v) { return CsvNumber(v); }
+
+json Rate(long k, long n) { return RateJson(k, n); }
+
+long Count(const std::string& text, const std::string& column) {
+  long v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 0) {
+    throw std::runtime_error("column " + column + ": not a count: '" + text + "'");
+  }
+  return v;
+}
+
+constexpr const char* kSuffixes[4] = {"_n_raw", "_k_raw", "_n_comp", "_k_comp"};
+
+}  // namespace
+
+std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root) {
+  std::vector<CampaignSampleWindow> out;
+  const auto list = root.OptionalChild("per_sample_windows");
+  if (!list) return out;
+  if (!list->IsSequence() || list->size() == 0) {
+    list->Fail("must be a non-empty list of windows {name, from_onset_s, to_onset_s}");
+  }
+  if (list->size() > kMaxSampleWindows) {
+    list->Fail("at most " + std::to_string(kMaxSampleWindows) + " windows, found " + std::to_string(list->size()));
+  }
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const scenarios::Node e = list->Element(i);
+    if (!e.IsMap()) e.Fail("must be a map {name, from_onset_s, to_onset_s}");
+    CampaignSampleWindow w;
+    w.name = e.String("name");
+    if (!ValidName(w.name)) {
+      e.Child("name").Fail("must be 1 to 40 characters of a-z, 0-9 and _, found '" + w.name + "'");
+    }
+    for (const auto& o : out) {
+      if (o.name == w.name) e.Child("name").Fail("window names must be unique: '" + w.name + "' repeats");
+    }
+    w.from_onset_s = e.Number("from_onset_s", kOffsetRange);
+    w.to_onset_s = e.Number("to_onset_s", kOffsetRange);
+    if (!(w.to_onset_s > w.from_onset_s)) {
+      e.Child("to_onset_s").Fail("must be greater than from_onset_s (" + Number(w.from_onset_s) + "), found " +
+                                 Number(w.to_onset_s));
+    }
+    if (w.from_onset_s < 0.0 && w.to_onset_s > 0.0) {
+      e.Fail("a window lies wholly before the onset (to_onset_s <= 0) or wholly after it (from_onset_s >= 0): "
+             "a faulty run counts false alarms before it and detections after it; split it in two");
+    }
+    e.Finish();
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c, const RunDraw& d) {
+  std::vector<flight::FdiMonitor::SampleWindow> out;
+  for (const auto& w : c.sample_windows) out.push_back({d.drawn_onset_s + w.from_onset_s, d.drawn_onset_s + w.to_onset_s});
+  return out;
+}
+
+std::string SampleWindowColumns(const Campaign& c) {
+  std::string out;
+  for (const auto& w : c.sample_windows) {
+    for (const char* s : kSuffixes) out.append(",w_").append(w.name).append(s);
+  }
+  return out;
+}
+
+flight::FdiMonitor::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
+                                         const flight::FdiMonitor::CampaignFigures& gyro,
+                                         const flight::FdiMonitor::CampaignFigures& accel) {
+  if (w >= gyro.windows.size() || w >= accel.windows.size()) return {};  // the monitors had no windows
+  if (d.fault && c.sample_windows[w].after_onset()) {
+    return (d.spec.kind == sensors::SensorKind::Gyro ? gyro : accel).windows[w].faulty;
+  }
+  flight::FdiMonitor::SampleCounts s = gyro.windows[w].fault_free;
+  s += accel.windows[w].fault_free;
+  return s;
+}
+
+std::string SampleWindowCells(const Campaign& c, const RunDraw& d, const flight::FdiMonitor::CampaignFigures& gyro,
+                              const flight::FdiMonitor::CampaignFigures& accel) {
+  std::string out;
+  for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
+    const flight::FdiMonitor::SampleCounts s = RunWindowCounts(c, d, w, gyro, accel);
+    for (const long v : {s.n_raw, s.k_raw, s.n_comp, s.k_comp}) out.append(",").append(std::to_string(v));
+  }
+  return out;
+}
+
+void SampleWindowTotals::Add(const Campaign& c, bool faulty_run,
+                             const std::function<const std::string&(const std::string&)>& cell) {
+  totals_.resize(c.sample_windows.size());
+  for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
+    long v[4];
+    for (int i = 0; i < 4; ++i) {
+      const std::string column = "w_" + c.sample_windows[w].name + kSuffixes[i];
+      v[i] = Count(cell(column), column);
+    }
+    if (v[1] > v[0] || v[3] > v[2]) {
+      throw std::runtime_error("window " + c.sample_windows[w].name + ": more alarm samples than samples");
+    }
+    totals_[w][faulty_run ? 1 : 0] += flight::FdiMonitor::SampleCounts{v[0], v[1], v[2], v[3]};
+  }
+}
+
+json SampleWindowTotals::Json(const Campaign& c) const {
+  json out = json::array();
+  for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
+    const CampaignSampleWindow& sw = c.sample_windows[w];
+    const auto t = w < totals_.size() ? totals_[w] : std::array<flight::FdiMonitor::SampleCounts, 2>{};
+    auto rates = [](const flight::FdiMonitor::SampleCounts& s) {
+      return json{{"raw", Rate(s.k_raw, s.n_raw)}, {"compensated", Rate(s.k_comp, s.n_comp)}};
+    };
+    out.push_back({{"name", sw.name},
+                   {"from_onset_s", sw.from_onset_s},
+                   {"to_onset_s", sw.to_onset_s},
+                   {"faulty_runs_measure", sw.after_onset() ? "detection" : "false_alarm"},
+                   {"fault_free_runs", rates(t[0])},
+                   {"faulty_runs", rates(t[1])}});
+  }
+  return out;
+}
+
+std::string SampleWindowTable(const json& summary) {
+  bool any = false;
+  for (const auto& c : summary["configurations"]) {
+    if (c.contains("per_sample_windows") && !c["per_sample_windows"].empty()) any = true;
+  }
+  if (!any) return "";
+  auto rate = [](const json& r) {
+    if (r["rate"].is_null()) return std::string("-");
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", r["rate"].get<double>());
+    return std::string(b);
+  };
+  std::string o = "\nper-sample rates in the windows (from_s, to_s after the onset), no persistence:\n";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-12s %-20s %8s %8s %10s %10s %10s %10s %8s\n", "config", "window", "from_s", "to_s",
+                "ff_raw", "ff_comp", "faulty_raw", "faulty_comp", "faulty");
+  o += buf;
+  for (const auto& c : summary["configurations"]) {
+    if (!c.contains("per_sample_windows")) continue;
+    for (const auto& w : c["per_sample_windows"]) {
+      std::snprintf(buf, sizeof buf, "%-12s %-20s %8g %8g %10s %10s %10s %10s %8s\n",
+                    c["name"].get<std::string>().c_str(), w["name"].get<std::string>().c_str(),
+                    w["from_onset_s"].get<double>(), w["to_onset_s"].get<double>(),
+                    rate(w["fault_free_runs"]["raw"]).c_str(), rate(w["fault_free_runs"]["compensated"]).c_str(),
+                    rate(w["faulty_runs"]["raw"]).c_str(), rate(w["faulty_runs"]["compensated"]).c_str(),
+                    w["faulty_runs_measure"] == "detection" ? "detect" : "FA");
+      o += buf;
+    }
+  }
+  o += "(ff: fault-free runs, false alarms per sample on both channels; faulty: faulty runs, per\n"
+       "sample detections on the faulty channel (detect) or false alarms on both channels before the\n"
+       "onset (FA); 95 % Wilson intervals in summary.json)\n";
+  return o;
+}
+
+}  // namespace rocketsim::montecarlo
