@@ -15,17 +15,17 @@ struct FdiDesignOptions {
   double pd = 0.5;
   int max_isolations = 2;
   int samples = 20000;
-  std::string json_path;              // "" : none
+  std::string json_path;  // "" : none
 };
 
 // Prints the table; exit status 0, or 2 on bad input (file:line and the rule on stderr).
 int FdiDesign(const FdiDesignOptions& o);
 
 struct FdiReplayOptions {
-  std::string data;                // DATA.csv
-  std::string config;              // replay configuration or scenario
-  std::vector<std::string> sets;   // --set key.path=value on the configuration
-  std::string out_dir;             // "" : runs/replay_<config name>/
+  std::string data;               // DATA.csv
+  std::string config;             // replay configuration or scenario
+  std::vector<std::string> sets;  // --set key.path=value on the configuration
+  std::string out_dir;            // "" : runs/replay_<config name>/
   bool quiet = false;
 };
 

@@ -1,7 +1,5 @@
 #include "apps/montecarlo_cmd.h"
 
-#include "apps/stop_signals.h"
-
 #include <unistd.h>
 
 #include <atomic>
@@ -11,19 +9,20 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <vector>
 
-#include "montecarlo/executor.h"
-#include "montecarlo/mpi_runner.h"
-#include "montecarlo/runs_file.h"
-#include "output/writers.h"
+#include "apps/stop_signals.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
+#include "montecarlo/executor.h"
+#include "montecarlo/mpi_runner.h"
+#include "montecarlo/runs_file.h"
+#include "output/writers.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::apps {
@@ -34,18 +33,24 @@ std::string Duration(double s) {
   char b[32];
   if (!(s >= 0.0) || s > 1e7) return "?";
   const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600) std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
-  else if (t >= 60) std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
-  else std::snprintf(b, sizeof b, "%lds", t);
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+  else if (t >= 60)
+    std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%lds", t);
   return b;
 }
 
 // Progress on stderr: a bar redrawn in place on a terminal, plain lines (every 5 %) when not.
 class Progress {
  public:
-  Progress(long total, long already) : total_(total), done_(already), start_done_(already),
-                                       tty_(isatty(fileno(stderr)) != 0),
-                                       t0_(std::chrono::steady_clock::now()) {}
+  Progress(long total, long already)
+      : total_(total),
+        done_(already),
+        start_done_(already),
+        tty_(isatty(fileno(stderr)) != 0),
+        t0_(std::chrono::steady_clock::now()) {}
   void Tick() {
     ++done_;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
@@ -54,12 +59,14 @@ class Progress {
     if (tty_) {
       const int w = 30, fill = static_cast<int>(w * done_ / std::max(1L, total_));
       std::fprintf(stderr, "\r  [%.*s%*s] %ld/%ld runs  %.2f runs/s  ETA %s   ", fill,
-                   "##############################", w - fill, "", done_, total_, rate, Duration(eta).c_str());
+                   "##############################", w - fill, "", done_, total_, rate,
+                   Duration(eta).c_str());
       if (done_ == total_) std::fprintf(stderr, "\n");
     } else {
       const long step = std::max(1L, total_ / 20);
       if (done_ % step == 0 || done_ == total_) {
-        std::fprintf(stderr, "  %ld/%ld runs, %.2f runs/s, ETA %s\n", done_, total_, rate, Duration(eta).c_str());
+        std::fprintf(stderr, "  %ld/%ld runs, %.2f runs/s, ETA %s\n", done_, total_, rate,
+                     Duration(eta).c_str());
       }
     }
   }
@@ -105,7 +112,8 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     const fs::path id_path = fs::path(dir) / "campaign.json";
     nlohmann::json identity;
     try {
-      identity = montecarlo::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
+      identity = montecarlo::CampaignIdentity(
+          c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
     } catch (const std::exception& e) {
       error = e.what();
       status = 2;
@@ -113,7 +121,8 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     const bool have_runs = fs::exists(runs_csv, ec);
     if (status != 0) {
     } else if (!o.resume && have_runs) {
-      error = runs_csv.string() + " exists: finish it with --resume, or choose another --out (nothing was changed)";
+      error = runs_csv.string() +
+              " exists: finish it with --resume, or choose another --out (nothing was changed)";
       status = 2;
     } else if (have_runs) {
       std::ifstream in(id_path);
@@ -124,12 +133,18 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
         was = nullptr;
       }
       if (was.is_null()) {
-        error = dir + " has runs.csv but no readable campaign.json (made by an older rocketsim, or not a campaign "
-                      "directory): cannot tell which campaign it holds, so it is not resumed (nothing was changed)";
+        error = dir +
+                " has runs.csv but no readable campaign.json (made by an older rocketsim, or not a "
+                "campaign "
+                "directory): cannot tell which campaign it holds, so it is not resumed (nothing "
+                "was changed)";
         status = 2;
-      } else if (const auto diffs = montecarlo::IdentityDifferences(was, identity); !diffs.empty()) {
-        error = dir + " holds another campaign, or this one with other settings, so it is not resumed (nothing was "
-                      "changed); it differs at:";
+      } else if (const auto diffs = montecarlo::IdentityDifferences(was, identity);
+                 !diffs.empty()) {
+        error = dir +
+                " holds another campaign, or this one with other settings, so it is not resumed "
+                "(nothing was "
+                "changed); it differs at:";
         for (const auto& d : diffs) error += "\n  " + d;
         status = 2;
       }
@@ -138,21 +153,25 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
       try {
         output::CreateDirectories(dir);
         if (!have_runs) output::WriteJsonFile(id_path.string(), identity);
-        done = montecarlo::PrepareRunsFile(runs_csv, montecarlo::CampaignRunsHeader(c), static_cast<int>(c.configs.size()));
+        done = montecarlo::PrepareRunsFile(runs_csv, montecarlo::CampaignRunsHeader(c),
+                                           static_cast<int>(c.configs.size()));
       } catch (const std::exception& e) {
         error = e.what();
         status = o.resume ? 2 : 3;
       }
     }
     if (status == 0 && !done.empty() && *done.rbegin() >= c.runs) {
-      error = dir + " already holds runs up to index " + std::to_string(*done.rbegin()) + "; " + std::to_string(c.runs) +
-              " runs would leave some of them out of the summary (give --runs " + std::to_string(*done.rbegin() + 1) +
-              " or more; nothing was changed)";
+      error = dir + " already holds runs up to index " + std::to_string(*done.rbegin()) + "; " +
+              std::to_string(c.runs) +
+              " runs would leave some of them out of the summary (give --runs " +
+              std::to_string(*done.rbegin() + 1) + " or more; nothing was changed)";
       status = 2;
     }
     for (long i = 0; i < c.runs; ++i) {
-      if (done.count(i)) ++already;
-      else todo_text += std::to_string(i) + " ";
+      if (done.count(i))
+        ++already;
+      else
+        todo_text += std::to_string(i) + " ";
     }
   }
   status = montecarlo::BroadcastInt(mpi, status);
@@ -169,8 +188,8 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   std::ofstream out;
   std::unique_ptr<Progress> progress;
   if (root) {
-    std::fprintf(stderr, "%s: %ld runs x %zu configurations (%ld already done), %d rank(s), %s\n", c.name.c_str(),
-                 c.runs, c.configs.size(), already, mpi.size, dir.c_str());
+    std::fprintf(stderr, "%s: %ld runs x %zu configurations (%ld already done), %d rank(s), %s\n",
+                 c.name.c_str(), c.runs, c.configs.size(), already, mpi.size, dir.c_str());
     out.open(runs_csv, std::ios::app | std::ios::binary);
     if (!out) error = "cannot append to " + runs_csv.string();
     progress = std::make_unique<Progress>(c.runs, already);
@@ -195,8 +214,8 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   } catch (const std::exception& e) {
     if (root) {
       out.close();
-      std::cerr << "rocketsim: campaign failed: " << e.what() << " (finished runs kept in " << runs_csv.string()
-                << "; --resume continues)\n";
+      std::cerr << "rocketsim: campaign failed: " << e.what() << " (finished runs kept in "
+                << runs_csv.string() << "; --resume continues)\n";
     }
     return 3;
   }
@@ -208,13 +227,15 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     std::cout << montecarlo::CampaignTable(summary);
     std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
     if (StopRequested().load()) {
-      std::cerr << "rocketsim: interrupted after " << summary["runs_completed"].get<long>() << " of " << c.runs
-                << " runs (runs.csv is whole; --resume continues)\n";
+      std::cerr << "rocketsim: interrupted after " << summary["runs_completed"].get<long>()
+                << " of " << c.runs << " runs (runs.csv is whole; --resume continues)\n";
       return 128 + StopSignal();
     }
     // Runs whose flight failed are kept (status column) but count in no rate: a campaign
     // with any of them did not measure what it was asked to.
-    const long failed = summary["configurations"].empty() ? 0 : summary["configurations"][0]["failed_runs"].get<long>();
+    const long failed = summary["configurations"].empty()
+                            ? 0
+                            : summary["configurations"][0]["failed_runs"].get<long>();
     if (failed > 0) {
       std::cerr << "rocketsim: " << failed << " of " << summary["runs_completed"].get<long>()
                 << " flights failed (status in runs.csv); their rates are left out\n";

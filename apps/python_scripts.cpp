@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <iostream>
 
-extern const char* const kPlotScript;  // plots/plot_run.py, embedded at build time
-extern const char* const kCompareScript;  // plots/compare_runs.py, embedded at build time
+extern const char* const kPlotScript;            // plots/plot_run.py, embedded at build time
+extern const char* const kCompareScript;         // plots/compare_runs.py, embedded at build time
 extern const char* const kMonteCarloPlotScript;  // plots/plot_montecarlo.py, embedded
 
 namespace rocketsim::apps {
@@ -29,10 +29,13 @@ std::string PythonInterpreter() {
 
 // A run directory of `rocketsim montecarlo` (it has runs.csv) gets the campaign plots.
 int Plot(const std::string& run_dir, const std::string& out) {
-  const bool campaign = std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "runs.csv");
+  const bool campaign =
+      std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "runs.csv");
   const std::string python = PythonInterpreter();
   if (access(python.c_str(), X_OK) != 0) {
-    std::cerr << "rocketsim plot: " << python << " not found: apt-get install python3 python3-matplotlib (or set ROCKETSIM_PYTHON to a python3 with matplotlib)\n";
+    std::cerr << "rocketsim plot: " << python
+              << " not found: apt-get install python3 python3-matplotlib (or set ROCKETSIM_PYTHON "
+                 "to a python3 with matplotlib)\n";
     return 2;
   }
   std::string cmd = Quote(python) + " - " + Quote(run_dir);
@@ -68,7 +71,8 @@ int Compare(const std::vector<std::string>& run_dirs, const std::string& out, bo
   const std::string python = PythonInterpreter();
   if (access(python.c_str(), X_OK) != 0) {
     std::cerr << "rocketsim compare: " << python
-              << " not found: apt-get install python3 python3-matplotlib (or set ROCKETSIM_PYTHON to a python3 with matplotlib)\n";
+              << " not found: apt-get install python3 python3-matplotlib (or set ROCKETSIM_PYTHON "
+                 "to a python3 with matplotlib)\n";
     return 2;
   }
   auto number = [](double v) {
@@ -93,6 +97,5 @@ int Compare(const std::vector<std::string>& run_dirs, const std::string& out, bo
   if (status == -1 || !WIFEXITED(status)) return 2;
   return WEXITSTATUS(status);
 }
-
 
 }  // namespace rocketsim::apps

@@ -9,13 +9,13 @@ namespace rocketsim::dynamics {
 namespace {
 
 // Defining constants of the U.S. Standard Atmosphere 1976.
-constexpr double kRStar = 8.31432;        // universal gas constant, J/(mol K) (1976 value)
-constexpr double kM0 = 28.9644e-3;        // sea-level mean molar mass, kg/mol
-constexpr double kG0 = 9.80665;           // m^2/(s^2 m'), geopotential metre definition
-constexpr double kR0 = 6356766.0;         // Earth radius for the geopotential conversion, m
-constexpr double kP0 = 101325.0;          // sea-level pressure, Pa
-constexpr double kT0 = 288.15;            // sea-level temperature, K
-constexpr double kGamma = 1.4;            // ratio of specific heats
+constexpr double kRStar = 8.31432;           // universal gas constant, J/(mol K) (1976 value)
+constexpr double kM0 = 28.9644e-3;           // sea-level mean molar mass, kg/mol
+constexpr double kG0 = 9.80665;              // m^2/(s^2 m'), geopotential metre definition
+constexpr double kR0 = 6356766.0;            // Earth radius for the geopotential conversion, m
+constexpr double kP0 = 101325.0;             // sea-level pressure, Pa
+constexpr double kT0 = 288.15;               // sea-level temperature, K
+constexpr double kGamma = 1.4;               // ratio of specific heats
 constexpr double kGmr = kG0 * kM0 / kRStar;  // hydrostatic constant, K/m'
 
 constexpr double kMinGeometric_m = -5000.0;   // first layer extended down to here, clamped below
@@ -26,7 +26,7 @@ constexpr double kVacuumGeometric_m = 1.0e6;  // P = rho = 0 at and above
 constexpr std::size_t kLayers = 8;
 constexpr std::array<double, kLayers> kBaseH_m = {0.0,     11000.0, 20000.0, 32000.0,
                                                   47000.0, 51000.0, 71000.0, 84852.0};
-constexpr std::array<double, kLayers> kLapse_K_m = {-6.5e-3, 0.0, 1.0e-3, 2.8e-3,
+constexpr std::array<double, kLayers> kLapse_K_m = {-6.5e-3, 0.0,     1.0e-3,  2.8e-3,
                                                     0.0,     -2.8e-3, -2.0e-3, 0.0};
 
 struct Layer {

@@ -31,7 +31,8 @@ CvodeIntegrator::CvodeIntegrator(OdeProblem problem, const IntegratorOptions& op
   // Fused vector operations: CVODE's predictor, corrector and rescaling use one pass over
   // the Nordsieck array instead of many N_VLinearSum calls (a large share of the cost for a
   // state this small). Clones made by CVODE inherit the setting.
-  if (N_VEnableFusedOps_Serial(y_, SUNTRUE) != 0) throw IntegratorError("N_VEnableFusedOps_Serial failed");
+  if (N_VEnableFusedOps_Serial(y_, SUNTRUE) != 0)
+    throw IntegratorError("N_VEnableFusedOps_Serial failed");
   std::memcpy(N_VGetArrayPointer(y_), y0.data(), n_ * sizeof(double));
   std::memcpy(N_VGetArrayPointer(abstol_), options.abs_tol.data(), n_ * sizeof(double));
 
@@ -90,8 +91,8 @@ void CvodeIntegrator::Check(int flag, const char* call) const {
     char* name = CVodeGetReturnFlagName(flag);
     const std::string flag_name = name != nullptr ? name : "unknown flag";
     std::free(name);
-    throw IntegratorError(std::string(call) + " failed: " + flag_name + " at t = " +
-                          std::to_string(t_) + " s");
+    throw IntegratorError(std::string(call) + " failed: " + flag_name +
+                          " at t = " + std::to_string(t_) + " s");
   }
 }
 

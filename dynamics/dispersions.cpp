@@ -1,12 +1,12 @@
 #include "dynamics/dispersions.h"
 
-#include "dynamics/mass_properties.h"
-
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "dynamics/mass_properties.h"
 
 namespace rocketsim::dynamics {
 

@@ -11,11 +11,11 @@
 namespace rocketsim::dynamics {
 
 struct Dispersions {
-  double thrust_scale = 0.0;    // relative: vacuum thrust (constant or table) x (1 + value)
-  double isp_scale = 0.0;       // relative: Isp x (1 + value); a given mass flow follows
-                                // thrust / Isp: x (1 + thrust_scale) / (1 + isp_scale)
-  double dry_mass_scale = 0.0;  // relative: every stage's dry mass and dry inertia (a mass
-                                // table: its empty row, added to every row; see .cpp)
+  double thrust_scale = 0.0;        // relative: vacuum thrust (constant or table) x (1 + value)
+  double isp_scale = 0.0;           // relative: Isp x (1 + value); a given mass flow follows
+                                    // thrust / Isp: x (1 + thrust_scale) / (1 + isp_scale)
+  double dry_mass_scale = 0.0;      // relative: every stage's dry mass and dry inertia (a mass
+                                    // table: its empty row, added to every row; see .cpp)
   Vec3 cg_offset_m = Vec3::Zero();  // every stage's dry and propellant CG (table rows) moved
                                     // by this (booster groups: along the axis only)
   double aero_axial_scale = 0.0;    // relative: CA and CD tables (2-D or 3-D alike)

@@ -1,10 +1,9 @@
 #include "dynamics/earth.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Geometry>
 
 namespace rocketsim::dynamics {
 namespace {
@@ -18,8 +17,9 @@ void Require(bool ok, const std::string& what) {
 double CheckedRadius(const EarthParams& p) {
   const bool sphere = p.shape == EarthParams::Shape::Sphere;
   const double r = sphere ? p.sphere_radius_m : p.equatorial_radius_m;
-  Require(std::isfinite(r) && r > 0.0, std::string(sphere ? "sphere_radius_m" : "equatorial_radius_m") +
-                                          " must be positive and finite, got " + std::to_string(r));
+  Require(std::isfinite(r) && r > 0.0,
+          std::string(sphere ? "sphere_radius_m" : "equatorial_radius_m") +
+              " must be positive and finite, got " + std::to_string(r));
   return r;
 }
 
@@ -62,9 +62,7 @@ Eigen::Matrix3d Earth::R_EN(double lat_rad, double lon_rad) noexcept {
   const double so = std::sin(lon_rad), co = std::cos(lon_rad);
   Eigen::Matrix3d r;
   //     north        east   down
-  r << -sl * co,    -so,    -cl * co,
-       -sl * so,     co,    -cl * so,
-        cl,          0.0,   -sl;
+  r << -sl * co, -so, -cl * co, -sl * so, co, -cl * so, cl, 0.0, -sl;
   return r;
 }
 
@@ -72,9 +70,7 @@ Eigen::Matrix3d Earth::R_IE(double t_s) const noexcept {
   const double th = params_.rotation_rate_rad_s * t_s;
   const double c = std::cos(th), s = std::sin(th);
   Eigen::Matrix3d r;
-  r << c, -s, 0.0,
-       s,  c, 0.0,
-       0.0, 0.0, 1.0;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
   return r;
 }
 

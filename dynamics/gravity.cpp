@@ -47,9 +47,9 @@ Eigen::Vector3d Gravity::GravitationEcef(const Eigen::Vector3d& p_E) const noexc
     case GravityParams::Model::J2: {
       const double r2 = p_E.squaredNorm();
       const double k = -params_.gm_m3_s2 / (r2 * std::sqrt(r2));
-      const double c = 1.5 * params_.j2 * params_.reference_radius_m *
-                       params_.reference_radius_m / r2;  // 1.5 J2 (a/r)^2
-      const double s2 = p_E.z() * p_E.z() / r2;           // z^2 / r^2
+      const double c = 1.5 * params_.j2 * params_.reference_radius_m * params_.reference_radius_m /
+                       r2;                       // 1.5 J2 (a/r)^2
+      const double s2 = p_E.z() * p_E.z() / r2;  // z^2 / r^2
       const double kxy = k * (1.0 - c * (5.0 * s2 - 1.0));
       const double kz = k * (1.0 - c * (5.0 * s2 - 3.0));
       return {kxy * p_E.x(), kxy * p_E.y(), kz * p_E.z()};

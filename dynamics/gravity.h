@@ -29,8 +29,8 @@ struct GravityParams {
   // None: no gravitation (analytic checks such as the rocket equation in free space).
   enum class Model { None, PointMass, J2, NormalGravity };
   Model model = Model::NormalGravity;
-  double gm_m3_s2 = 3.986004418e14;      // WGS-84 GM
-  double j2 = 1.08262982e-3;             // WGS-84 / NESC J2 (J2 model only)
+  double gm_m3_s2 = 3.986004418e14;       // WGS-84 GM
+  double j2 = 1.08262982e-3;              // WGS-84 / NESC J2 (J2 model only)
   double reference_radius_m = 6378137.0;  // a in the J2 formula; equatorial radius of the field
 };
 

@@ -21,7 +21,8 @@ MassElement DryAndPropellant(const StageParams& s, double remaining_kg, MassElem
   }
   const double m = std::clamp(remaining_kg, 0.0, P);
   const double frac = m / P;
-  const Vec3 cg_p = s.propellant_cg_empty_m + frac * (s.propellant_cg_full_m - s.propellant_cg_empty_m);
+  const Vec3 cg_p =
+      s.propellant_cg_empty_m + frac * (s.propellant_cg_full_m - s.propellant_cg_empty_m);
   MassElement e;
   e.mass_kg = s.dry.mass_kg + m;
   e.cg_m = (s.dry.mass_kg * s.dry.cg_m + m * cg_p) / e.mass_kg;
@@ -148,12 +149,14 @@ MassProperties ComputeMassProperties(const VehicleParams& v, const double* prope
 Mat3 ElementInertiaRate(const MassElement& element, const MassElement& d_dm, double dm_dt,
                         const Vec3& cg_total_m) {
   const Vec3 r = element.cg_m - cg_total_m;
-  return dm_dt * (d_dm.inertia_kg_m2 + d_dm.mass_kg * (r.squaredNorm() * Mat3::Identity() - r * r.transpose()) +
+  return dm_dt * (d_dm.inertia_kg_m2 +
+                  d_dm.mass_kg * (r.squaredNorm() * Mat3::Identity() - r * r.transpose()) +
                   element.mass_kg * ParallelAxisRate(r, d_dm.cg_m));
 }
 
 Mat3 InertiaRate(const VehicleParams& v, const double* propellant_kg,
-                 const double* propellant_rate_kg_s, const bool* attached, const MassProperties& mp) {
+                 const double* propellant_rate_kg_s, const bool* attached,
+                 const MassProperties& mp) {
   Mat3 rate = Mat3::Zero();
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     if (!attached[i] || propellant_rate_kg_s[i] == 0.0) continue;
@@ -166,7 +169,8 @@ Mat3 InertiaRate(const VehicleParams& v, const double* propellant_kg,
     }
     // Each booster burns at the rate of the stage's state (one booster's propellant).
     for (const double phi : s.boosters->roll_positions_rad) {
-      rate += ElementInertiaRate(RollElement(e, phi), RollElement(d_dm, phi), propellant_rate_kg_s[i], mp.cg_m);
+      rate += ElementInertiaRate(RollElement(e, phi), RollElement(d_dm, phi),
+                                 propellant_rate_kg_s[i], mp.cg_m);
     }
   }
   return rate;

@@ -18,9 +18,10 @@ struct MassProperties {
 
 // One stage with `propellant_remaining_kg` of propellant left: mass, CG and inertia about the
 // stage's own CG (a booster group: one booster, the first, with that propellant in it;
-// ComputeMassProperties and InertiaRate place one such element per booster). When `d_dm` is given it receives the derivatives of the same three with
-// respect to the propellant remaining (d mass / dm, d CG / dm, d inertia-about-own-CG / dm),
-// computed analytically (for a table: the slopes of the current segment).
+// ComputeMassProperties and InertiaRate place one such element per booster). When `d_dm` is given
+// it receives the derivatives of the same three with respect to the propellant remaining (d mass /
+// dm, d CG / dm, d inertia-about-own-CG / dm), computed analytically (for a table: the slopes of
+// the current segment).
 //  - dry + propellant: the dry element plus the propellant as a draining tank (its CG moves
 //    linearly from full to empty with the fraction used, its inertia about its own CG scales
 //    with the fraction remaining);
@@ -46,7 +47,8 @@ Mat3 ElementInertiaRate(const MassElement& element, const MassElement& d_dm, dou
 // d/dt of ComputeMassProperties(...).inertia_kg_m2 when the propellant of stage i changes at
 // propellant_rate_kg_s[i] (negative while burning); `mp` is ComputeMassProperties at that state.
 Mat3 InertiaRate(const VehicleParams& v, const double* propellant_kg,
-                 const double* propellant_rate_kg_s, const bool* attached, const MassProperties& mp);
+                 const double* propellant_rate_kg_s, const bool* attached,
+                 const MassProperties& mp);
 
 // Inertia of a point mass m at offset r from the reference point (parallel-axis term).
 Mat3 ParallelAxis(double m, const Vec3& r);

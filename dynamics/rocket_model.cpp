@@ -51,11 +51,12 @@ void RocketModel::Actuators(const ActuatorSegment& a, double t, double* gimbal_r
   const TvcParams& tvc = vehicle_.tvc;
   const double s = std::max(t - a.t0_s, 0.0);
   for (int i = 0; i < 2; ++i) {
-    gimbal_rad[i] = RateLimitedLagResponse(a.gimbal0_rad[i], a.gimbal_cmd_rad[i], tvc.time_constant_s,
-                                           tvc.max_gimbal_rate_rad_s, s);
+    gimbal_rad[i] = RateLimitedLagResponse(a.gimbal0_rad[i], a.gimbal_cmd_rad[i],
+                                           tvc.time_constant_s, tvc.max_gimbal_rate_rad_s, s);
   }
-  *roll_Nm = RateLimitedLagResponse(a.roll_torque0_Nm, a.roll_torque_cmd_Nm, tvc.roll_time_constant_s,
-                                    std::numeric_limits<double>::infinity(), s);
+  *roll_Nm =
+      RateLimitedLagResponse(a.roll_torque0_Nm, a.roll_torque_cmd_Nm, tvc.roll_time_constant_s,
+                             std::numeric_limits<double>::infinity(), s);
 }
 
 ActuatorSegment RocketModel::NextSegment(const ActuatorSegment& previous, double t,
@@ -66,7 +67,8 @@ ActuatorSegment RocketModel::NextSegment(const ActuatorSegment& previous, double
   Actuators(previous, t, a.gimbal0_rad, &a.roll_torque0_Nm);
   a.gimbal_cmd_rad[0] = std::clamp(c.gimbal_pitch_rad, -tvc.max_gimbal_rad, tvc.max_gimbal_rad);
   a.gimbal_cmd_rad[1] = std::clamp(c.gimbal_yaw_rad, -tvc.max_gimbal_rad, tvc.max_gimbal_rad);
-  a.roll_torque_cmd_Nm = std::clamp(c.roll_torque_Nm, -tvc.max_roll_torque_Nm, tvc.max_roll_torque_Nm);
+  a.roll_torque_cmd_Nm =
+      std::clamp(c.roll_torque_Nm, -tvc.max_roll_torque_Nm, tvc.max_roll_torque_Nm);
   return a;
 }
 
@@ -76,7 +78,8 @@ void RocketModel::Derivatives(double t, const double* y, const DiscreteState& d,
 }
 
 void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, double* ydot,
-                           ModelOutputs* out, OutputDetail detail, const Vec3* gravitation_I) const {
+                           ModelOutputs* out, OutputDetail detail,
+                           const Vec3* gravitation_I) const {
   using L = StateLayout;
   const Vec3 p_I = Load3(y + L::kPos);
   const Vec3 v_I = Load3(y + L::kVel);
@@ -122,7 +125,8 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
     if (!s.boosters) {
       ThrustOutput th = ComputeThrust(e, burn_time, atm.pressure_Pa, gimbal[0], gimbal[1]);
       if (t > d.cutoff_time_s[i]) {  // tail-off after a commanded cut-off
-        const double k = e.tail_off_s > 0.0 ? std::max(0.0, 1.0 - (t - d.cutoff_time_s[i]) / e.tail_off_s) : 0.0;
+        const double k =
+            e.tail_off_s > 0.0 ? std::max(0.0, 1.0 - (t - d.cutoff_time_s[i]) / e.tail_off_s) : 0.0;
         th.thrust_N *= k;
         th.mass_flow_kg_s *= k;
         th.force_B_N *= k;
@@ -185,7 +189,8 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
   AeroOutput aero;
   for (std::size_t i = 0; i < n_stages; ++i) {
     if (!attached[i] || vehicle_.stages[i].boosters) continue;
-    if (vehicle_.stages[i].aero) aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, w_EB_B, mp.cg_m);
+    if (vehicle_.stages[i].aero)
+      aero = ComputeAero(*vehicle_.stages[i].aero, air, w_B, w_EB_B, mp.cg_m);
     break;
   }
   for (std::size_t i = 0; i < n_stages; ++i) {
@@ -199,7 +204,8 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
   const Vec3 F_B = thrust.force_B_N + aero.force_B_N;
   const Vec3 M_B = aero.moment_cg_B_Nm + thrust_moment + Vec3(roll_torque, 0.0, 0.0);
   const Vec3 f_cg_B = F_B / mp.mass_kg;
-  const Vec3 g_I = gravitation_I != nullptr ? *gravitation_I : Vec3(R_IE * gravity_.GravitationEcef(p_E));
+  const Vec3 g_I =
+      gravitation_I != nullptr ? *gravitation_I : Vec3(R_IE * gravity_.GravitationEcef(p_E));
 
   // Rotation about the current CG. Rigid: J w_dot = M - w x J w. Full (variable mass, rigid
   // propellant in a body-fixed control volume, docs/vehicle_data.md): also the rate of
@@ -207,7 +213,8 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
   // leaving at each nozzle exit, -mdot r_e x (w x r_e). Only burning stages change mass.
   const Mat3& J = mp.inertia_kg_m2;
   Vec3 rot_rhs = M_B - w_B.cross(J * w_B);
-  if (vehicle_.variable_mass_terms == VehicleParams::RotationalTerms::Full && thrust.mass_flow_kg_s > 0.0) {
+  if (vehicle_.variable_mass_terms == VehicleParams::RotationalTerms::Full &&
+      thrust.mass_flow_kg_s > 0.0) {
     // ydot's propellant entries hold each stage's (one booster's) mass rate by now.
     const Mat3 J_dot = InertiaRate(vehicle_, prop, ydot + L::kProp, attached.data(), mp);
     Vec3 jet = Vec3::Zero();

@@ -59,7 +59,7 @@ struct ActuatorSegment {
   double gimbal0_rad[2] = {0.0, 0.0};     // pitch, yaw at t0
   double gimbal_cmd_rad[2] = {0.0, 0.0};  // clamped to the gimbal limit
   double roll_torque0_Nm = 0.0;
-  double roll_torque_cmd_Nm = 0.0;        // clamped to the torque limit
+  double roll_torque_cmd_Nm = 0.0;  // clamped to the torque limit
 };
 
 struct DiscreteState {
@@ -97,23 +97,23 @@ struct ModelOutputs {
   double t_s = 0.0;
   Vec3 p_IB_I, v_IB_I, omega_IB_B;
   Quat q_IB;
-  Vec3 p_IB_E, v_IB_E;             // ECEF position; Earth-relative velocity in ECEF axes
+  Vec3 p_IB_E, v_IB_E;  // ECEF position; Earth-relative velocity in ECEF axes
   Geodetic geodetic{};
-  Vec3 v_ned_m_s;                  // Earth-relative velocity, local NED axes
-  Mat3 R_NB;                       // body -> local NED
-  Euler321 euler;                  // of R_NB
+  Vec3 v_ned_m_s;  // Earth-relative velocity, local NED axes
+  Mat3 R_NB;       // body -> local NED
+  Euler321 euler;  // of R_NB
   MassProperties mass;
   AtmosphereState atmosphere{};
   AirData air;
   Vec3 wind_ned_m_s;
-  ThrustOutput thrust;             // all burning engines together
+  ThrustOutput thrust;              // all burning engines together
   double gimballed_thrust_N = 0.0;  // of the engine the TVC gimbals (0: none burns)
   AeroOutput aero;
-  Vec3 gravity_I;                  // gravitational acceleration, inertial axes
-  Vec3 specific_force_cg_B;        // non-gravitational acceleration of the CG, body axes
-  Vec3 specific_force_imu_B;       // at the IMU location (lever arm included)
+  Vec3 gravity_I;             // gravitational acceleration, inertial axes
+  Vec3 specific_force_cg_B;   // non-gravitational acceleration of the CG, body axes
+  Vec3 specific_force_imu_B;  // at the IMU location (lever arm included)
   Vec3 omega_dot_B;
-  Vec3 gimbal_rad;                 // (pitch, yaw, 0) actual
+  Vec3 gimbal_rad;  // (pitch, yaw, 0) actual
   double roll_torque_Nm = 0.0;
 };
 
@@ -157,8 +157,8 @@ class RocketModel {
   struct BoosterLine {
     Vec3 direction_B, point_m, nozzle_exit_m;
   };
-  void Evaluate(double t, const double* y, const DiscreteState& d, double* ydot,
-                ModelOutputs* out, OutputDetail detail, const Vec3* gravitation_I) const;
+  void Evaluate(double t, const double* y, const DiscreteState& d, double* ydot, ModelOutputs* out,
+                OutputDetail detail, const Vec3* gravitation_I) const;
 
   EnvironmentParams env_;
   VehicleParams vehicle_;

@@ -154,10 +154,10 @@ Table3D::Table3D(std::vector<double> x, std::vector<double> y, std::vector<doubl
   ValidateAxis(z_, "z", name);
   const std::size_t n = x_.size() * y_.size() * z_.size();
   if (v_.size() != n) {
-    Fail(name, "values must have one entry per grid point (x * y * z = " +
-                   std::to_string(x_.size()) + " * " + std::to_string(y_.size()) + " * " +
-                   std::to_string(z_.size()) + " = " + std::to_string(n) + "): values has " +
-                   std::to_string(v_.size()) + " entries");
+    Fail(name,
+         "values must have one entry per grid point (x * y * z = " + std::to_string(x_.size()) +
+             " * " + std::to_string(y_.size()) + " * " + std::to_string(z_.size()) + " = " +
+             std::to_string(n) + "): values has " + std::to_string(v_.size()) + " entries");
   }
   for (std::size_t i = 0; i < x_.size(); ++i) {
     for (std::size_t j = 0; j < y_.size(); ++j) {

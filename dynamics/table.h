@@ -8,11 +8,10 @@
 // Units are the caller's; tables are unit-agnostic.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace rocketsim::dynamics {
 

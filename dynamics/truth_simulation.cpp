@@ -35,7 +35,8 @@ TruthSimulation::TruthSimulation(const TruthParams& params)
   const Vec3 v_I = R_IE * (R_EN * ic.v_ned_m_s) + earth.omega_IE_I().cross(p_I);
   const Quat q_IB(R_IE * R_EN * RotationFromEuler321(ic.euler));
   Vec3 omega0 = ic.omega_IB_B_rad_s;
-  if (ic.rates_relative_to_earth) omega0 += q_IB.toRotationMatrix().transpose() * earth.omega_IE_I();
+  if (ic.rates_relative_to_earth)
+    omega0 += q_IB.toRotationMatrix().transpose() * earth.omega_IE_I();
   for (int i = 0; i < 3; ++i) {
     y0[L::kPos + i] = p_I[i];
     y0[L::kVel + i] = v_I[i];
@@ -126,7 +127,8 @@ void TruthSimulation::UpdateSchedule() {
   const int n = static_cast<int>(ignition_at_.size());
   for (int i = 0; i < n; ++i) {
     next_scheduled_ = std::min({next_scheduled_, ignition_at_[i], separation_at_[i]});
-    if (discrete_.burning[i]) next_scheduled_ = std::min({next_scheduled_, thrust_table_end_[i], cutoff_at_[i]});
+    if (discrete_.burning[i])
+      next_scheduled_ = std::min({next_scheduled_, thrust_table_end_[i], cutoff_at_[i]});
   }
 }
 
@@ -169,7 +171,8 @@ void TruthSimulation::Burnout(int stage, double t, std::vector<SimEvent>* events
 }
 
 void TruthSimulation::CommandCutoff(int stage, double t_s) {
-  if (stage < 0 || stage >= static_cast<int>(cutoff_at_.size()) || !discrete_.burning[stage]) return;
+  if (stage < 0 || stage >= static_cast<int>(cutoff_at_.size()) || !discrete_.burning[stage])
+    return;
   if (params_.vehicle.stages[stage].boosters) return;
   if (cutoff_at_[stage] < kInf || discrete_.cutoff_time_s[stage] < kInf) return;
   cutoff_at_[stage] = std::max(t_s, t());
@@ -262,7 +265,8 @@ void TruthSimulation::Advance(double t_next, const Command& cmd, std::vector<Sim
   // New commands take effect now; the actuators move from where they are (the integrator
   // needs no restart: the RHS stays continuous).
   discrete_.actuators = model_.NextSegment(discrete_.actuators, integrator_->t(), cmd);
-  if (!apogee_armed_ && model_.RadialVelocity(integrator_->t(), integrator_->y()) > kApogeeRearm_m_s) {
+  if (!apogee_armed_ &&
+      model_.RadialVelocity(integrator_->t(), integrator_->y()) > kApogeeRearm_m_s) {
     apogee_armed_ = true;  // the root function stays positive: no restart needed
   }
   // An event due now (a cut-off commanded for the current time) is no root to be found.

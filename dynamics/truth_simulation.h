@@ -13,12 +13,12 @@
 namespace rocketsim::dynamics {
 
 struct InitialConditions {
-  double lat_rad = 0.0, lon_rad = 0.0, alt_m = 0.0;     // geodetic
-  Vec3 v_ned_m_s = Vec3::Zero();                        // Earth-relative, local NED
-  Euler321 euler;                                       // NED -> body
-  Vec3 omega_IB_B_rad_s = Vec3::Zero();                 // body rate w.r.t. inertial ...
-  bool rates_relative_to_earth = false;                 // ... or w.r.t. the Earth (a vehicle
-                                                        // at rest on the pad turns with it)
+  double lat_rad = 0.0, lon_rad = 0.0, alt_m = 0.0;  // geodetic
+  Vec3 v_ned_m_s = Vec3::Zero();                     // Earth-relative, local NED
+  Euler321 euler;                                    // NED -> body
+  Vec3 omega_IB_B_rad_s = Vec3::Zero();              // body rate w.r.t. inertial ...
+  bool rates_relative_to_earth = false;              // ... or w.r.t. the Earth (a vehicle
+                                                     // at rest on the pad turns with it)
   double t0_s = 0.0;
 };
 
@@ -31,11 +31,11 @@ struct IntegrationParams {
   double rel_tol = 1e-8;
   double abs_tol_position_m = 1e-3;
   double abs_tol_velocity_m_s = 1e-6;
-  double abs_tol_attitude = 1e-9;    // quaternion components, integrated angle [rad]
+  double abs_tol_attitude = 1e-9;  // quaternion components, integrated angle [rad]
   double abs_tol_rate_rad_s = 1e-9;
   double abs_tol_mass_kg = 1e-3;
   double max_step_s = 0.0;
-  int max_order = 0;                 // 0: CVODE default
+  int max_order = 0;  // 0: CVODE default
 };
 
 struct TruthParams {

@@ -10,26 +10,27 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/math.h"
 #include "dynamics/aero.h"
+#include "dynamics/math.h"
 #include "dynamics/table.h"
 
 namespace rocketsim::dynamics {
 
 struct MassElement {
   double mass_kg = 0.0;
-  Vec3 cg_m = Vec3::Zero();            // centre of mass, body axes from the reference point
-  Mat3 inertia_kg_m2 = Mat3::Zero();   // about its own centre of mass, body axes
+  Vec3 cg_m = Vec3::Zero();           // centre of mass, body axes from the reference point
+  Mat3 inertia_kg_m2 = Mat3::Zero();  // about its own centre of mass, body axes
 };
 
 struct EngineParams {
   enum class ThrustMode { Vacuum, Table } mode = ThrustMode::Vacuum;
-  double thrust_vac_N = 0.0;                 // Vacuum mode: constant vacuum thrust
-  std::optional<Table1D> thrust_vac_table;   // Table mode: vacuum thrust [N] vs time since ignition [s]
-  double isp_vac_s = 0.0;                    // mass flow = vacuum thrust / (Isp g0) ...
-  double mass_flow_kg_s = 0.0;               // ... unless this is > 0 (constant mass flow)
-  double nozzle_exit_area_m2 = 0.0;          // back-pressure loss: F = F_vac - p_ambient A_e
-  Vec3 gimbal_point_m = Vec3::Zero();        // where the thrust acts (body axes)
+  double thrust_vac_N = 0.0;  // Vacuum mode: constant vacuum thrust
+  std::optional<Table1D>
+      thrust_vac_table;                // Table mode: vacuum thrust [N] vs time since ignition [s]
+  double isp_vac_s = 0.0;              // mass flow = vacuum thrust / (Isp g0) ...
+  double mass_flow_kg_s = 0.0;         // ... unless this is > 0 (constant mass flow)
+  double nozzle_exit_area_m2 = 0.0;    // back-pressure loss: F = F_vac - p_ambient A_e
+  Vec3 gimbal_point_m = Vec3::Zero();  // where the thrust acts (body axes)
   // Where the exhaust leaves the control volume (body axes): the lever arm of the jet-damping
   // term of the variable-mass rotational equations. Unset: the gimbal point.
   std::optional<Vec3> nozzle_exit_m;
@@ -43,10 +44,10 @@ struct EngineParams {
 // converts tables given against propellant fraction or time since ignition to this form).
 // Rows are linearly interpolated in consumed mass; the inertia is about the row's own CG.
 struct MassTable {
-  std::vector<double> consumed_kg;       // strictly increasing, 0 (full) ... mass drop (empty)
-  std::vector<double> mass_kg;           // whole stage (structure + propellant), non-increasing
-  std::vector<Vec3> cg_m;                // body axes from the reference point
-  std::vector<Mat3> inertia_cg_kg_m2;    // about the row's CG, body axes
+  std::vector<double> consumed_kg;     // strictly increasing, 0 (full) ... mass drop (empty)
+  std::vector<double> mass_kg;         // whole stage (structure + propellant), non-increasing
+  std::vector<Vec3> cg_m;              // body axes from the reference point
+  std::vector<Mat3> inertia_cg_kg_m2;  // about the row's CG, body axes
 };
 
 // A group of identical strap-on boosters (parallel staging). The stage's mass description,
@@ -83,9 +84,9 @@ struct StageParams {
   bool ignition_after_separation = false;
   double ignition_time_s = 0.0;
   enum class Separation { Never, AtTime, AtBurnout } separation = Separation::Never;
-  double separation_time_s = 0.0;    // AtTime: absolute time; AtBurnout: delay after burnout
-  std::optional<AeroParams> aero;    // used while this stage is the lowest one attached
-                                     // (booster groups excepted, see below)
+  double separation_time_s = 0.0;  // AtTime: absolute time; AtBurnout: delay after burnout
+  std::optional<AeroParams> aero;  // used while this stage is the lowest one attached
+                                   // (booster groups excepted, see below)
   // Booster groups only: coefficients added (as separate forces and moments with their own
   // reference geometry) to those of the configuration they are strapped to.
   std::optional<AeroParams> aero_increment;
@@ -94,7 +95,7 @@ struct StageParams {
 struct TvcParams {
   double max_gimbal_rad = 5.0 * kDegToRad;
   double max_gimbal_rate_rad_s = 20.0 * kDegToRad;
-  double time_constant_s = 0.05;     // first-order actuator lag
+  double time_constant_s = 0.05;  // first-order actuator lag
   double max_roll_torque_Nm = 0.0;
   double roll_time_constant_s = 0.05;  // first-order lag of the roll-control torque
 };
@@ -106,7 +107,7 @@ double RateLimitedLagResponse(double x0, double c, double tau, double rate, doub
 
 struct VehicleParams {
   std::string name;
-  std::vector<StageParams> stages;   // bottom (first to burn) first
+  std::vector<StageParams> stages;  // bottom (first to burn) first
   TvcParams tvc;
   // Rotational equation (docs/vehicle_data.md): Rigid, J w_dot = M - w x J w about the
   // current CG; Full adds the variable-mass terms of a body-fixed control volume, the rate of
@@ -125,7 +126,7 @@ bool MayBurnInParallel(const VehicleParams& v, std::size_t a, std::size_t b);
 Mat3 RollRotation(double phi_rad);
 
 struct ThrustOutput {
-  double thrust_N = 0.0;      // magnitude after back-pressure loss (>= 0)
+  double thrust_N = 0.0;  // magnitude after back-pressure loss (>= 0)
   double mass_flow_kg_s = 0.0;
   Vec3 force_B_N = Vec3::Zero();
 };

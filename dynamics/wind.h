@@ -8,10 +8,9 @@
 // Lookup is const, allocation-free, noexcept and thread-safe.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "dynamics/table.h"
 

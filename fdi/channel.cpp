@@ -27,10 +27,14 @@ bool FiniteNonNeg(double x) { return std::isfinite(x) && x >= 0.0; }
 
 const char* ToString(ChannelState s) {
   switch (s) {
-    case ChannelState::Nominal: return "nominal";
-    case ChannelState::Reconfigured: return "reconfigured";
-    case ChannelState::DetectOnly: return "detect_only";
-    case ChannelState::NoRedundancy: return "no_redundancy";
+    case ChannelState::Nominal:
+      return "nominal";
+    case ChannelState::Reconfigured:
+      return "reconfigured";
+    case ChannelState::DetectOnly:
+      return "detect_only";
+    case ChannelState::NoRedundancy:
+      return "no_redundancy";
   }
   return "?";
 }
@@ -54,7 +58,8 @@ std::string ChannelConfig::Validate() const {
     }
   }
   if (n - static_cast<int>(excluded_at_start.size()) < 3) {
-    return Broken("excluded_at_start", "must leave at least 3 sensors", static_cast<int>(excluded_at_start.size()));
+    return Broken("excluded_at_start", "must leave at least 3 sensors",
+                  static_cast<int>(excluded_at_start.size()));
   }
   const Eigen::Matrix3d HtH = H.transpose() * H;
   if (!(std::abs(HtH.determinant()) > 1e-10)) {
@@ -99,7 +104,7 @@ Channel::Channel(const ChannelConfig& config) : cfg_(config) {
   for (int i = 0; i < n_; ++i) idx_[i] = i;
   for (int dof = 1; dof <= n_ - 3; ++dof) {
     thr_[dof] = cfg_.threshold ? *cfg_.threshold : ChiSquareThreshold(dof, cfg_.pfa);
-    guard_[dof] = cfg_.guard_threshold ? *cfg_.guard_threshold
+    guard_[dof] = cfg_.guard_threshold    ? *cfg_.guard_threshold
                   : cfg_.absorption_guard ? ChiSquareThreshold(dof, cfg_.guard_pfa)
                                           : std::numeric_limits<double>::infinity();
   }
@@ -112,7 +117,8 @@ Channel::Channel(const ChannelConfig& config) : cfg_(config) {
   out_.fi_star = VecN::Constant(n_, kNaN);
   for (const int j : cfg_.excluded_at_start) ExcludeSensor(j);
   // The filter starts from its prior for the reduced set (as after a reset isolation).
-  if (!cfg_.excluded_at_start.empty() && cfg_.compensate && nt_ >= 4) comp_.Reset(Ht_, V_, Params());
+  if (!cfg_.excluded_at_start.empty() && cfg_.compensate && nt_ >= 4)
+    comp_.Reset(Ht_, V_, Params());
 }
 
 CompensatorParams Channel::Params() const {

@@ -88,26 +88,26 @@ enum class ChannelState {
 const char* ToString(ChannelState s);
 
 struct ChannelOutput {
-  int64_t tick = -1;                // Update() calls since construction, 0-based
+  int64_t tick = -1;  // Update() calls since construction, 0-based
   // Trusted set and state AFTER this tick's decision.
   int n_trusted = 0;
-  uint32_t trusted_mask = 0;        // bit j set: sensor j trusted
+  uint32_t trusted_mask = 0;  // bit j set: sensor j trusted
   ChannelState state = ChannelState::Nominal;
   // Statistics of this tick, computed on the sensors trusted at its START (length m = n_t - 3;
   // empty and NaN in NoRedundancy).
-  VecN p, p_star;                   // sensor units
-  double fd = 0, fd_star = 0;       // |p|^2/sigma^2, |p*|^2/sigma^2
-  double fd_star_innov = 0;         // p*^T S^-1 p* (what the absorption guard tests)
-  double threshold = 0;             // threshold used this tick (for the start-of-tick size)
-  VecN fi, fi_star;                 // length n (all configured sensors); NaN if not trusted
-  bool alarm_raw = false;           // fd > threshold
-  bool alarm_comp = false;          // fd_star > threshold
-  bool alarm = false;               // decision after persistence (and settling)
-  bool settling = false;            // compensated decisions suppressed this tick
-  bool filter_updated = false;      // false: measurement update skipped (guard or isolation)
-  int isolated_sensor = -1;         // sensor isolated this tick, else -1
-  bool reconfigured = false;        // trusted set changed this tick
-  double e_hat_norm = 0;            // |e_hat| after this tick
+  VecN p, p_star;               // sensor units
+  double fd = 0, fd_star = 0;   // |p|^2/sigma^2, |p*|^2/sigma^2
+  double fd_star_innov = 0;     // p*^T S^-1 p* (what the absorption guard tests)
+  double threshold = 0;         // threshold used this tick (for the start-of-tick size)
+  VecN fi, fi_star;             // length n (all configured sensors); NaN if not trusted
+  bool alarm_raw = false;       // fd > threshold
+  bool alarm_comp = false;      // fd_star > threshold
+  bool alarm = false;           // decision after persistence (and settling)
+  bool settling = false;        // compensated decisions suppressed this tick
+  bool filter_updated = false;  // false: measurement update skipped (guard or isolation)
+  int isolated_sensor = -1;     // sensor isolated this tick, else -1
+  bool reconfigured = false;    // trusted set changed this tick
+  double e_hat_norm = 0;        // |e_hat| after this tick
   Eigen::Vector3d w_regressor = Eigen::Vector3d::Zero();  // the w_hat used in M_k
   // Fault-tolerant LS estimate from the sensors trusted after this tick's decision
   // (NaN if fewer than 3 remain).
@@ -141,12 +141,12 @@ class Channel {
   ChannelState state() const;
   // Trusted sensor indices (ascending), n_trusted() of them; the columns of V follow them.
   const int* trusted() const { return idx_; }
-  const MatPN& V() const { return V_; }           // (n_t - 3) x n_t, valid if n_t >= 4
+  const MatPN& V() const { return V_; }  // (n_t - 3) x n_t, valid if n_t >= 4
   const Compensator& compensator() const { return comp_; }
   double threshold() const;  // current detection threshold (NaN if n_t < 4)
 
  private:
-  void Rebuild();                  // V, G, thresholds for the current trusted set
+  void Rebuild();    // V, G, thresholds for the current trusted set
   void Drop(int j);  // remove sensor j from the trusted set, rebuild, reset or transform
   CompensatorParams Params() const;
 

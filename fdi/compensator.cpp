@@ -111,8 +111,8 @@ struct Kernels {
 
   // P M^T (column r = P(:, 3r:3r+3) w + P(:, 3m + r)) into pmt, and the lower triangle of
   // S = M P M^T + s2 I into L.
-  static void Gain(double* p_data, double* pmt_data, MatPP* L, const Eigen::Vector3d& w,
-                   double s2, int m) {
+  static void Gain(double* p_data, double* pmt_data, MatPP* L, const Eigen::Vector3d& w, double s2,
+                   int m) {
     const int ns = 4 * m;
     const P Pm(p_data, ns, ns);
     W PMt(pmt_data, ns, m);
@@ -151,10 +151,18 @@ struct Kernels {
 template <typename F>
 void DispatchParity(int m, F&& f) {
   switch (m) {
-    case 1: f(Kernels<1>{}); break;
-    case 2: f(Kernels<2>{}); break;
-    case 3: f(Kernels<3>{}); break;
-    default: f(Kernels<Eigen::Dynamic>{}); break;
+    case 1:
+      f(Kernels<1>{});
+      break;
+    case 2:
+      f(Kernels<2>{});
+      break;
+    case 3:
+      f(Kernels<3>{});
+      break;
+    default:
+      f(Kernels<Eigen::Dynamic>{});
+      break;
   }
 }
 

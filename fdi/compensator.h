@@ -71,8 +71,8 @@ class Compensator {
   int state_dim() const { return 4 * m_; }
   const VecS& e_hat() const { return e_; }
   const MatS& P() const { return P_; }
-  MatP3 A_hat() const;   // m x 3
-  VecN b1_hat() const;   // m
+  MatP3 A_hat() const;  // m x 3
+  VecN b1_hat() const;  // m
 
  private:
   CompensatorParams params_;

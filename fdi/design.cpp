@@ -1,10 +1,9 @@
 #include "fdi/design.h"
 
-#include <boost/math/distributions/chi_squared.hpp>
-#include <boost/math/distributions/non_central_chi_squared.hpp>
-
 #include <Eigen/Dense>
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -15,7 +14,8 @@ namespace rocketsim::fdi {
 
 namespace {
 
-void Subsets(int n, int remove, int start, std::vector<int>* cur, std::vector<std::vector<int>>* out) {
+void Subsets(int n, int remove, int start, std::vector<int>* cur,
+             std::vector<std::vector<int>>* out) {
   if (remove == 0) {
     out->push_back(*cur);
     return;
@@ -41,7 +41,8 @@ SetDesign Design(const DesignInput& in, const std::vector<int>& trusted, std::ui
   // lambda with P(chi'^2 > T) = pd: the survival function grows with lambda; bisection on
   // a log scale (find_non_centrality's default bracketing is fragile in the far tail).
   const auto survival = [&](double lambda) {
-    return boost::math::cdf(boost::math::complement(boost::math::non_central_chi_squared(d.dof, lambda), d.threshold));
+    return boost::math::cdf(
+        boost::math::complement(boost::math::non_central_chi_squared(d.dof, lambda), d.threshold));
   };
   double lo = 1e-9, hi = 1.0;
   while (survival(hi) < in.pd) hi *= 2.0;
@@ -57,7 +58,9 @@ SetDesign Design(const DesignInput& in, const std::vector<int>& trusted, std::ui
     SensorDesign r;
     r.sensor = trusted[static_cast<std::size_t>(j)] + 1;
     r.vtv = Q(j, j);
-    if (!(r.vtv > 1e-12)) throw std::invalid_argument("sensor " + std::to_string(r.sensor) + " has no parity (v_j = 0)");
+    if (!(r.vtv > 1e-12))
+      throw std::invalid_argument("sensor " + std::to_string(r.sensor) +
+                                  " has no parity (v_j = 0)");
     r.min_step = in.noise_sigma * std::sqrt(lambda / r.vtv);
     long iso = 0, both = 0;
     for (int s = 0; s < in.mc_samples; ++s) {
@@ -85,8 +88,9 @@ SetDesign Design(const DesignInput& in, const std::vector<int>& trusted, std::ui
   for (int i = 0; i < nt; ++i) {
     for (int j = i + 1; j < nt; ++j) {
       const double c = std::abs(Q(i, j)) / std::sqrt(Q(i, i) * Q(j, j));
-      if (c > d.worst_cos) d.worst_cos = c, d.worst_i = d.sensors[static_cast<std::size_t>(i)],
-                           d.worst_j = d.sensors[static_cast<std::size_t>(j)];
+      if (c > d.worst_cos)
+        d.worst_cos = c, d.worst_i = d.sensors[static_cast<std::size_t>(i)],
+        d.worst_j = d.sensors[static_cast<std::size_t>(j)];
     }
   }
   return d;
@@ -96,13 +100,16 @@ SetDesign Design(const DesignInput& in, const std::vector<int>& trusted, std::ui
 
 std::vector<SetDesign> DesignTable(const DesignInput& in) {
   const int n = static_cast<int>(in.H.rows());
-  if (n < 4) throw std::invalid_argument("needs at least 4 sensors (3 for the state, 1 for parity)");
-  if (!(in.noise_sigma > 0.0) || !std::isfinite(in.noise_sigma)) throw std::invalid_argument("noise sigma must be > 0");
+  if (n < 4)
+    throw std::invalid_argument("needs at least 4 sensors (3 for the state, 1 for parity)");
+  if (!(in.noise_sigma > 0.0) || !std::isfinite(in.noise_sigma))
+    throw std::invalid_argument("noise sigma must be > 0");
   if (!(in.pfa > 0.0 && in.pfa < 1.0)) throw std::invalid_argument("pfa must be in (0, 1)");
   if (!(in.pd > 0.0 && in.pd < 1.0)) throw std::invalid_argument("pd must be in (0, 1)");
   if (in.mc_samples < 1) throw std::invalid_argument("mc_samples must be >= 1");
   Eigen::Matrix3d HtH = in.H.transpose() * in.H;
-  if (!(std::abs(HtH.determinant()) > 1e-10)) throw std::invalid_argument("the axes do not span 3 dimensions");
+  if (!(std::abs(HtH.determinant()) > 1e-10))
+    throw std::invalid_argument("the axes do not span 3 dimensions");
   std::vector<SetDesign> out;
   std::uint64_t seed = in.seed;
   for (int removed = 0; removed <= in.max_isolations && n - removed >= 4; ++removed) {
@@ -115,8 +122,10 @@ std::vector<SetDesign> DesignTable(const DesignInput& in) {
         if (std::find(g.begin(), g.end(), i) == g.end()) trusted.push_back(i);
       }
       Eigen::MatrixXd Ht(trusted.size(), 3);
-      for (std::size_t i = 0; i < trusted.size(); ++i) Ht.row(static_cast<Eigen::Index>(i)) = in.H.row(trusted[i]);
-      if (!(std::abs((Ht.transpose() * Ht).determinant()) > 1e-10)) continue;  // that set cannot navigate
+      for (std::size_t i = 0; i < trusted.size(); ++i)
+        Ht.row(static_cast<Eigen::Index>(i)) = in.H.row(trusted[i]);
+      if (!(std::abs((Ht.transpose() * Ht).determinant()) > 1e-10))
+        continue;  // that set cannot navigate
       out.push_back(Design(in, trusted, seed++));
     }
   }

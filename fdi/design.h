@@ -19,16 +19,16 @@
 namespace rocketsim::fdi {
 
 struct SensorDesign {
-  int sensor = 0;              // 1-based
-  double vtv = 0.0;            // v_j^T v_j = Q_jj
-  double min_step = 0.0;       // in the unit of the noise sigma
-  double p_isolate = 0.0;      // P(argmax FI = j) per sample at min_step; NaN with 4 sensors
-                               // (one parity equation: detection only)
+  int sensor = 0;                 // 1-based
+  double vtv = 0.0;               // v_j^T v_j = Q_jj
+  double min_step = 0.0;          // in the unit of the noise sigma
+  double p_isolate = 0.0;         // P(argmax FI = j) per sample at min_step; NaN with 4 sensors
+                                  // (one parity equation: detection only)
   double p_detect_isolate = 0.0;  // P(FD > T and argmax FI = j) per sample at min_step
 };
 
 struct SetDesign {
-  std::vector<int> sensors;    // trusted, 1-based
+  std::vector<int> sensors;  // trusted, 1-based
   int dof = 0;
   double threshold = 0.0;
   std::vector<SensorDesign> rows;
@@ -37,12 +37,12 @@ struct SetDesign {
 };
 
 struct DesignInput {
-  MatN3 H;                     // unit axes, one row per sensor
-  double noise_sigma = 1.0;    // per-sample, any unit (the steps come out in it)
-  double pfa = 1e-6;           // per-sample false-alarm probability
-  double pd = 0.5;             // detection probability per sample
-  int max_isolations = 2;      // reduced sets: every set with up to this many sensors out
-  int mc_samples = 20000;      // per sensor and set, for the isolation probabilities
+  MatN3 H;                   // unit axes, one row per sensor
+  double noise_sigma = 1.0;  // per-sample, any unit (the steps come out in it)
+  double pfa = 1e-6;         // per-sample false-alarm probability
+  double pd = 0.5;           // detection probability per sample
+  int max_isolations = 2;    // reduced sets: every set with up to this many sensors out
+  int mc_samples = 20000;    // per sensor and set, for the isolation probabilities
   std::uint64_t seed = 1;
 };
 

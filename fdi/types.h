@@ -10,9 +10,9 @@
 
 namespace rocketsim::fdi {
 
-inline constexpr int kMaxSensors = 12;                // n, sensors per channel
-inline constexpr int kMaxParity = kMaxSensors - 3;    // m = n - 3, parity-space dimension
-inline constexpr int kMaxStates = 4 * kMaxParity;     // 3m (vec A) + m (b1)
+inline constexpr int kMaxSensors = 12;              // n, sensors per channel
+inline constexpr int kMaxParity = kMaxSensors - 3;  // m = n - 3, parity-space dimension
+inline constexpr int kMaxStates = 4 * kMaxParity;   // 3m (vec A) + m (b1)
 
 // Length n (sensor space) or m (parity space) column vector.
 using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSensors, 1>;

@@ -32,14 +32,15 @@ gnc::VehicleKnowledge KnowledgeFromTruth(const dynamics::ModelOutputs& o,
   k.thrust_N = o.gimballed_thrust_N;  // the control authority: boosters do not gimbal
   const int b = sim.model().GimballedStage(sim.discrete());
   if (b >= 0) {
-    k.gimbal_point_m = sim.model().vehicle().stages[static_cast<std::size_t>(b)].engine->gimbal_point_m;
+    k.gimbal_point_m =
+        sim.model().vehicle().stages[static_cast<std::size_t>(b)].engine->gimbal_point_m;
   }
   return k;
 }
 
 std::string FaultName(const sensors::FaultTransition& tr) {
-  return std::string(sensors::ToString(tr.kind)) + " " + std::to_string(tr.sensor_index + 1) +
-         " " + sensors::ToString(tr.type);
+  return std::string(sensors::ToString(tr.kind)) + " " + std::to_string(tr.sensor_index + 1) + " " +
+         sensors::ToString(tr.type);
 }
 
 gnc::NavState NavStateFromTruth(const dynamics::ModelOutputs& o) {
@@ -58,16 +59,21 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> PseudoInverse(const sensors::MatN3& H) 
 const Eigen::Vector3d* Regressor(const FdiMonitor& m, const Eigen::Vector3d& truth,
                                  const Eigen::Vector3d& model) {
   switch (m.channel().config().regressor) {
-    case Source::Ls: return nullptr;
-    case Source::Truth: return &truth;
-    case Source::Model: return &model;
+    case Source::Ls:
+      return nullptr;
+    case Source::Truth:
+      return &truth;
+    case Source::Model:
+      return &model;
   }
   return nullptr;
 }
 
 }  // namespace
 
-std::uint64_t ImuSeed(std::uint64_t scenario_seed) { return sensors::DeriveSeed(scenario_seed, 0x1AB5); }
+std::uint64_t ImuSeed(std::uint64_t scenario_seed) {
+  return sensors::DeriveSeed(scenario_seed, 0x1AB5);
+}
 
 fdi::ChannelConfig MakeChannelConfig(const fdi::ChannelConfig& spec, sensors::SensorKind kind,
                                      const sensors::Imu& imu, const sensors::ImuConfig& config) {
@@ -85,7 +91,8 @@ fdi::ChannelConfig MakeChannelConfig(const fdi::ChannelConfig& spec, sensors::Se
 NavError ComputeNavError(const gnc::NavState& nav, const dynamics::ModelOutputs& truth,
                          const dynamics::Earth& earth) {
   NavError e;
-  const Eigen::Matrix3d R_EN = dynamics::Earth::R_EN(truth.geodetic.lat_rad, truth.geodetic.lon_rad);
+  const Eigen::Matrix3d R_EN =
+      dynamics::Earth::R_EN(truth.geodetic.lat_rad, truth.geodetic.lon_rad);
   const Eigen::Matrix3d R_NI = R_EN.transpose() * earth.R_IE(truth.t_s).transpose();
   e.position_ned_m = R_NI * (nav.p_IB_I - truth.p_IB_I);
   e.velocity_ned_m_s = R_NI * (nav.v_IB_I - truth.v_IB_I);
@@ -95,7 +102,9 @@ NavError ComputeNavError(const gnc::NavState& nav, const dynamics::ModelOutputs&
 }
 
 nlohmann::json NavErrorJson(const NavError& e) {
-  auto v = [](const Eigen::Vector3d& x, double k) { return nlohmann::json{x.x() * k, x.y() * k, x.z() * k}; };
+  auto v = [](const Eigen::Vector3d& x, double k) {
+    return nlohmann::json{x.x() * k, x.y() * k, x.z() * k};
+  };
   return {{"position_m", e.position_ned_m.norm()},
           {"velocity_m_s", e.velocity_ned_m_s.norm()},
           {"attitude_deg", e.attitude_rad.norm() * dynamics::kRadToDeg},
@@ -104,7 +113,8 @@ nlohmann::json NavErrorJson(const NavError& e) {
           {"attitude_body_deg", v(e.attitude_rad, dynamics::kRadToDeg)}};
 }
 
-ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir, const std::string& file_comment)
+ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir,
+                       const std::string& file_comment)
     : s_(s),
       truth_(s.truth),
       guidance_(s.guidance),
@@ -126,10 +136,14 @@ ClosedLoop::ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir, const 
   if (!s.imu) return;
   imu_ = std::make_unique<sensors::Imu>(*s.imu, ImuSeed(s.seed));
   auto csv = [&](sensors::SensorKind kind) {
-    return s.fdi_csv && !fdi_csv_dir.empty() ? fdi_csv_dir + "/fdi_" + sensors::ToString(kind) + ".csv" : "";
+    return s.fdi_csv && !fdi_csv_dir.empty()
+               ? fdi_csv_dir + "/fdi_" + sensors::ToString(kind) + ".csv"
+               : "";
   };
-  fdi_gyro_ = MakeMonitor(sensors::SensorKind::Gyro, s.fdi_gyro, csv(sensors::SensorKind::Gyro), file_comment);
-  fdi_accel_ = MakeMonitor(sensors::SensorKind::Accel, s.fdi_accel, csv(sensors::SensorKind::Accel), file_comment);
+  fdi_gyro_ = MakeMonitor(sensors::SensorKind::Gyro, s.fdi_gyro, csv(sensors::SensorKind::Gyro),
+                          file_comment);
+  fdi_accel_ = MakeMonitor(sensors::SensorKind::Accel, s.fdi_accel, csv(sensors::SensorKind::Accel),
+                           file_comment);
   ls_gyro_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Gyro));
   ls_accel_ = PseudoInverse(imu_->axes_body(sensors::SensorKind::Accel));
 
@@ -165,21 +179,25 @@ void ClosedLoop::AddMonitors(const std::vector<Scenario::FdiChannelSpec>& gyro,
   if (!imu_) throw std::invalid_argument("FDI monitors need an IMU");
   const Scenario::FdiChannelSpec off;
   for (std::size_t i = 0; i < gyro.size() || i < accel.size(); ++i) {
-    extra_gyro_.push_back(MakeMonitor(sensors::SensorKind::Gyro, i < gyro.size() ? gyro[i] : off, ""));
-    extra_accel_.push_back(MakeMonitor(sensors::SensorKind::Accel, i < accel.size() ? accel[i] : off, ""));
+    extra_gyro_.push_back(
+        MakeMonitor(sensors::SensorKind::Gyro, i < gyro.size() ? gyro[i] : off, ""));
+    extra_accel_.push_back(
+        MakeMonitor(sensors::SensorKind::Accel, i < accel.size() ? accel[i] : off, ""));
   }
 }
 
-std::unique_ptr<FdiMonitor> ClosedLoop::MakeMonitor(sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec,
+std::unique_ptr<FdiMonitor> ClosedLoop::MakeMonitor(sensors::SensorKind kind,
+                                                    const Scenario::FdiChannelSpec& spec,
                                                     const std::string& csv_path,
                                                     const std::string& csv_comment) const {
   if (!spec.enabled) return nullptr;
-  return std::make_unique<FdiMonitor>(kind, MakeChannelConfig(spec.config, kind, *imu_, *s_.imu), s_.imu->faults,
-                                      csv_path, csv_comment);
+  return std::make_unique<FdiMonitor>(kind, MakeChannelConfig(spec.config, kind, *imu_, *s_.imu),
+                                      s_.imu->faults, csv_path, csv_comment);
 }
 
 gnc::FlightState ClosedLoop::FeedbackState() const {
-  if (s_.feedback == Feedback::Truth || !nav_) return FlightStateFromTruth(outputs(dynamics::OutputDetail::Flight));
+  if (s_.feedback == Feedback::Truth || !nav_)
+    return FlightStateFromTruth(outputs(dynamics::OutputDetail::Flight));
   return nav_->ToFlightState(w_hat_);
 }
 
@@ -200,9 +218,10 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
       gc.attitude = oc.attitude;
       if (oc.cutoff_at_s) truth_.CommandCutoff(orbit_stage_, *oc.cutoff_at_s);
     }
-    const gnc::VehicleKnowledge know = s_.feedback == Feedback::Navigation && model_
-                                           ? model_->knowledge()
-                                           : KnowledgeFromTruth(outputs(dynamics::OutputDetail::Flight), truth_);
+    const gnc::VehicleKnowledge know =
+        s_.feedback == Feedback::Navigation && model_
+            ? model_->knowledge()
+            : KnowledgeFromTruth(outputs(dynamics::OutputDetail::Flight), truth_);
     cmd_ = autopilot_.Update(fs, know, dynamics::RotationFromEuler321(gc.attitude), dt_);
   }
   if (model_) {
@@ -243,20 +262,24 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     w_hat_ = w_all;
     f_hat_ = f_all;
     if (fdi_gyro_) {
-      fdi_gyro_->Update(sample_.t_s, sample_.z_gyro, Regressor(*fdi_gyro_, w_avg_, w_model_), events,
-                        sample_.gyro_fault_mask);
+      fdi_gyro_->Update(sample_.t_s, sample_.z_gyro, Regressor(*fdi_gyro_, w_avg_, w_model_),
+                        events, sample_.gyro_fault_mask);
       w_hat_ = fdi_gyro_->channel().output().w_ls;
     }
     if (fdi_accel_) {
-      fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_), events,
-                         sample_.accel_fault_mask);
+      fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_),
+                         events, sample_.accel_fault_mask);
       f_hat_ = fdi_accel_->channel().output().w_ls;
     }
     for (auto& m : extra_gyro_) {
-      if (m) m->Update(sample_.t_s, sample_.z_gyro, Regressor(*m, w_avg_, w_model_), &scratch_events_, sample_.gyro_fault_mask);
+      if (m)
+        m->Update(sample_.t_s, sample_.z_gyro, Regressor(*m, w_avg_, w_model_), &scratch_events_,
+                  sample_.gyro_fault_mask);
     }
     for (auto& m : extra_accel_) {
-      if (m) m->Update(sample_.t_s, sample_.z_accel, Regressor(*m, f_avg_, f_model_), &scratch_events_, sample_.accel_fault_mask);
+      if (m)
+        m->Update(sample_.t_s, sample_.z_accel, Regressor(*m, f_avg_, f_model_), &scratch_events_,
+                  sample_.accel_fault_mask);
     }
     scratch_events_.clear();
     // Fewer than 3 trusted sensors: navigation coasts on the onboard model, which then
@@ -276,12 +299,14 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
 
 NavError ClosedLoop::nav_error() const {
   if (!nav_) return {};
-  return ComputeNavError(nav_->state(), outputs(dynamics::OutputDetail::Flight), truth_.model().earth());
+  return ComputeNavError(nav_->state(), outputs(dynamics::OutputDetail::Flight),
+                         truth_.model().earth());
 }
 
 NavError ClosedLoop::nav_error_without_fdi() const {
   if (!nav_nofdi_) return {};
-  return ComputeNavError(nav_nofdi_->state(), outputs(dynamics::OutputDetail::Flight), truth_.model().earth());
+  return ComputeNavError(nav_nofdi_->state(), outputs(dynamics::OutputDetail::Flight),
+                         truth_.model().earth());
 }
 
 }  // namespace rocketsim::flight

@@ -26,13 +26,13 @@
 
 #include "dynamics/truth_simulation.h"
 #include "fdi/channel.h"
-#include "gnc/autopilot.h"
-#include "gnc/guidance.h"
-#include "gnc/orbit_guidance.h"
-#include "gnc/navigation.h"
-#include "gnc/onboard_model.h"
 #include "flight/fdi_monitor.h"
 #include "flight/scenario.h"
+#include "gnc/autopilot.h"
+#include "gnc/guidance.h"
+#include "gnc/navigation.h"
+#include "gnc/onboard_model.h"
+#include "gnc/orbit_guidance.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::flight {
@@ -60,14 +60,16 @@ class ClosedLoop {
  public:
   // fdi_csv_dir: where the FDI monitors write fdi_<channel>.csv (empty: no CSV).
   // file_comment: the first line of those files, after "# " (the run id; empty: none).
-  explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "", const std::string& file_comment = "");
+  explicit ClosedLoop(const Scenario& s, const std::string& fdi_csv_dir = "",
+                      const std::string& file_comment = "");
   ~ClosedLoop();
 
   // The truth's outputs at the current tick, evaluated on first use after each Step() and
   // only to the detail asked for: a tick's guidance, autopilot knowledge, navigation error
   // and flight extremes need only dynamics::OutputDetail::Flight, trajectory rows Full, and
   // a Monte Carlo flight reads them only at its end.
-  const dynamics::ModelOutputs& outputs(dynamics::OutputDetail detail = dynamics::OutputDetail::Full) const {
+  const dynamics::ModelOutputs& outputs(
+      dynamics::OutputDetail detail = dynamics::OutputDetail::Full) const {
     const int need = detail == dynamics::OutputDetail::Full ? 2 : 1;
     if (out_detail_ < need) {
       truth_.Outputs(&out_, detail);
@@ -139,14 +141,16 @@ class ClosedLoop {
  private:
   gnc::FlightState FeedbackState() const;
   // An FDI monitor of the IMU's channel `kind` (null when the spec is disabled).
-  std::unique_ptr<FdiMonitor> MakeMonitor(sensors::SensorKind kind, const Scenario::FdiChannelSpec& spec,
-                                          const std::string& csv_path, const std::string& csv_comment = "") const;
+  std::unique_ptr<FdiMonitor> MakeMonitor(sensors::SensorKind kind,
+                                          const Scenario::FdiChannelSpec& spec,
+                                          const std::string& csv_path,
+                                          const std::string& csv_comment = "") const;
 
   const Scenario& s_;
   dynamics::TruthSimulation truth_;
   gnc::Guidance guidance_;
   std::unique_ptr<gnc::OrbitGuidance> orbit_;  // guidance.orbit (null: none)
-  int orbit_stage_ = -1;                        // its guided stage
+  int orbit_stage_ = -1;                       // its guided stage
   gnc::Autopilot autopilot_;
   std::unique_ptr<sensors::Imu> imu_;
   std::unique_ptr<FdiMonitor> fdi_gyro_, fdi_accel_;
@@ -155,8 +159,8 @@ class ClosedLoop {
   std::unique_ptr<gnc::StrapdownNavigator> nav_, nav_nofdi_;
   std::unique_ptr<gnc::OnboardModel> model_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> ls_gyro_, ls_accel_;  // all-sensor LS pseudo-inverses
-  mutable dynamics::ModelOutputs out_;  // see outputs()
-  mutable int out_detail_ = 0;          // of out_: 0 stale, 1 Flight, 2 Full
+  mutable dynamics::ModelOutputs out_;                           // see outputs()
+  mutable int out_detail_ = 0;  // of out_: 0 stale, 1 Flight, 2 Full
   dynamics::Command cmd_;
   sensors::ImuSample sample_;
   Eigen::Vector3d w_avg_ = Eigen::Vector3d::Zero(), f_avg_ = Eigen::Vector3d::Zero();

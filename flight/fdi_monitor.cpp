@@ -23,16 +23,21 @@ int ArgMax(const sensors::VecN& v) {
 
 const char* RegressorName(fdi::ChannelConfig::RegressorSource r) {
   switch (r) {
-    case fdi::ChannelConfig::RegressorSource::Ls: return "ls";
-    case fdi::ChannelConfig::RegressorSource::Truth: return "truth";
-    case fdi::ChannelConfig::RegressorSource::Model: return "model";
+    case fdi::ChannelConfig::RegressorSource::Ls:
+      return "ls";
+    case fdi::ChannelConfig::RegressorSource::Truth:
+      return "truth";
+    case fdi::ChannelConfig::RegressorSource::Model:
+      return "model";
   }
   return "?";
 }
 
 json DetectionJson(double detected_s, int sensor, double onset_s) {
-  if (detected_s < 0.0) return {{"detected_s", nullptr}, {"delay_s", nullptr}, {"isolated_sensor", nullptr}};
-  return {{"detected_s", detected_s}, {"delay_s", detected_s - onset_s},
+  if (detected_s < 0.0)
+    return {{"detected_s", nullptr}, {"delay_s", nullptr}, {"isolated_sensor", nullptr}};
+  return {{"detected_s", detected_s},
+          {"delay_s", detected_s - onset_s},
           {"isolated_sensor", sensor > 0 ? json(sensor) : json(nullptr)}};
 }
 }  // namespace
@@ -46,7 +51,9 @@ bool FdiMonitor::Persistence::Push(bool exceed, int m, int n) {
 FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& config,
                        const std::vector<sensors::FaultSpec>& faults, const std::string& csv_path,
                        const std::string& csv_comment)
-    : kind_(kind), name_(sensors::ToString(kind)), channel_(config),
+    : kind_(kind),
+      name_(sensors::ToString(kind)),
+      channel_(config),
       first_onset_s_(std::numeric_limits<double>::infinity()) {
   for (std::size_t i = 0; i < faults.size(); ++i) {
     if (faults[i].kind != kind) continue;
@@ -65,10 +72,10 @@ FdiMonitor::FdiMonitor(sensors::SensorKind kind, const fdi::ChannelConfig& confi
     for (const char* c : {"fd", "fd_star", "threshold"}) cols.emplace_back(c);
     for (int i = 1; i <= n; ++i) cols.push_back("fi_" + std::to_string(i));
     for (int i = 1; i <= n; ++i) cols.push_back("fi_star_" + std::to_string(i));
-    for (const char* c : {"alarm_raw", "alarm_comp", "alarm", "isolated_sensor", "n_trusted",
-                          "trusted_mask", "e_hat_norm", "state", "settling", "filter_updated",
-                          "w_ls_x", "w_ls_y", "w_ls_z", "fault_active", "trusted_mask_start", "argmax_fi",
-                          "argmax_fi_star"}) {
+    for (const char* c :
+         {"alarm_raw", "alarm_comp", "alarm", "isolated_sensor", "n_trusted", "trusted_mask",
+          "e_hat_norm", "state", "settling", "filter_updated", "w_ls_x", "w_ls_y", "w_ls_z",
+          "fault_active", "trusted_mask_start", "argmax_fi", "argmax_fi_star"}) {
       cols.emplace_back(c);
     }
     row_.reserve(cols.size());
@@ -105,7 +112,8 @@ void FdiMonitor::Absorption::Push(double t_s, double v, double threshold) {
 
 json FdiMonitor::Absorption::Json() const {
   if (peak < 0.0) return nullptr;
-  return {{"peak", peak}, {"peak_s", t_peak_s},
+  return {{"peak", peak},
+          {"peak_s", t_peak_s},
           {"half_decay_s", t_half_s < 0.0 ? json(nullptr) : json(t_half_s - t_peak_s)},
           {"tracked_until", stopped_by.empty() ? "end" : stopped_by}};
 }
@@ -137,18 +145,23 @@ const fdi::ChannelOutput& FdiMonitor::UpdateChannel(double t_s, const sensors::V
     const std::string imu = gyro ? "imu.gyro" : "imu.accel";
     char t[32];
     std::snprintf(t, sizeof t, "%.9g", t_s);
-    throw std::runtime_error(std::string(e.what()) + " at t = " + t + " s in the " + (gyro ? "gyro" : "accelerometer") +
-                             " FDI channel: its sensor noise is too small against the errors its compensation "
-                             "filter estimates; raise " + imu + (gyro ? ".noise_1sigma_deg_h" : ".noise_1sigma_g") +
-                             ", lower " + imu + (gyro ? ".bias_1sigma_deg_h" : ".bias_1sigma_g") + ", " + imu +
-                             ".scale_factor_3sigma or " + imu + ".misalignment_3sigma_arcsec, "
-                             "or set fdi." + (gyro ? "gyro" : "accel") + ".decide: raw (no compensation filter)");
+    throw std::runtime_error(
+        std::string(e.what()) + " at t = " + t + " s in the " + (gyro ? "gyro" : "accelerometer") +
+        " FDI channel: its sensor noise is too small against the errors its compensation "
+        "filter estimates; raise " +
+        imu + (gyro ? ".noise_1sigma_deg_h" : ".noise_1sigma_g") + ", lower " + imu +
+        (gyro ? ".bias_1sigma_deg_h" : ".bias_1sigma_g") + ", " + imu + ".scale_factor_3sigma or " +
+        imu +
+        ".misalignment_3sigma_arcsec, "
+        "or set fdi." +
+        (gyro ? "gyro" : "accel") + ".decide: raw (no compensation filter)");
   }
 }
 
 const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
                                              const Eigen::Vector3d* regressor,
-                                             std::vector<dynamics::SimEvent>* events, uint32_t fault_mask) {
+                                             std::vector<dynamics::SimEvent>* events,
+                                             uint32_t fault_mask) {
   const uint32_t trusted_before = channel_.trusted_mask();  // the set this tick's data meets
   const fdi::ChannelOutput& o = UpdateChannel(t_s, z, regressor);
   const fdi::ChannelConfig& cfg = channel_.config();
@@ -160,7 +173,8 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   ++ticks_since_reset_;
   if (o.reconfigured && cfg.reset_on_reconfiguration) ticks_since_reset_ = 0;
   const bool raw_alarm = raw_p_.Push(o.alarm_raw, cfg.persistence_m, cfg.persistence_n);
-  const bool comp_alarm = comp_p_.Push(o.alarm_comp && !comp_settling, cfg.persistence_m, cfg.persistence_n);
+  const bool comp_alarm =
+      comp_p_.Push(o.alarm_comp && !comp_settling, cfg.persistence_m, cfg.persistence_n);
   {
     const bool raw = cfg.decide == fdi::ChannelConfig::Decide::Raw;
     const double stat = raw ? o.fd : o.fd_star;
@@ -226,12 +240,14 @@ const fdi::ChannelOutput& FdiMonitor::Update(double t_s, const sensors::VecN& z,
   if (o.alarm && !prev_alarm_) {
     const char* stat = cfg.decide == fdi::ChannelConfig::Decide::Raw ? "FD" : "FD*";
     const double v = cfg.decide == fdi::ChannelConfig::Decide::Raw ? o.fd : o.fd_star;
-    events->push_back({t_s, "fdi_alarm", name_ + " " + stat + " = " + std::to_string(v) +
-                                             " > " + std::to_string(o.threshold)});
+    events->push_back(
+        {t_s, "fdi_alarm",
+         name_ + " " + stat + " = " + std::to_string(v) + " > " + std::to_string(o.threshold)});
   }
   prev_alarm_ = o.alarm;
   if (o.isolated_sensor >= 0) {
-    events->push_back({t_s, "fdi_isolation", name_ + " sensor " + std::to_string(o.isolated_sensor + 1)});
+    events->push_back(
+        {t_s, "fdi_isolation", name_ + " sensor " + std::to_string(o.isolated_sensor + 1)});
   }
   if (o.reconfigured || o.state != prev_state_) {
     events->push_back({t_s, "fdi_reconfiguration",
@@ -312,8 +328,10 @@ void FdiMonitor::Flush() {
 }
 
 json FdiMonitor::FalseAlarms() const {
-  return {{"raw", fa_raw_}, {"compensated", fa_comp_},
-          {"samples_raw", fa_samples_raw_}, {"samples_compensated", fa_samples_comp_},
+  return {{"raw", fa_raw_},
+          {"compensated", fa_comp_},
+          {"samples_raw", fa_samples_raw_},
+          {"samples_compensated", fa_samples_comp_},
           {"rate_raw", fa_samples_raw_ > 0 ? static_cast<double>(fa_raw_) / fa_samples_raw_ : 0.0},
           {"rate_compensated",
            fa_samples_comp_ > 0 ? static_cast<double>(fa_comp_) / fa_samples_comp_ : 0.0}};
@@ -322,19 +340,21 @@ json FdiMonitor::FalseAlarms() const {
 json FdiMonitor::FaultResults() const {
   json out = json::array();
   for (const FaultScore& f : scores_) {
-    out.push_back({{"channel", name_},
-                   {"sensor", f.spec.sensor_index + 1},
-                   {"type", sensors::ToString(f.spec.type)},
-                   {"onset_s", f.spec.onset_s},
-                   {"excluded_at_onset", f.onset_seen ? json(f.excluded_at_onset) : json(nullptr)},
-                   {"raw", DetectionJson(f.raw.detected_s, f.raw.isolated_sensor, f.spec.onset_s)},
-                   {"compensated", DetectionJson(f.comp.detected_s, f.comp.isolated_sensor, f.spec.onset_s)},
-                   {"isolation", f.isolation_s < 0.0 ? json(nullptr)
-                                                     : json({{"t_s", f.isolation_s}, {"sensor", f.isolation_sensor}})},
-                   {"absorption", {{"raw", f.abs_raw.Json()}, {"compensated", f.abs_comp.Json()}}},
-                   {"navigation_error_at_detection",
-                    {{"raw", f.nav_raw.is_null() ? json(nullptr) : f.nav_raw},
-                     {"compensated", f.nav_comp.is_null() ? json(nullptr) : f.nav_comp}}}});
+    out.push_back(
+        {{"channel", name_},
+         {"sensor", f.spec.sensor_index + 1},
+         {"type", sensors::ToString(f.spec.type)},
+         {"onset_s", f.spec.onset_s},
+         {"excluded_at_onset", f.onset_seen ? json(f.excluded_at_onset) : json(nullptr)},
+         {"raw", DetectionJson(f.raw.detected_s, f.raw.isolated_sensor, f.spec.onset_s)},
+         {"compensated", DetectionJson(f.comp.detected_s, f.comp.isolated_sensor, f.spec.onset_s)},
+         {"isolation", f.isolation_s < 0.0
+                           ? json(nullptr)
+                           : json({{"t_s", f.isolation_s}, {"sensor", f.isolation_sensor}})},
+         {"absorption", {{"raw", f.abs_raw.Json()}, {"compensated", f.abs_comp.Json()}}},
+         {"navigation_error_at_detection",
+          {{"raw", f.nav_raw.is_null() ? json(nullptr) : f.nav_raw},
+           {"compensated", f.nav_comp.is_null() ? json(nullptr) : f.nav_comp}}}});
   }
   return out;
 }
@@ -362,8 +382,11 @@ json FdiMonitor::FinalState() const {
   for (int j = 0; j < channel_.n_sensors(); ++j) {
     if (!((o.trusted_mask >> j) & 1u)) excluded.push_back(j + 1);
   }
-  return {{"state", fdi::ToString(o.state)}, {"n_trusted", o.n_trusted}, {"excluded_sensors", excluded},
-          {"decide", channel_.config().decide == fdi::ChannelConfig::Decide::Raw ? "raw" : "compensated"},
+  return {{"state", fdi::ToString(o.state)},
+          {"n_trusted", o.n_trusted},
+          {"excluded_sensors", excluded},
+          {"decide",
+           channel_.config().decide == fdi::ChannelConfig::Decide::Raw ? "raw" : "compensated"},
           {"regressor", RegressorName(channel_.config().regressor)}};
 }
 

@@ -11,11 +11,10 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "dynamics/truth_simulation.h"
 #include "fdi/channel.h"
@@ -36,8 +35,10 @@ class FdiMonitor {
   // source is truth or model (ignored, may be null, for ls).
   // fault_mask: bit j set when an injected fault acts on sensor j this tick (for the
   // fault_active column).
-  const fdi::ChannelOutput& Update(double t_s, const sensors::VecN& z, const Eigen::Vector3d* regressor,
-                                   std::vector<dynamics::SimEvent>* events, uint32_t fault_mask = 0);
+  const fdi::ChannelOutput& Update(double t_s, const sensors::VecN& z,
+                                   const Eigen::Vector3d* regressor,
+                                   std::vector<dynamics::SimEvent>* events,
+                                   uint32_t fault_mask = 0);
   // Faults first detected (by either statistic) on the last Update().
   bool detected_this_tick() const { return detected_this_tick_; }
   // Attaches a navigation-error record to the detections of the last Update().
@@ -114,9 +115,9 @@ class FdiMonitor {
   };
   // Absorption of one statistic after a fault's onset, on its 50-sample moving average:
   // from the first tick that average exceeds the threshold, its running peak, and the
-  // first time after the peak at which it has fallen to half of it (then frozen). Tracked from the onset until
-  // the fault ends or the channel reconfigures (after which the statistic no longer sees
-  // the same sensor set).
+  // first time after the peak at which it has fallen to half of it (then frozen). Tracked from the
+  // onset until the fault ends or the channel reconfigures (after which the statistic no longer
+  // sees the same sensor set).
   struct Absorption {
     double peak = -1.0, t_peak_s = -1.0, t_half_s = -1.0;
     static constexpr long kWindow = 50;  // moving-average length [samples]
@@ -129,7 +130,7 @@ class FdiMonitor {
     nlohmann::json Json() const;
   };
   struct FaultScore {
-    int fault_index = -1;     // in the run's fault list
+    int fault_index = -1;  // in the run's fault list
     sensors::FaultSpec spec;
     Detection raw, comp;
     double isolation_s = -1.0;  // the channel's own isolation after onset
@@ -146,9 +147,10 @@ class FdiMonitor {
     bool Push(bool exceed, int m, int n);
   };
 
-  const fdi::ChannelOutput& UpdateChannel(double t_s, const sensors::VecN& z, const Eigen::Vector3d* regressor);
-  void CountWindows(double t_s, const fdi::ChannelOutput& o, uint32_t trusted_before, uint32_t fault_mask,
-                    bool comp_settling);
+  const fdi::ChannelOutput& UpdateChannel(double t_s, const sensors::VecN& z,
+                                          const Eigen::Vector3d* regressor);
+  void CountWindows(double t_s, const fdi::ChannelOutput& o, uint32_t trusted_before,
+                    uint32_t fault_mask, bool comp_settling);
   sensors::SensorKind kind_;
   std::string name_;
   fdi::Channel channel_;
@@ -163,7 +165,8 @@ class FdiMonitor {
   bool prev_alarm_ = false;
   bool detected_this_tick_ = false;
   double peak_ff_ = 0.0, peak_after_ = -1.0;
-  double ref_t0_ = -std::numeric_limits<double>::infinity(), ref_t1_ = std::numeric_limits<double>::infinity();
+  double ref_t0_ = -std::numeric_limits<double>::infinity(),
+         ref_t1_ = std::numeric_limits<double>::infinity();
   bool after_open_ = true;
   std::vector<SampleWindow> windows_;
   std::vector<WindowCounts> window_counts_;

@@ -17,7 +17,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double ReferenceRadius(const Scenario& s) {
   const auto& earth = s.truth.environment.earth;
-  return earth.shape == dynamics::EarthParams::Shape::Sphere ? earth.sphere_radius_m : earth.equatorial_radius_m;
+  return earth.shape == dynamics::EarthParams::Shape::Sphere ? earth.sphere_radius_m
+                                                             : earth.equatorial_radius_m;
 }
 
 // JSON has no infinity: an unbound orbit's apogee is null.
@@ -26,7 +27,7 @@ json Finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
 const std::vector<std::string>& OrbitColumns() {
-  static const std::vector<std::string> cols = {"orbit_a_m",      "orbit_e",       "orbit_i_deg",
+  static const std::vector<std::string> cols = {"orbit_a_m",      "orbit_e",        "orbit_i_deg",
                                                 "orbit_raan_deg", "orbit_argp_deg", "orbit_nu_deg",
                                                 "perigee_alt_m",  "apogee_alt_m"};
   return cols;
@@ -58,13 +59,15 @@ OrbitReport::OrbitReport(const Scenario& s)
   }
 }
 
-void OrbitReport::AfterTick(const ClosedLoop& loop, const std::vector<dynamics::SimEvent>& new_events) {
+void OrbitReport::AfterTick(const ClosedLoop& loop,
+                            const std::vector<dynamics::SimEvent>& new_events) {
   for (const auto& e : new_events) {
     if (!columns_on_ && e.type == s_.output.orbit_after_event &&
         (s_.output.orbit_after_detail.empty() || e.detail == s_.output.orbit_after_detail)) {
       columns_on_ = true;
     }
-    if (stage_ < 0 || ins_.reached || e.type != "burnout" || e.detail != s_.guidance.orbit->stage) continue;
+    if (stage_ < 0 || ins_.reached || e.type != "burnout" || e.detail != s_.guidance.orbit->stage)
+      continue;
     // The thrust has ended within this tick: the state at its end is the coast's first.
     const dynamics::TruthSimulation& truth = loop.truth();
     const dynamics::ModelOutputs& o = loop.outputs(dynamics::OutputDetail::Flight);
@@ -75,7 +78,8 @@ void OrbitReport::AfterTick(const ClosedLoop& loop, const std::vector<dynamics::
     ins_.truth = dynamics::ElementsFromState(o.p_IB_I, o.v_IB_I, mu_, radius_);
     if (const gnc::StrapdownNavigator* nav = loop.navigator()) {
       ins_.has_navigation = true;
-      ins_.navigation = dynamics::ElementsFromState(nav->state().p_IB_I, nav->state().v_IB_I, mu_, radius_);
+      ins_.navigation =
+          dynamics::ElementsFromState(nav->state().p_IB_I, nav->state().v_IB_I, mu_, radius_);
     }
     const gnc::OrbitTarget& target = s_.guidance.orbit->target;
     ins_.perigee_err_m = ins_.truth.perigee_alt_m - target.perigee_alt_m;
@@ -85,7 +89,8 @@ void OrbitReport::AfterTick(const ClosedLoop& loop, const std::vector<dynamics::
     ins_.propellant_left_kg = truth.state()[dynamics::StateLayout::kProp + stage_];
     const double ve = s_.guidance.orbit->exhaust_velocity_m_s;
     const double m = o.mass.mass_kg;
-    ins_.margin_dv_m_s = m > ins_.propellant_left_kg ? ve * std::log(m / (m - ins_.propellant_left_kg)) : 0.0;
+    ins_.margin_dv_m_s =
+        m > ins_.propellant_left_kg ? ve * std::log(m / (m - ins_.propellant_left_kg)) : 0.0;
   }
 }
 
@@ -95,8 +100,9 @@ void OrbitReport::AppendColumns(const dynamics::ModelOutputs& o, std::vector<dou
     return;
   }
   const dynamics::OrbitalElements e = dynamics::ElementsFromState(o.p_IB_I, o.v_IB_I, mu_, radius_);
-  row->insert(row->end(), {e.a_m, e.e, e.i_rad * kRadToDeg, e.raan_rad * kRadToDeg, e.argp_rad * kRadToDeg,
-                           e.nu_rad * kRadToDeg, e.perigee_alt_m, e.apogee_alt_m});
+  row->insert(row->end(),
+              {e.a_m, e.e, e.i_rad * kRadToDeg, e.raan_rad * kRadToDeg, e.argp_rad * kRadToDeg,
+               e.nu_rad * kRadToDeg, e.perigee_alt_m, e.apogee_alt_m});
 }
 
 json OrbitReport::Json(const ClosedLoop& loop) const {
@@ -104,16 +110,23 @@ json OrbitReport::Json(const ClosedLoop& loop) const {
   const gnc::OrbitGuidanceParams& p = *s_.guidance.orbit;
   json j;
   j["reference_radius_m"] = radius_;
-  j["altitudes"] = "above a sphere of the Earth model's equatorial radius (reference_radius_m), not geodetic";
-  j["frame"] = "inertial frame of the simulation (RAAN from its x axis, Greenwich at t = 0, not the equinox)";
+  j["altitudes"] =
+      "above a sphere of the Earth model's equatorial radius (reference_radius_m), not geodetic";
+  j["frame"] =
+      "inertial frame of the simulation (RAAN from its x axis, Greenwich at t = 0, not the "
+      "equinox)";
   const gnc::OrbitGuidance* g = loop.orbit_guidance();
   const gnc::OrbitGuidanceStatus* st = g ? &g->status() : nullptr;
-  json target = {{"perigee_alt_m", p.target.perigee_alt_m}, {"apogee_alt_m", p.target.apogee_alt_m}};
-  target["inclination_deg"] = p.target.inclination_rad ? json(*p.target.inclination_rad * kRadToDeg) : json(nullptr);
-  target["inclination_flown_deg"] = st && st->started ? json(st->target_inclination_rad * kRadToDeg) : json(nullptr);
+  json target = {{"perigee_alt_m", p.target.perigee_alt_m},
+                 {"apogee_alt_m", p.target.apogee_alt_m}};
+  target["inclination_deg"] =
+      p.target.inclination_rad ? json(*p.target.inclination_rad * kRadToDeg) : json(nullptr);
+  target["inclination_flown_deg"] =
+      st && st->started ? json(st->target_inclination_rad * kRadToDeg) : json(nullptr);
   j["target"] = target;
   j["stage"] = p.stage;
-  j["state_source"] = s_.feedback == Scenario::Feedback::Navigation && loop.navigator() ? "navigation" : "truth";
+  j["state_source"] =
+      s_.feedback == Scenario::Feedback::Navigation && loop.navigator() ? "navigation" : "truth";
   json gj = {{"started", st && st->started}, {"cutoff_commanded", st && st->cutoff_commanded}};
   if (st && st->started) {
     gj["start_s"] = st->start_s;

@@ -4,10 +4,9 @@
 // then, the propellant margin (summary.json "orbit").
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "dynamics/orbit_elements.h"
 #include "flight/closed_loop.h"
@@ -20,9 +19,9 @@ const std::vector<std::string>& OrbitColumns();
 
 // The insertion of a run against its target (also what a campaign scores).
 struct Insertion {
-  bool reached = false;         // the guided stage's thrust ended
-  double t_s = 0.0;             // at the end of the tick in which it ended
-  std::string by;               // "guidance" (commanded cut-off) or "depletion"
+  bool reached = false;  // the guided stage's thrust ended
+  double t_s = 0.0;      // at the end of the tick in which it ended
+  std::string by;        // "guidance" (commanded cut-off) or "depletion"
   dynamics::OrbitalElements truth{}, navigation{};
   bool has_navigation = false;  // a navigated state existed (an IMU flew)
   double perigee_err_m = 0.0, apogee_err_m = 0.0, inclination_err_rad = 0.0;  // truth - target

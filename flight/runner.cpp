@@ -8,12 +8,12 @@
 #include <memory>
 
 #include "dynamics/truth_simulation.h"
-#include "gnc/autopilot.h"
-#include "gnc/guidance.h"
-#include "output/writers.h"
 #include "flight/closed_loop.h"
 #include "flight/fdi_monitor.h"
 #include "flight/orbit_report.h"
+#include "gnc/autopilot.h"
+#include "gnc/guidance.h"
+#include "output/writers.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::flight {
@@ -25,18 +25,63 @@ using nlohmann::json;
 namespace {
 
 const std::vector<std::string>& TrajectoryColumns() {
-  static const std::vector<std::string> cols = {
-      "t_s", "lat_deg", "lon_deg", "alt_m", "v_north_m_s", "v_east_m_s", "v_down_m_s",
-      "yaw_deg", "pitch_deg", "roll_deg", "omega_x_rad_s", "omega_y_rad_s", "omega_z_rad_s",
-      "mass_kg", "mach", "qbar_Pa", "alpha_deg", "beta_deg", "alpha_total_deg", "thrust_N",
-      "p_I_x_m", "p_I_y_m", "p_I_z_m", "v_I_x_m_s", "v_I_y_m_s", "v_I_z_m_s",
-      "p_E_x_m", "p_E_y_m", "p_E_z_m", "v_E_x_m_s", "v_E_y_m_s", "v_E_z_m_s",
-      "q_IB_w", "q_IB_x", "q_IB_y", "q_IB_z",
-      "gimbal_pitch_deg", "gimbal_yaw_deg", "roll_torque_Nm",
-      "f_imu_x_m_s2", "f_imu_y_m_s2", "f_imu_z_m_s2", "f_imu_g",
-      "speed_m_s", "airspeed_m_s", "gravity_m_s2", "density_kg_m3", "pressure_Pa",
-      "temperature_K", "speed_of_sound_m_s", "cg_x_m", "aero_force_x_N", "aero_force_y_N",
-      "aero_force_z_N", "wind_north_m_s", "wind_east_m_s", "wind_down_m_s"};
+  static const std::vector<std::string> cols = {"t_s",
+                                                "lat_deg",
+                                                "lon_deg",
+                                                "alt_m",
+                                                "v_north_m_s",
+                                                "v_east_m_s",
+                                                "v_down_m_s",
+                                                "yaw_deg",
+                                                "pitch_deg",
+                                                "roll_deg",
+                                                "omega_x_rad_s",
+                                                "omega_y_rad_s",
+                                                "omega_z_rad_s",
+                                                "mass_kg",
+                                                "mach",
+                                                "qbar_Pa",
+                                                "alpha_deg",
+                                                "beta_deg",
+                                                "alpha_total_deg",
+                                                "thrust_N",
+                                                "p_I_x_m",
+                                                "p_I_y_m",
+                                                "p_I_z_m",
+                                                "v_I_x_m_s",
+                                                "v_I_y_m_s",
+                                                "v_I_z_m_s",
+                                                "p_E_x_m",
+                                                "p_E_y_m",
+                                                "p_E_z_m",
+                                                "v_E_x_m_s",
+                                                "v_E_y_m_s",
+                                                "v_E_z_m_s",
+                                                "q_IB_w",
+                                                "q_IB_x",
+                                                "q_IB_y",
+                                                "q_IB_z",
+                                                "gimbal_pitch_deg",
+                                                "gimbal_yaw_deg",
+                                                "roll_torque_Nm",
+                                                "f_imu_x_m_s2",
+                                                "f_imu_y_m_s2",
+                                                "f_imu_z_m_s2",
+                                                "f_imu_g",
+                                                "speed_m_s",
+                                                "airspeed_m_s",
+                                                "gravity_m_s2",
+                                                "density_kg_m3",
+                                                "pressure_Pa",
+                                                "temperature_K",
+                                                "speed_of_sound_m_s",
+                                                "cg_x_m",
+                                                "aero_force_x_N",
+                                                "aero_force_y_N",
+                                                "aero_force_z_N",
+                                                "wind_north_m_s",
+                                                "wind_east_m_s",
+                                                "wind_down_m_s"};
   static const std::vector<std::string> all = [] {
     std::vector<std::string> c = cols;
     c.insert(c.end(), OrbitColumns().begin(), OrbitColumns().end());
@@ -95,18 +140,52 @@ void TrajectoryRow(const ModelOutputs& o, std::vector<double>* row) {
 }
 
 const std::vector<std::string>& NavigationColumns() {
-  static const std::vector<std::string> cols = {
-      "t_s", "nav_lat_deg", "nav_lon_deg", "nav_alt_m", "nav_v_north_m_s", "nav_v_east_m_s",
-      "nav_v_down_m_s", "nav_yaw_deg", "nav_pitch_deg", "nav_roll_deg",
-      "true_lat_deg", "true_lon_deg", "true_alt_m", "true_v_north_m_s", "true_v_east_m_s",
-      "true_v_down_m_s", "true_yaw_deg", "true_pitch_deg", "true_roll_deg",
-      "err_north_m", "err_east_m", "err_down_m", "err_v_north_m_s", "err_v_east_m_s",
-      "err_v_down_m_s", "err_att_x_deg", "err_att_y_deg", "err_att_z_deg",
-      "err_pos_m", "err_vel_m_s", "err_att_deg",
-      "err_pos_without_fdi_m", "err_vel_without_fdi_m_s", "err_att_without_fdi_deg",
-      "w_hat_x_rad_s", "w_hat_y_rad_s", "w_hat_z_rad_s", "w_model_x_rad_s", "w_model_y_rad_s",
-      "w_model_z_rad_s", "f_hat_x_m_s2", "f_hat_y_m_s2", "f_hat_z_m_s2", "f_model_x_m_s2",
-      "f_model_y_m_s2", "f_model_z_m_s2"};
+  static const std::vector<std::string> cols = {"t_s",
+                                                "nav_lat_deg",
+                                                "nav_lon_deg",
+                                                "nav_alt_m",
+                                                "nav_v_north_m_s",
+                                                "nav_v_east_m_s",
+                                                "nav_v_down_m_s",
+                                                "nav_yaw_deg",
+                                                "nav_pitch_deg",
+                                                "nav_roll_deg",
+                                                "true_lat_deg",
+                                                "true_lon_deg",
+                                                "true_alt_m",
+                                                "true_v_north_m_s",
+                                                "true_v_east_m_s",
+                                                "true_v_down_m_s",
+                                                "true_yaw_deg",
+                                                "true_pitch_deg",
+                                                "true_roll_deg",
+                                                "err_north_m",
+                                                "err_east_m",
+                                                "err_down_m",
+                                                "err_v_north_m_s",
+                                                "err_v_east_m_s",
+                                                "err_v_down_m_s",
+                                                "err_att_x_deg",
+                                                "err_att_y_deg",
+                                                "err_att_z_deg",
+                                                "err_pos_m",
+                                                "err_vel_m_s",
+                                                "err_att_deg",
+                                                "err_pos_without_fdi_m",
+                                                "err_vel_without_fdi_m_s",
+                                                "err_att_without_fdi_deg",
+                                                "w_hat_x_rad_s",
+                                                "w_hat_y_rad_s",
+                                                "w_hat_z_rad_s",
+                                                "w_model_x_rad_s",
+                                                "w_model_y_rad_s",
+                                                "w_model_z_rad_s",
+                                                "f_hat_x_m_s2",
+                                                "f_hat_y_m_s2",
+                                                "f_hat_z_m_s2",
+                                                "f_model_x_m_s2",
+                                                "f_model_y_m_s2",
+                                                "f_model_z_m_s2"};
   return cols;
 }
 
@@ -173,12 +252,16 @@ json FinalState(const ModelOutputs& o) {
 }
 
 std::vector<std::string> ImuColumns(const sensors::ImuConfig& c) {
-  std::vector<std::string> cols = {"t_s", "w_x_rad_s", "w_y_rad_s", "w_z_rad_s",
-                                   "f_x_m_s2", "f_y_m_s2", "f_z_m_s2"};
-  for (int i = 1; i <= c.gyro_axes.rows(); ++i) cols.push_back("gyro_" + std::to_string(i) + "_rad_s");
-  for (int i = 1; i <= c.accel_axes.rows(); ++i) cols.push_back("accel_" + std::to_string(i) + "_m_s2");
-  for (int i = 1; i <= c.gyro_axes.rows(); ++i) cols.push_back("gyro_" + std::to_string(i) + "_fault");
-  for (int i = 1; i <= c.accel_axes.rows(); ++i) cols.push_back("accel_" + std::to_string(i) + "_fault");
+  std::vector<std::string> cols = {"t_s",      "w_x_rad_s", "w_y_rad_s", "w_z_rad_s",
+                                   "f_x_m_s2", "f_y_m_s2",  "f_z_m_s2"};
+  for (int i = 1; i <= c.gyro_axes.rows(); ++i)
+    cols.push_back("gyro_" + std::to_string(i) + "_rad_s");
+  for (int i = 1; i <= c.accel_axes.rows(); ++i)
+    cols.push_back("accel_" + std::to_string(i) + "_m_s2");
+  for (int i = 1; i <= c.gyro_axes.rows(); ++i)
+    cols.push_back("gyro_" + std::to_string(i) + "_fault");
+  for (int i = 1; i <= c.accel_axes.rows(); ++i)
+    cols.push_back("accel_" + std::to_string(i) + "_fault");
   return cols;
 }
 
@@ -194,7 +277,9 @@ json DrawnErrorsJson(const sensors::DrawnErrors& e, bool gyro) {
                   e.misalignment_rad(i, 1) / sensors::kArcsecToRad});
   }
   const std::string u = gyro ? "deg_h" : "mg";
-  return {{"bias_" + u, bias}, {"scale_factor", sf}, {"misalignment_arcsec", ma},
+  return {{"bias_" + u, bias},
+          {"scale_factor", sf},
+          {"misalignment_arcsec", ma},
           {"noise_1sigma_" + u, e.noise_sigma / unit}};
 }
 
@@ -221,11 +306,16 @@ struct FlightExtremes {
     alt_m.Update(o.geodetic.alt_m, o.t_s);
   }
   json Json() const {
-    return {{"max_qbar_Pa", qbar_Pa.value}, {"t_max_qbar_s", qbar_Pa.t_s},
-            {"max_mach", mach.value}, {"t_max_mach_s", mach.t_s},
-            {"max_specific_force_g", specific_force_g.value}, {"t_max_specific_force_s", specific_force_g.t_s},
-            {"max_body_rate_deg_s", body_rate_deg_s.value}, {"t_max_body_rate_s", body_rate_deg_s.t_s},
-            {"max_alt_m", alt_m.value}, {"t_max_alt_s", alt_m.t_s}};
+    return {{"max_qbar_Pa", qbar_Pa.value},
+            {"t_max_qbar_s", qbar_Pa.t_s},
+            {"max_mach", mach.value},
+            {"t_max_mach_s", mach.t_s},
+            {"max_specific_force_g", specific_force_g.value},
+            {"t_max_specific_force_s", specific_force_g.t_s},
+            {"max_body_rate_deg_s", body_rate_deg_s.value},
+            {"t_max_body_rate_s", body_rate_deg_s.t_s},
+            {"max_alt_m", alt_m.value},
+            {"t_max_alt_s", alt_m.t_s}};
   }
 };
 
@@ -235,18 +325,22 @@ std::string Digest(const json& s) {
   char line[256];
   const json& f = s["final_state"];
   const std::string by = s["terminated_by"].get<std::string>();
-  std::snprintf(line, sizeof line, "  ended: %s at t = %.2f s, altitude %.1f km, speed %.1f m/s (inertial %.1f m/s)\n",
-                by == "impact" ? "ground impact" : by == "duration" ? "end of the flight time" : by.c_str(),
-                f["t_s"].get<double>(), f["alt_m"].get<double>() / 1000.0, f["speed_m_s"].get<double>(),
-                f["inertial_speed_m_s"].get<double>());
+  std::snprintf(line, sizeof line,
+                "  ended: %s at t = %.2f s, altitude %.1f km, speed %.1f m/s (inertial %.1f m/s)\n",
+                by == "impact"     ? "ground impact"
+                : by == "duration" ? "end of the flight time"
+                                   : by.c_str(),
+                f["t_s"].get<double>(), f["alt_m"].get<double>() / 1000.0,
+                f["speed_m_s"].get<double>(), f["inertial_speed_m_s"].get<double>());
   d += line;
   std::string staging, fdi;
   for (const auto& e : s["events"]) {
     const std::string type = e["event"].get<std::string>();
     const std::string detail = e["detail"].get<std::string>();
-    std::snprintf(line, sizeof line, "%s%s%s at %.2f s", type.c_str(), detail.empty() ? "" : " ", detail.c_str(),
-                  e["t_s"].get<double>());
-    if (type == "ignition" || type == "cutoff" || type == "burnout" || type == "separation" || type == "apogee") {
+    std::snprintf(line, sizeof line, "%s%s%s at %.2f s", type.c_str(), detail.empty() ? "" : " ",
+                  detail.c_str(), e["t_s"].get<double>());
+    if (type == "ignition" || type == "cutoff" || type == "burnout" || type == "separation" ||
+        type == "apogee") {
       staging += (staging.empty() ? "" : ", ") + std::string(line);
     } else if (type.rfind("fdi_", 0) == 0 || type.rfind("fault_", 0) == 0) {
       fdi += "    " + std::string(line) + "\n";
@@ -267,19 +361,23 @@ std::string Digest(const json& s) {
         std::snprintf(apo, sizeof apo, "%.2f km (%+.0f m)", t["apogee_alt_m"].get<double>() / 1e3,
                       e["apogee_alt_m"].get<double>());
       }
-      std::snprintf(line, sizeof line,
-                    "  orbit at the end of thrust (%.2f s, %s): perigee %.2f km (%+.0f m), apogee %s, "
-                    "inclination %.4f deg (%+.4f); %.0f kg of propellant left (%.0f m/s)\n",
-                    i["t_s"].get<double>(), i["by"].get<std::string>().c_str(), t["perigee_alt_m"].get<double>() / 1e3,
-                    e["perigee_alt_m"].get<double>(), apo, t["i_deg"].get<double>(), e["inclination_deg"].get<double>(),
-                    std::max(0.0, i["propellant_left_kg"].get<double>()), std::max(0.0, i["margin_dv_m_s"].get<double>()));
+      std::snprintf(
+          line, sizeof line,
+          "  orbit at the end of thrust (%.2f s, %s): perigee %.2f km (%+.0f m), apogee %s, "
+          "inclination %.4f deg (%+.4f); %.0f kg of propellant left (%.0f m/s)\n",
+          i["t_s"].get<double>(), i["by"].get<std::string>().c_str(),
+          t["perigee_alt_m"].get<double>() / 1e3, e["perigee_alt_m"].get<double>(), apo,
+          t["i_deg"].get<double>(), e["inclination_deg"].get<double>(),
+          std::max(0.0, i["propellant_left_kg"].get<double>()),
+          std::max(0.0, i["margin_dv_m_s"].get<double>()));
       d += line;
     }
   }
   if (s.contains("navigation")) {
     const json& e = s["navigation"]["end_error"];
     std::snprintf(line, sizeof line, "  navigation error at the end: %.2f m, %.4f m/s, %.5f deg\n",
-                  e["position_m"].get<double>(), e["velocity_m_s"].get<double>(), e["attitude_deg"].get<double>());
+                  e["position_m"].get<double>(), e["velocity_m_s"].get<double>(),
+                  e["attitude_deg"].get<double>());
     d += line;
   }
   return d;
@@ -297,8 +395,10 @@ bool AllFinite(const double* y, std::size_t n) {
 json FaultListJson(const std::vector<sensors::FaultSpec>& list) {
   json faults = json::array();
   for (const auto& f : list) {
-    faults.push_back({{"channel", sensors::ToString(f.kind)}, {"sensor", f.sensor_index + 1},
-                      {"type", sensors::ToString(f.type)}, {"onset_s", f.onset_s},
+    faults.push_back({{"channel", sensors::ToString(f.kind)},
+                      {"sensor", f.sensor_index + 1},
+                      {"type", sensors::ToString(f.type)},
+                      {"onset_s", f.onset_s},
                       {"end_s", std::isfinite(f.end_s) ? json(f.end_s) : json(nullptr)},
                       {"magnitude_si", f.magnitude}});
   }
@@ -318,7 +418,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   // Taken first, so that a run that fills the disk can still say so (summaries are about
   // 10 kB; a larger one is written without the reservation's guarantee).
   std::unique_ptr<output::ReservedJsonFile> summary_file;
-  if (files) summary_file = std::make_unique<output::ReservedJsonFile>(options.out_dir + "/summary.json", 128 * 1024);
+  if (files)
+    summary_file =
+        std::make_unique<output::ReservedJsonFile>(options.out_dir + "/summary.json", 128 * 1024);
   const std::string dir = options.out_dir + "/";
   ClosedLoop loop(s, files ? options.out_dir : "", id_line);
   const dynamics::TruthSimulation& truth = loop.truth();
@@ -331,11 +433,19 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   std::unique_ptr<output::KmlWriter> kml;
   const bool want_imu = imu && s.imu_csv, want_nav = loop.navigator() && s.navigation_csv;
   if (files) {
-    if (s.output.trajectory) traj = std::make_unique<output::CsvWriter>(dir + "trajectory.csv", TrajectoryColumns(), 512, id_line);
-    if (s.output.events) events_out = std::make_unique<output::EventWriter>(dir + "events.csv", id_line);
-    if (s.output.kml) kml = std::make_unique<output::KmlWriter>(dir + "trajectory.kml", s.name, id_line);
-    if (want_imu) imu_csv = std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu), 512, id_line);
-    if (want_nav) nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns(), 512, id_line);
+    if (s.output.trajectory)
+      traj = std::make_unique<output::CsvWriter>(dir + "trajectory.csv", TrajectoryColumns(), 512,
+                                                 id_line);
+    if (s.output.events)
+      events_out = std::make_unique<output::EventWriter>(dir + "events.csv", id_line);
+    if (s.output.kml)
+      kml = std::make_unique<output::KmlWriter>(dir + "trajectory.kml", s.name, id_line);
+    if (want_imu)
+      imu_csv =
+          std::make_unique<output::CsvWriter>(dir + "imu.csv", ImuColumns(*s.imu), 512, id_line);
+    if (want_nav)
+      nav_csv = std::make_unique<output::CsvWriter>(dir + "navigation.csv", NavigationColumns(),
+                                                    512, id_line);
   }
   output::ColumnTable* traj_table = nullptr;
   output::ColumnTable* imu_table = nullptr;
@@ -343,9 +453,14 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   if (RunTables* t = options.tables) {
     const auto ticks = static_cast<std::size_t>(std::lround(s.duration_s * s.tick_rate_hz)) + 2;
     const auto rows = static_cast<std::size_t>(s.duration_s * s.output.trajectory_rate_hz) + 2;
-    if (s.output.trajectory) traj_table = (t->trajectory = std::make_unique<output::ColumnTable>(TrajectoryColumns(), rows)).get();
-    if (want_nav) nav_table = (t->navigation = std::make_unique<output::ColumnTable>(NavigationColumns(), rows)).get();
-    if (want_imu) imu_table = (t->imu = std::make_unique<output::ColumnTable>(ImuColumns(*s.imu), ticks)).get();
+    if (s.output.trajectory)
+      traj_table =
+          (t->trajectory = std::make_unique<output::ColumnTable>(TrajectoryColumns(), rows)).get();
+    if (want_nav)
+      nav_table =
+          (t->navigation = std::make_unique<output::ColumnTable>(NavigationColumns(), rows)).get();
+    if (want_imu)
+      imu_table = (t->imu = std::make_unique<output::ColumnTable>(ImuColumns(*s.imu), ticks)).get();
     if (fdi_gyro && s.fdi_csv) {
       t->fdi_gyro = std::make_unique<output::ColumnTable>(fdi_gyro->columns(), ticks);
       fdi_gyro->AddTable(t->fdi_gyro.get());
@@ -364,11 +479,12 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   summary["tick_rate_hz"] = s.tick_rate_hz;
   summary["duration_s"] = s.duration_s;
   if (imu) {
-    summary["imu"] = {{"rate_hz", s.imu->rate_hz},
-                      {"sampling", "interval averages over the tick (delta-angle and delta-velocity / dt)"},
-                      {"gyro", DrawnErrorsJson(imu->gyro_errors(), true)},
-                      {"accel", DrawnErrorsJson(imu->accel_errors(), false)},
-                      {"faults", FaultListJson(s.imu->faults)}};
+    summary["imu"] = {
+        {"rate_hz", s.imu->rate_hz},
+        {"sampling", "interval averages over the tick (delta-angle and delta-velocity / dt)"},
+        {"gyro", DrawnErrorsJson(imu->gyro_errors(), true)},
+        {"accel", DrawnErrorsJson(imu->accel_errors(), false)},
+        {"faults", FaultListJson(s.imu->faults)}};
   }
   json events = json::array();
   FlightExtremes extremes;
@@ -391,7 +507,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       if (nav_csv) nav_csv->Row(nav_row);
       if (nav_table) nav_table->Row(nav_row);
     }
-    if (kml) kml->Point(o.geodetic.lon_rad * kRadToDeg, o.geodetic.lat_rad * kRadToDeg, o.geodetic.alt_m);
+    if (kml)
+      kml->Point(o.geodetic.lon_rad * kRadToDeg, o.geodetic.lat_rad * kRadToDeg, o.geodetic.alt_m);
   };
   auto write_events = [&]() {
     for (const auto& e : new_events) {
@@ -416,7 +533,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       if (loop.has_sample()) {
         const sensors::ImuSample& sample = loop.sample();
         for (FdiMonitor* m : {fdi_gyro, fdi_accel}) {
-          if (m && m->detected_this_tick()) m->AttachToNewDetections(NavErrorJson(loop.nav_error()));
+          if (m && m->detected_this_tick())
+            m->AttachToNewDetections(NavErrorJson(loop.nav_error()));
         }
         if (imu_csv || imu_table) {
           const Eigen::Vector3d& w = loop.w_avg();
@@ -424,8 +542,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
           imu_row.assign({sample.t_s, w.x(), w.y(), w.z(), f.x(), f.y(), f.z()});
           for (int i = 0; i < sample.z_gyro.size(); ++i) imu_row.push_back(sample.z_gyro[i]);
           for (int i = 0; i < sample.z_accel.size(); ++i) imu_row.push_back(sample.z_accel[i]);
-          for (int i = 0; i < sample.z_gyro.size(); ++i) imu_row.push_back((sample.gyro_fault_mask >> i) & 1u);
-          for (int i = 0; i < sample.z_accel.size(); ++i) imu_row.push_back((sample.accel_fault_mask >> i) & 1u);
+          for (int i = 0; i < sample.z_gyro.size(); ++i)
+            imu_row.push_back((sample.gyro_fault_mask >> i) & 1u);
+          for (int i = 0; i < sample.z_accel.size(); ++i)
+            imu_row.push_back((sample.accel_fault_mask >> i) & 1u);
           if (imu_csv) imu_csv->Row(imu_row);
           if (imu_table) imu_table->Row(imu_row);
         }
@@ -472,7 +592,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   result.sim_time_s = truth.t() - s.truth.initial.t0_s;
   result.ticks = loop.tick();
   result.rhs_evals = truth.num_rhs_evals();
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary["status"] = failed ? "failed" : result.interrupted ? "interrupted" : "ok";
   if (failed) {
     summary["failure"] = {{"t_s", truth.t()}, {"reason", result.reason}};
@@ -480,18 +601,19 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   if (result.interrupted) summary["interrupted_at_s"] = truth.t();
   summary["sim_time_s"] = result.sim_time_s;
   summary["wall_time_s"] = result.wall_time_s;
-  summary["real_time_factor"] = result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0;
-  summary["terminated_by"] = truth.terminated() ? "impact"
-                             : failed              ? "failure"
-                             : result.interrupted  ? "interrupt"
-                                                   : "duration";
+  summary["real_time_factor"] =
+      result.wall_time_s > 0 ? result.sim_time_s / result.wall_time_s : 0.0;
+  summary["terminated_by"] = truth.terminated()   ? "impact"
+                             : failed             ? "failure"
+                             : result.interrupted ? "interrupt"
+                                                  : "duration";
   summary["events"] = events;
   if (fdi_gyro || fdi_accel) {
     json faults = json::array(), fa = json::object(), fin = json::object();
     for (const FdiMonitor* m : {fdi_gyro, fdi_accel}) {
       if (m == nullptr) continue;
-      const std::string ch = sensors::ToString(m == fdi_gyro ? sensors::SensorKind::Gyro
-                                                             : sensors::SensorKind::Accel);
+      const std::string ch =
+          sensors::ToString(m == fdi_gyro ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
       for (const auto& f : m->FaultResults()) faults.push_back(f);
       fa[ch] = m->FalseAlarms();
       fin[ch] = m->FinalState();
@@ -507,12 +629,15 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         {"end_error", NavErrorJson(loop.nav_error())},
         {"end_error_without_fdi", NavErrorJson(loop.nav_error_without_fdi())},
         {"model_substitution_ticks", loop.model_substitution_ticks()},
-        {"without_fdi_note", "a shadow navigation from all sensors (plain least squares, no FDI) on the same flight"}};
+        {"without_fdi_note",
+         "a shadow navigation from all sensors (plain least squares, no FDI) on the same flight"}};
   }
   summary["dispersions"] = {{"thrust_scale", s.dispersions.thrust_scale},
                             {"isp_scale", s.dispersions.isp_scale},
                             {"dry_mass_scale", s.dispersions.dry_mass_scale},
-                            {"cg_offset_m", {s.dispersions.cg_offset_m.x(), s.dispersions.cg_offset_m.y(), s.dispersions.cg_offset_m.z()}},
+                            {"cg_offset_m",
+                             {s.dispersions.cg_offset_m.x(), s.dispersions.cg_offset_m.y(),
+                              s.dispersions.cg_offset_m.z()}},
                             {"aero_axial_scale", s.dispersions.aero_axial_scale},
                             {"aero_normal_scale", s.dispersions.aero_normal_scale},
                             {"aero_moment_scale", s.dispersions.aero_moment_scale}};
@@ -520,15 +645,16 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   summary["final_state"] = FinalState(loop.outputs());
   summary["extremes"] = extremes.Json();
   const auto st = truth.stats();
-  summary["integrator"] = {{"steps", st.steps}, {"rhs_evals", st.rhs_evals},
+  summary["integrator"] = {{"steps", st.steps},
+                           {"rhs_evals", st.rhs_evals},
                            {"error_test_failures", st.err_test_fails},
                            {"nonlinear_iterations", st.nonlin_iters},
                            {"nonlinear_convergence_failures", st.nonlin_conv_fails},
                            {"root_function_evals", st.root_evals}};
   result.digest = Digest(summary);
-  static const std::vector<std::string> kFirst = {"run",          "status",   "failure", "interrupted_at_s",
-                                                 "scenario",     "source",   "seed",    "terminated_by",
-                                                 "duration_s",   "sim_time_s", "final_state"};
+  static const std::vector<std::string> kFirst = {
+      "run",  "status",        "failure",    "interrupted_at_s", "scenario",   "source",
+      "seed", "terminated_by", "duration_s", "sim_time_s",       "final_state"};
   if (summary_file) summary_file->Write(summary, kFirst);
   result.summary = std::move(summary);
   return result;

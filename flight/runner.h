@@ -3,15 +3,13 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <string>
-
 #include <vector>
 
-#include <memory>
-
+#include "flight/scenario.h"
 #include "output/run_id.h"
 #include "output/table_sink.h"
-#include "flight/scenario.h"
 
 namespace rocketsim::flight {
 
@@ -27,8 +25,8 @@ struct RunOptions {
   bool write_files = true;
   // Set: filled with the tables (in addition to any files).
   RunTables* tables = nullptr;
-  std::string out_dir;     // created if needed
-  bool progress = false;   // one-line progress on stderr
+  std::string out_dir;    // created if needed
+  bool progress = false;  // one-line progress on stderr
   // When set and it becomes true (a signal handler may set it), the flight stops at the
   // next tick and its files are closed on whole rows, summary.json "interrupted".
   const std::atomic<bool>* stop = nullptr;
@@ -37,7 +35,7 @@ struct RunOptions {
 struct RunResult {
   bool ok = false;
   bool interrupted = false;  // stopped through RunOptions::stop (ok stays true)
-  std::string reason;      // when !ok
+  std::string reason;        // when !ok
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   long ticks = 0;

@@ -3,19 +3,18 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "dynamics/dispersions.h"
 #include "dynamics/truth_simulation.h"
+#include "fdi/channel.h"
 #include "gnc/autopilot.h"
 #include "gnc/guidance.h"
 #include "gnc/navigation.h"
 #include "gnc/onboard_model.h"
-#include "fdi/channel.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::flight {
@@ -34,21 +33,22 @@ struct OutputParams {
 // The files `output.files` (and `rocketsim run --outputs`) can choose; summary.json is always
 // written.
 inline const std::vector<std::string>& OutputFileNames() {
-  static const std::vector<std::string> names = {"trajectory", "events", "kml", "navigation", "imu", "fdi"};
+  static const std::vector<std::string> names = {"trajectory", "events", "kml",
+                                                 "navigation", "imu",    "fdi"};
   return names;
 }
 
 struct Scenario {
   std::string name;
   std::string description;
-  std::string source;                // file path or "embedded:<name>"
+  std::string source;  // file path or "embedded:<name>"
   // The scenario document after base:, --set and null removal: as YAML (`check --print`)
   // and as canonical JSON (whose hash identifies the run, output/run_id.h).
   std::string resolved_yaml;
   std::string resolved_json;
   std::uint64_t seed = 1;
   double duration_s = 0.0;
-  double tick_rate_hz = 100.0;       // control (and later IMU/FDI) rate
+  double tick_rate_hz = 100.0;  // control (and later IMU/FDI) rate
   dynamics::TruthParams truth;
   gnc::GuidanceParams guidance;
   gnc::AutopilotParams autopilot;
@@ -66,7 +66,7 @@ struct Scenario {
     fdi::ChannelConfig config;
   };
   FdiChannelSpec fdi_gyro, fdi_accel;
-  bool fdi_csv = true;   // write fdi_gyro.csv / fdi_accel.csv
+  bool fdi_csv = true;  // write fdi_gyro.csv / fdi_accel.csv
 
   // The flight software's navigation (runs whenever there is an IMU) and what guidance and
   // the autopilot fly on: the navigation solution and the onboard model's vehicle

@@ -32,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::size_t start = 0;
       while (start <= rest.size()) {
         const auto end = rest.find('\n', start);
-        const std::string line = rest.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        const std::string line =
+            rest.substr(start, end == std::string::npos ? std::string::npos : end - start);
         if (!line.empty()) sets.push_back(line);
         if (end == std::string::npos) break;
         start = end + 1;
@@ -43,13 +44,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (mode == 2) {
       (void)rocketsim::montecarlo::ParseCampaign(text, "fuzz_campaign.yaml");
     } else {
-      const rocketsim::flight::Scenario s = rocketsim::scenarios::LoadScenario(text, "fuzz.yaml", sets);
+      const rocketsim::flight::Scenario s =
+          rocketsim::scenarios::LoadScenario(text, "fuzz.yaml", sets);
       try {
         rocketsim::dynamics::TruthSimulation probe(s.truth);
       } catch (const std::exception&) {  // NOLINT(bugprone-empty-catch): exit 2 in `check`
       }
     }
-  } catch (const InputError&) {  // NOLINT(bugprone-empty-catch): the expected rejection
+  } catch (const InputError&) {             // NOLINT(bugprone-empty-catch): the expected rejection
   } catch (const std::invalid_argument&) {  // NOLINT(bugprone-empty-catch): exit 2 as well
   }
   return 0;

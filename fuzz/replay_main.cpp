@@ -6,13 +6,13 @@
 // report ends the process by itself).
 #include <algorithm>
 #include <cstdint>
-#include <utility>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
     if (std::filesystem::is_directory(p)) {
       std::vector<std::filesystem::path> in_dir;
       for (const auto& e : std::filesystem::recursive_directory_iterator(p)) {
-        if (e.is_regular_file() && (prefix.empty() || e.path().extension() == ".yaml")) in_dir.push_back(e.path());
+        if (e.is_regular_file() && (prefix.empty() || e.path().extension() == ".yaml"))
+          in_dir.push_back(e.path());
       }
       std::sort(in_dir.begin(), in_dir.end());
       for (const auto& f : in_dir) files.emplace_back(f, prefix);
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
   }
   for (const auto& [f, prefix] : files) {
     std::ifstream in(f, std::ios::binary);
-    const std::string bytes = prefix + std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = prefix + std::string((std::istreambuf_iterator<char>(in)),
+                                                   std::istreambuf_iterator<char>());
     try {
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     } catch (const std::exception& e) {

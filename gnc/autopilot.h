@@ -23,8 +23,8 @@ struct AutopilotParams {
 class Autopilot {
  public:
   explicit Autopilot(const AutopilotParams& p) : p_(p) {}
-  dynamics::Command Update(const FlightState& s, const VehicleKnowledge& k,
-                           const Mat3& R_NB_cmd, double dt_s);
+  dynamics::Command Update(const FlightState& s, const VehicleKnowledge& k, const Mat3& R_NB_cmd,
+                           double dt_s);
   // Attitude error (rotation vector from the current to the commanded body attitude, body
   // axes) of the last update [rad].
   const Vec3& attitude_error_rad() const { return error_; }

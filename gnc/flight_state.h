@@ -15,9 +15,9 @@ struct FlightState {
   double t_s = 0.0;
   Vec3 p_IB_I = Vec3::Zero();
   Vec3 v_IB_I = Vec3::Zero();
-  Vec3 v_ned_m_s = Vec3::Zero();     // Earth-relative velocity, local NED
-  Mat3 R_NB = Mat3::Identity();      // body -> local NED
-  Vec3 omega_IB_B = Vec3::Zero();    // body rates w.r.t. inertial [rad/s]
+  Vec3 v_ned_m_s = Vec3::Zero();   // Earth-relative velocity, local NED
+  Mat3 R_NB = Mat3::Identity();    // body -> local NED
+  Vec3 omega_IB_B = Vec3::Zero();  // body rates w.r.t. inertial [rad/s]
   double alt_m = 0.0;
 };
 
@@ -26,7 +26,7 @@ struct VehicleKnowledge {
   double mass_kg = 0.0;
   Mat3 inertia_kg_m2 = Mat3::Identity();
   Vec3 cg_m = Vec3::Zero();
-  double thrust_N = 0.0;             // thrust of the gimballed engine (0 when none burns)
+  double thrust_N = 0.0;  // thrust of the gimballed engine (0 when none burns)
   Vec3 gimbal_point_m = Vec3::Zero();
 };
 

@@ -75,9 +75,15 @@ GuidanceCommand Guidance::Update(const FlightState& s) {
     if (t < w.start_s || t > w.end_s) continue;
     const double a = w.amplitude_rad * std::sin(2.0 * kPi * w.frequency_hz * (t - w.start_s));
     switch (w.axis) {
-      case Weave::Axis::Roll: out.roll_rad += a; break;
-      case Weave::Axis::Pitch: out.pitch_rad += a; break;
-      case Weave::Axis::Yaw: out.yaw_rad += a; break;
+      case Weave::Axis::Roll:
+        out.roll_rad += a;
+        break;
+      case Weave::Axis::Pitch:
+        out.pitch_rad += a;
+        break;
+      case Weave::Axis::Yaw:
+        out.yaw_rad += a;
+        break;
     }
   }
   return {out, idx};

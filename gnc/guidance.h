@@ -16,9 +16,9 @@ namespace rocketsim::gnc {
 
 struct GuidancePhase {
   enum class Type { Vertical, Kick, GravityTurn, Table } type = Type::Vertical;
-  double end_s = 0.0;                   // the phase runs from the previous end to this time
-  double pitch_rate_rad_s = 0.0;        // Kick: constant pitch rate (negative pitches over)
-  double blend_time_constant_s = 5.0;   // GravityTurn: blend from the held attitude to gamma
+  double end_s = 0.0;                  // the phase runs from the previous end to this time
+  double pitch_rate_rad_s = 0.0;       // Kick: constant pitch rate (negative pitches over)
+  double blend_time_constant_s = 5.0;  // GravityTurn: blend from the held attitude to gamma
   // Table: absolute time -> angle; an absent table holds azimuth (yaw) or 0 (roll), and
   // pitch continues from the phase's start value.
   std::optional<dynamics::Table1D> pitch_rad, yaw_rad, roll_rad;
@@ -48,8 +48,8 @@ struct GuidanceParams {
 };
 
 struct GuidanceCommand {
-  dynamics::Euler321 attitude;   // commanded NED -> body Euler angles
-  int phase = -1;                // index of the active phase
+  dynamics::Euler321 attitude;  // commanded NED -> body Euler angles
+  int phase = -1;               // index of the active phase
 };
 
 class Guidance {

@@ -1,8 +1,7 @@
 #include "gnc/navigation.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace rocketsim::gnc {
 namespace {

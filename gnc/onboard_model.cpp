@@ -16,8 +16,8 @@ dynamics::EnvironmentParams StillAir(dynamics::EnvironmentParams env) {
 }  // namespace
 
 OnboardModel::OnboardModel(const dynamics::EnvironmentParams& env,
-                           const dynamics::VehicleParams& nominal,
-                           const OnboardModelParams& params, const Vec3& omega0_IB_B)
+                           const dynamics::VehicleParams& nominal, const OnboardModelParams& params,
+                           const Vec3& omega0_IB_B)
     : p_(params), model_(StillAir(env), nominal), w_m_(omega0_IB_B) {
   if (!(p_.time_constant_s > 0.0)) {
     throw std::invalid_argument("onboard_model.time_constant_s: must be > 0");
@@ -41,7 +41,8 @@ void OnboardModel::Knowledge(const dynamics::ModelOutputs& o, const dynamics::Di
   knowledge_.thrust_N = o.gimballed_thrust_N;  // the control authority: boosters do not gimbal
   const int b = model_.GimballedStage(d);
   if (b >= 0) {
-    knowledge_.gimbal_point_m = model_.vehicle().stages[static_cast<std::size_t>(b)].engine->gimbal_point_m;
+    knowledge_.gimbal_point_m =
+        model_.vehicle().stages[static_cast<std::size_t>(b)].engine->gimbal_point_m;
   }
 }
 
@@ -85,7 +86,8 @@ void OnboardModel::Predict(const NavState& nav, const dynamics::DiscreteState& d
   w_end_ = w_m_ + dt_s * (0.5 * (wd0 + wd1) + d_w_);
   f_pred_ = 0.5 * (out0_.specific_force_imu_B + out1_.specific_force_imu_B) + b_f_;
   for (std::size_t i = 0; i < prop_end_.size(); ++i) {
-    prop_end_[i] = std::max(0.0, y_[L::kProp + i] + 0.5 * dt_s * (ydot0_[L::kProp + i] + ydot1_[L::kProp + i]));
+    prop_end_[i] = std::max(
+        0.0, y_[L::kProp + i] + 0.5 * dt_s * (ydot0_[L::kProp + i] + ydot1_[L::kProp + i]));
   }
   Knowledge(out1_, d);
 }

@@ -68,7 +68,8 @@ Vec3 OrbitGuidance::PlaneNormal(const Vec3& r, const Vec3& v) const {
   return best;
 }
 
-OrbitGuidance::Solution OrbitGuidance::Solve(const Vec3& r_I, const Vec3& v_I, double accel, double T_guess) const {
+OrbitGuidance::Solution OrbitGuidance::Solve(const Vec3& r_I, const Vec3& v_I, double accel,
+                                             double T_guess) const {
   const double mu = p_.mu_m3_s2;
   const double r = r_I.norm();
   const Vec3 rhat = r_I / r;
@@ -76,7 +77,8 @@ OrbitGuidance::Solution OrbitGuidance::Solve(const Vec3& r_I, const Vec3& v_I, d
   const double rdot = v_I.dot(rhat), vh = v_I.dot(hhat), vn = v_I.dot(n_I_), rn = r_I.dot(n_I_);
   const double ve = p_.exhaust_velocity_m_s, tau = ve / accel;
   const double rT = p_.reference_radius_m + p_.target.perigee_alt_m;
-  const double aT = p_.reference_radius_m + 0.5 * (p_.target.perigee_alt_m + p_.target.apogee_alt_m);
+  const double aT =
+      p_.reference_radius_m + 0.5 * (p_.target.perigee_alt_m + p_.target.apogee_alt_m);
   const double vT = std::sqrt(mu * (2.0 / rT - 1.0 / aT));  // at perigee, horizontal
   const double hT = rT * vT;
   Solution s;
@@ -130,8 +132,8 @@ OrbitGuidance::Solution OrbitGuidance::Solve(const Vec3& r_I, const Vec3& v_I, d
   return s;
 }
 
-OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, double burn_left_s, double dt,
-                                           const Vec3& f_B) {
+OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, double burn_left_s,
+                                           double dt, const Vec3& f_B) {
   const double t = s.t_s;
   const Vec3& r_I = s.p_IB_I;
   const Vec3& v_I = s.v_IB_I;
@@ -153,14 +155,17 @@ OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, d
   const Vec3 rhat = r_I / r;
   const Vec3 hhat = n_I_.cross(rhat).normalized();
   const bool thrusting = accel > 1e-3 && !done_;
-  if (thrusting && !terminal_ && (st_.major_cycles == 0 || t - cycle_start_s_ >= p_.cycle_s - 1e-9)) {
+  if (thrusting && !terminal_ &&
+      (st_.major_cycles == 0 || t - cycle_start_s_ >= p_.cycle_s - 1e-9)) {
     // First guess: the rocket equation for the horizontal speed to gain plus the vertical
     // speed to lose (each cycle after: the previous T less the time elapsed).
     double guess = sol_.T - (t - cycle_start_s_);
     if (st_.major_cycles == 0) {
       const double rT = p_.reference_radius_m + p_.target.perigee_alt_m;
-      const double aT = p_.reference_radius_m + 0.5 * (p_.target.perigee_alt_m + p_.target.apogee_alt_m);
-      const double dv0 = std::fabs(std::sqrt(mu * (2.0 / rT - 1.0 / aT)) - v_I.dot(hhat)) + std::fabs(v_I.dot(rhat));
+      const double aT =
+          p_.reference_radius_m + 0.5 * (p_.target.perigee_alt_m + p_.target.apogee_alt_m);
+      const double dv0 = std::fabs(std::sqrt(mu * (2.0 / rT - 1.0 / aT)) - v_I.dot(hhat)) +
+                         std::fabs(v_I.dot(rhat));
       guess = p_.exhaust_velocity_m_s / accel * (1.0 - std::exp(-dv0 / p_.exhaust_velocity_m_s));
     }
     sol_ = Solve(r_I, v_I, accel, guess);
@@ -197,17 +202,22 @@ OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, d
   // rotation Q that takes t onto the x axis, so that R_cmd' t = R_cmd Q t = u_N. The filter
   // holds from the cut-off on (the tail-off's thrust keeps its direction).
   if (p_.thrust_trim_time_constant_s > 0.0 && thrusting && f_B.norm() > 1e-3) {
-    const Vec3 t_B = (has_last_cmd_ ? Mat3(last_cmd_NB_.transpose() * s.R_NB) : Mat3::Identity()) * f_B.normalized();
-    thrust_B_ = thrust_B_.isZero() ? t_B
-                                   : (thrust_B_ + dt / (p_.thrust_trim_time_constant_s + dt) * (t_B - thrust_B_)).normalized();
+    const Vec3 t_B = (has_last_cmd_ ? Mat3(last_cmd_NB_.transpose() * s.R_NB) : Mat3::Identity()) *
+                     f_B.normalized();
+    thrust_B_ = thrust_B_.isZero()
+                    ? t_B
+                    : (thrust_B_ + dt / (p_.thrust_trim_time_constant_s + dt) * (t_B - thrust_B_))
+                          .normalized();
   }
   if (!thrust_B_.isZero()) {
     const double angle = std::acos(std::clamp(thrust_B_.x(), -1.0, 1.0));
     st_.thrust_trim_rad = angle;
     if (angle > 1e-12) {
       const Vec3 axis = thrust_B_.cross(Vec3::UnitX()).normalized();
-      const Mat3 Q = Eigen::AngleAxisd(std::min(angle, p_.max_thrust_trim_rad), axis).toRotationMatrix();
-      cmd.attitude = dynamics::Euler321FromRotation(dynamics::RotationFromEuler321(cmd.attitude) * Q);
+      const Mat3 Q =
+          Eigen::AngleAxisd(std::min(angle, p_.max_thrust_trim_rad), axis).toRotationMatrix();
+      cmd.attitude =
+          dynamics::Euler321FromRotation(dynamics::RotationFromEuler321(cmd.attitude) * Q);
     }
   }
   last_cmd_NB_ = dynamics::RotationFromEuler321(cmd.attitude);
@@ -215,10 +225,11 @@ OrbitGuidanceCommand OrbitGuidance::Update(const FlightState& s, double accel, d
 
   // Cut-off on the energy of the target orbit (the semi-major axis), within this tick.
   if (thrusting && terminal_) {
-    const double aT = p_.reference_radius_m + 0.5 * (p_.target.perigee_alt_m + p_.target.apogee_alt_m);
+    const double aT =
+        p_.reference_radius_m + 0.5 * (p_.target.perigee_alt_m + p_.target.apogee_alt_m);
     const double E = 0.5 * v_I.squaredNorm() - mu / r, E_T = -mu / (2.0 * aT);
-    const double E_rate = v_I.dot(u) * accel;                   // thrust power per unit mass
-    const double E_tail = E_rate * 0.5 * p_.tail_off_s;          // gained during the tail-off
+    const double E_rate = v_I.dot(u) * accel;            // thrust power per unit mass
+    const double E_tail = E_rate * 0.5 * p_.tail_off_s;  // gained during the tail-off
     if (E_rate > 0.0 && E + E_rate * dt + E_tail >= E_T) {
       cmd.cutoff_at_s = t + std::max(0.0, (E_T - E - E_tail) / E_rate);
       done_ = true;

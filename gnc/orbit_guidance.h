@@ -19,8 +19,8 @@
 namespace rocketsim::gnc {
 
 struct OrbitTarget {
-  double perigee_alt_m = 200e3;   // above the equatorial radius
-  double apogee_alt_m = 200e3;    // >= perigee_alt_m
+  double perigee_alt_m = 200e3;  // above the equatorial radius
+  double apogee_alt_m = 200e3;   // >= perigee_alt_m
   // [0, pi]; unset: the plane the vehicle flies in when the closed loop starts (the
   // inclination the launch site and azimuth give), held to the cut-off.
   std::optional<double> inclination_rad;
@@ -29,11 +29,11 @@ struct OrbitTarget {
 struct OrbitGuidanceParams {
   bool enabled = false;
   OrbitTarget target;
-  std::string stage;               // the guided stage: closed loop from its ignition ...
-  double start_delay_s = 2.0;      // ... plus this (the engine at full thrust)
-  double cycle_s = 0.5;            // major cycle: A, B and T recomputed
-  double terminal_s = 4.0;         // time to go below which the steering is held and the
-                                   // cut-off is timed on the energy
+  std::string stage;           // the guided stage: closed loop from its ignition ...
+  double start_delay_s = 2.0;  // ... plus this (the engine at full thrust)
+  double cycle_s = 0.5;        // major cycle: A, B and T recomputed
+  double terminal_s = 4.0;     // time to go below which the steering is held and the
+                               // cut-off is timed on the energy
   double max_turn_rate_rad_s = 3.0 * dynamics::kDegToRad;  // of the commanded thrust direction
   // The thrust is steered, not the body axis: the measured specific force's direction in
   // the axes of the attitude last commanded (an engine trimmed off the axis to put its
@@ -53,8 +53,8 @@ struct OrbitGuidanceParams {
 // One guidance output.
 struct OrbitGuidanceCommand {
   Vec3 thrust_dir_I = Vec3::UnitX();  // commanded thrust direction (unit, inertial)
-  dynamics::Euler321 attitude;       // the same as NED -> body Euler angles (roll 0)
-  double t_go_s = 0.0;               // predicted time to cut-off
+  dynamics::Euler321 attitude;        // the same as NED -> body Euler angles (roll 0)
+  double t_go_s = 0.0;                // predicted time to cut-off
   std::optional<double> cutoff_at_s;  // set once: command the engine cut-off at this time
 };
 
@@ -62,13 +62,13 @@ struct OrbitGuidanceCommand {
 struct OrbitGuidanceStatus {
   bool started = false, cutoff_commanded = false;
   double start_s = 0.0, cutoff_s = 0.0;
-  double t_go_at_start_s = 0.0;        // first converged time to go
+  double t_go_at_start_s = 0.0;  // first converged time to go
   int major_cycles = 0;
-  bool converged = false;              // the last major cycle's T iteration converged
-  bool insufficient = false;           // the required burn exceeds the propellant left
-  Vec3 plane_normal_I = Vec3::Zero();  // target plane, fixed at the start
-  double target_inclination_rad = 0.0; // of that plane
-  double thrust_trim_rad = 0.0;        // last angle between the filtered thrust and the body axis
+  bool converged = false;               // the last major cycle's T iteration converged
+  bool insufficient = false;            // the required burn exceeds the propellant left
+  Vec3 plane_normal_I = Vec3::Zero();   // target plane, fixed at the start
+  double target_inclination_rad = 0.0;  // of that plane
+  double thrust_trim_rad = 0.0;         // last angle between the filtered thrust and the body axis
 };
 
 class OrbitGuidance {
@@ -88,8 +88,8 @@ class OrbitGuidance {
   // propellant left over the mass flow (for the performance check), dt_s the tick;
   // specific_force_B the measured specific force in body axes (zero: not known, the body
   // axis is steered).
-  OrbitGuidanceCommand Update(const FlightState& s, double accel_m_s2, double burn_left_s, double dt_s,
-                              const Vec3& specific_force_B = Vec3::Zero());
+  OrbitGuidanceCommand Update(const FlightState& s, double accel_m_s2, double burn_left_s,
+                              double dt_s, const Vec3& specific_force_B = Vec3::Zero());
 
   const OrbitGuidanceParams& params() const { return p_; }
   const OrbitGuidanceStatus& status() const { return st_; }

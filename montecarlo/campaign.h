@@ -11,10 +11,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "flight/scenario.h"
 
@@ -26,10 +25,10 @@ struct UniformRange {
 };
 
 struct CampaignFaults {
-  double probability = 0.0;                       // a fault in a run
-  std::vector<sensors::SensorKind> channels;      // drawn uniformly
-  int sensor_lo = 1, sensor_hi = 6;               // 1-based, inclusive, drawn uniformly
-  std::vector<sensors::FaultType> types;          // Step and/or Ramp, drawn uniformly
+  double probability = 0.0;                   // a fault in a run
+  std::vector<sensors::SensorKind> channels;  // drawn uniformly
+  int sensor_lo = 1, sensor_hi = 6;           // 1-based, inclusive, drawn uniformly
+  std::vector<sensors::FaultType> types;      // Step and/or Ramp, drawn uniformly
   UniformRange onset_s;
   // Magnitudes in external units, uniform: steps deg/h and mg; ramps deg/h/s and mg/s.
   UniformRange step_gyro_deg_h, step_accel_mg, ramp_gyro_deg_h_per_s, ramp_accel_mg_per_s;
@@ -77,12 +76,12 @@ struct Campaign {
   CampaignFaults faults;
   dynamics::Dispersions dispersion_sigma;  // 1-sigma of normal draws, per component
   std::vector<CampaignConfig> configs;
-  int fly = 0;                             // index of the configuration that flies
-  bool fly_each = false;                   // `fly: each`: every configuration flies its own
-  CampaignMission mission;                 // enabled false: no mission outcome
-  CampaignSweep sweep;                     // values empty: no sweep
+  int fly = 0;              // index of the configuration that flies
+  bool fly_each = false;    // `fly: each`: every configuration flies its own
+  CampaignMission mission;  // enabled false: no mission outcome
+  CampaignSweep sweep;      // values empty: no sweep
   std::vector<CampaignSampleWindow> sample_windows;  // empty: none (no w_* columns)
-  nlohmann::json document;                 // the campaign file as canonical JSON (YamlToJson)
+  nlohmann::json document;  // the campaign file as canonical JSON (YamlToJson)
   bool Flies(std::size_t config) const { return fly_each || static_cast<int>(config) == fly; }
   std::size_t SweepIndex(long run) const {
     return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();

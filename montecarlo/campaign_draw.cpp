@@ -23,10 +23,14 @@ RunDraw DrawRun(const Campaign& c, long index) {
   d.reference_start_s = d.fault ? std::max(0.0, onset_draw - 10.0) : onset_draw;
   d.drawn_onset_s = onset_draw;
   if (d.fault) {
-    auto pick = [](double u, std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n))); };
+    auto pick = [](double u, std::size_t n) {
+      return std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n)));
+    };
     sensors::FaultSpec& s = d.spec;
     s.kind = f.channels[pick(u_ch, f.channels.size())];
-    s.sensor_index = f.sensor_lo - 1 + static_cast<int>(pick(u_sensor, static_cast<std::size_t>(f.sensor_hi - f.sensor_lo + 1)));
+    s.sensor_index =
+        f.sensor_lo - 1 +
+        static_cast<int>(pick(u_sensor, static_cast<std::size_t>(f.sensor_hi - f.sensor_lo + 1)));
     s.type = f.types[pick(u_type, f.types.size())];
     s.onset_s = f.onset_s.Draw(u_onset);
     const bool g = s.kind == sensors::SensorKind::Gyro;
@@ -40,7 +44,9 @@ RunDraw DrawRun(const Campaign& c, long index) {
       d.size = (g ? f.ramp_gyro_deg_h_per_s : f.ramp_accel_mg_per_s).Draw(u_size);
       d.unit = g ? "deg_h_per_s" : "mg_per_s";
     }
-    s.magnitude = s.type == sensors::FaultType::Stuck ? 0.0 : d.size * (g ? sensors::kDegPerHourToRadPerS : g0_mg);
+    s.magnitude = s.type == sensors::FaultType::Stuck
+                      ? 0.0
+                      : d.size * (g ? sensors::kDegPerHourToRadPerS : g0_mg);
   }
   const dynamics::Dispersions& sg = c.dispersion_sigma;
   dynamics::Dispersions& x = d.dispersions;
@@ -61,7 +67,8 @@ RunDraw DrawRun(const Campaign& c, long index) {
 
 flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw, int config) {
   const RunDraw d = DrawRun(c, index);
-  flight::Scenario s = c.configs[static_cast<std::size_t>(config < 0 ? c.fly : config)].scenarios[c.SweepIndex(index)];
+  flight::Scenario s = c.configs[static_cast<std::size_t>(config < 0 ? c.fly : config)]
+                           .scenarios[c.SweepIndex(index)];
   s.name = c.name + "_run" + std::to_string(index);
   s.seed = d.seed;
   s.imu->faults.clear();
@@ -73,6 +80,5 @@ flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* dra
   if (draw) *draw = d;
   return s;
 }
-
 
 }  // namespace rocketsim::montecarlo

@@ -2,21 +2,20 @@
 // and the scenario each configuration flies for it.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "montecarlo/campaign.h"
 
 namespace rocketsim::montecarlo {
 
 struct RunDraw {
-  std::uint64_t seed = 0;    // the run's scenario seed (sensor errors and noise)
+  std::uint64_t seed = 0;  // the run's scenario seed (sensor errors and noise)
   bool fault = false;
   sensors::FaultSpec spec;
-  double size = 0.0;         // in `unit`
-  std::string unit;          // deg_h, mg, deg_h_per_s, mg_per_s
+  double size = 0.0;  // in `unit`
+  std::string unit;   // deg_h, mg, deg_h_per_s, mg_per_s
   dynamics::Dispersions dispersions;
   // The 10 s reference window of the fault-free peak (peak_fault_free): the 10 s before the
   // onset in a faulty run; in a fault-free run the 10 s from the onset drawn all the same,
@@ -30,6 +29,7 @@ RunDraw DrawRun(const Campaign& c, long index);
 
 // Configuration `config`'s scenario for run `index` (-1: the flying configuration, with
 // `fly: each` the first; what `rocketsim run --campaign C --index i [--config NAME]` flies).
-flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr, int config = -1);
+flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr,
+                                     int config = -1);
 
 }  // namespace rocketsim::montecarlo

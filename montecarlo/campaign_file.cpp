@@ -1,5 +1,7 @@
 #include "montecarlo/campaign_file.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,8 +12,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 #include "montecarlo/campaign_mission.h"
 #include "montecarlo/campaign_summary.h"
@@ -24,7 +24,6 @@ namespace rocketsim::montecarlo {
 using nlohmann::json;
 
 namespace {
-
 
 std::vector<std::string> Strings(const scenarios::Node& parent, const std::string& key,
                                  const std::vector<std::string>& allowed) {
@@ -73,7 +72,8 @@ std::vector<std::string> ConfigOverrides(const scenarios::Node& n) {
       }
       continue;
     }
-    for (const char* ch : {"gyro", "accel"}) out.push_back(std::string("fdi.") + ch + "." + key + "=" + Emit(kv.second));
+    for (const char* ch : {"gyro", "accel"})
+      out.push_back(std::string("fdi.") + ch + "." + key + "=" + Emit(kv.second));
   }
   return out;
 }
@@ -88,7 +88,8 @@ std::string ResolveScenario(const std::string& campaign_file, const std::string&
 
 }  // namespace
 
-Campaign LoadCampaign(const std::string& path, long runs, const std::vector<std::string>& extra_set) {
+Campaign LoadCampaign(const std::string& path, long runs,
+                      const std::vector<std::string>& extra_set) {
   std::string text;
   std::string file = path;
   if (std::filesystem::is_regular_file(path)) {
@@ -103,7 +104,10 @@ Campaign LoadCampaign(const std::string& path, long runs, const std::vector<std:
     if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
     text = scenarios::EmbeddedScenarioText("campaigns/" + name);
     if (text.empty() || name.find('/') != std::string::npos) {
-      throw scenarios::InputError(path, 0, "", "no such campaign file, and no shipped campaign of that name (shipped: " + scenarios::Join(scenarios::EmbeddedCampaignNames()) + ")");
+      throw scenarios::InputError(
+          path, 0, "",
+          "no such campaign file, and no shipped campaign of that name (shipped: " +
+              scenarios::Join(scenarios::EmbeddedCampaignNames()) + ")");
     }
     file = "embedded:campaigns/" + name + ".yaml";
   }
@@ -123,7 +127,8 @@ bool IsCampaign(const std::string& path_or_name) {
   if (name.rfind("campaigns/", 0) == 0) name = name.substr(10);
   if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
   if (name.find('/') != std::string::npos) return false;
-  return !scenarios::EmbeddedScenarioText("campaigns/" + name).empty() && scenarios::EmbeddedScenarioText(name).empty();
+  return !scenarios::EmbeddedScenarioText("campaigns/" + name).empty() &&
+         scenarios::EmbeddedScenarioText(name).empty();
 }
 
 Campaign ParseCampaign(const std::string& text, const std::string& file, long runs,
@@ -133,7 +138,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   c.document = scenarios::YamlToJson(root.raw());
   c.file = file;
   c.name = root.String("name");
-  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty()) root.Child("name").Fail(rule);
+  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty())
+    root.Child("name").Fail(rule);
   c.description = root.StringOr("description", "");
   c.scenario = root.String("scenario");
   if (root.Has("set")) c.scenario_set = Strings(root, "set", {});
@@ -141,7 +147,9 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   // list of runs to do is made before the first one flies).
   constexpr long kMaxRuns = 1000000;
   c.runs = root.Integer("runs", scenarios::Range::Closed(1, kMaxRuns));
-  if (runs > kMaxRuns) throw scenarios::InputError("--runs", 0, "runs", "must be in [1, 1000000], found " + std::to_string(runs));
+  if (runs > kMaxRuns)
+    throw scenarios::InputError("--runs", 0, "runs",
+                                "must be in [1, 1000000], found " + std::to_string(runs));
   if (runs > 0) c.runs = runs;
   c.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, scenarios::Range::Closed(0, 2e9)));
 
@@ -152,7 +160,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
       cf.channels.push_back(s == "gyro" ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
     }
     const std::vector<double> sn = f->Numbers("sensors", 2, false, scenarios::Range::Closed(1, 12));
-    if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) || sn[1] != std::floor(sn[1])) {
+    if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) ||
+        sn[1] != std::floor(sn[1])) {
       f->Child("sensors").Fail("must be [first, last], whole sensor numbers, first <= last");
     }
     cf.sensor_lo = static_cast<int>(sn[0]);
@@ -163,9 +172,12 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
                                        : sensors::FaultType::Stuck);
     }
     cf.onset_s = ReadRange(*f, "onset_s", scenarios::Range::Closed(0.0, 1e6));
-    const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
-    const bool a = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
-    auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr, UniformRange* ar) {
+    const bool g =
+        std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
+    const bool a =
+        std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
+    auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr,
+                     UniformRange* ar) {
       const bool used = std::count(cf.types.begin(), cf.types.end(),
                                    std::string(type) == "step" ? sensors::FaultType::Step
                                                                : sensors::FaultType::Ramp) > 0;
@@ -177,7 +189,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
       s.Finish();
     };
     sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
-    sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s, &cf.ramp_accel_mg_per_s);
+    sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s,
+          &cf.ramp_accel_mg_per_s);
     f->Finish();
   }
   if (auto d = root.OptionalChild("dispersions")) {
@@ -186,7 +199,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     s.thrust_scale = d->NumberOr("thrust_scale", 0.0, r);
     s.isp_scale = d->NumberOr("isp_scale", 0.0, r);
     s.dry_mass_scale = d->NumberOr("dry_mass_scale", 0.0, r);
-    s.cg_offset_m = d->Vector3Or("cg_offset_m", Eigen::Vector3d::Zero(), scenarios::Range::Closed(0.0, 1.0));
+    s.cg_offset_m =
+        d->Vector3Or("cg_offset_m", Eigen::Vector3d::Zero(), scenarios::Range::Closed(0.0, 1.0));
     s.aero_axial_scale = d->NumberOr("aero_axial_scale", 0.0, r);
     s.aero_normal_scale = d->NumberOr("aero_normal_scale", 0.0, r);
     s.aero_moment_scale = d->NumberOr("aero_moment_scale", 0.0, r);
@@ -198,7 +212,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     c.sweep.keys = Strings(*sw, "keys", {});
     c.sweep.base = sw->Numbers("base", 1);
     c.sweep.values = sw->Numbers("values", 1, true, scenarios::Range::Positive());
-    if (c.sweep.base.size() != c.sweep.keys.size()) sw->Child("base").Fail("needs one base value per key");
+    if (c.sweep.base.size() != c.sweep.keys.size())
+      sw->Child("base").Fail("needs one base value per key");
     sw->Finish();
   }
   c.sample_windows = ReadSampleWindows(root);
@@ -207,7 +222,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   c.fly_each = fly == "each";
 
   const scenarios::Node cfgs = root.Child("configurations");
-  if (!cfgs.IsSequence() || cfgs.size() == 0) cfgs.Fail("must be a non-empty list of FDI configurations");
+  if (!cfgs.IsSequence() || cfgs.size() == 0)
+    cfgs.Fail("must be a non-empty list of FDI configurations");
   std::vector<std::string> base_set = c.scenario_set;
   base_set.push_back("output.kml=false");
   base_set.insert(base_set.end(), extra_set.begin(), extra_set.end());
@@ -221,7 +237,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
       n.Child("name").Fail("must be a non-empty name without spaces, commas or quotes");
     }
     for (const auto& o : c.configs) {
-      if (o.name == cc.name) n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
+      if (o.name == cc.name)
+        n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
     }
     cc.overrides = ConfigOverrides(n);
     const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
@@ -235,30 +252,35 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
       try {
         sc = scenarios::LoadScenarioFile(scenario_path, set);
       } catch (const scenarios::InputError& e) {
-        throw scenarios::InputError(file, n.line(), n.path(),
-                         "scenario '" + c.scenario + "' with this configuration" +
-                             (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +
-                             ": " + e.what());
+        throw scenarios::InputError(
+            file, n.line(), n.path(),
+            "scenario '" + c.scenario + "' with this configuration" +
+                (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +
+                ": " + e.what());
       }
       // A monitor needs both channels; a configuration that flies its own vehicle may fly
       // without FDI (the reference of a mission outcome).
       if (!sc.imu) n.Fail("the scenario with this configuration must have an imu");
       if (!c.fly_each && (!sc.fdi_gyro.enabled || !sc.fdi_accel.enabled)) {
-        n.Fail("the scenario with this configuration must have both FDI channels enabled (only `fly: each` "
-               "lets a configuration fly without FDI)");
+        n.Fail(
+            "the scenario with this configuration must have both FDI channels enabled (only `fly: "
+            "each` "
+            "lets a configuration fly without FDI)");
       }
       if (c.mission.enabled && !(sc.guidance.enabled && sc.guidance.orbit)) {
-        root.Child("mission").Fail("the campaign's scenario has no closed-loop orbit guidance (guidance.orbit) whose "
-                                   "insertion it could score");
+        root.Child("mission").Fail(
+            "the campaign's scenario has no closed-loop orbit guidance (guidance.orbit) whose "
+            "insertion it could score");
       }
       const int n_g = static_cast<int>(sc.imu->gyro_axes.rows());
       const int n_a = static_cast<int>(sc.imu->accel_axes.rows());
       if (c.faults.sensor_hi > std::min(n_g, n_a)) {
-        root.Child("faults").Child("sensors").Fail("the IMU has only " + std::to_string(std::min(n_g, n_a)) + " sensors of a type");
+        root.Child("faults").Child("sensors").Fail(
+            "the IMU has only " + std::to_string(std::min(n_g, n_a)) + " sensors of a type");
       }
       if (c.faults.onset_s.hi >= sc.duration_s) {
-        root.Child("faults").Child("onset_s").Fail("onsets must fall inside the flight (duration_s " +
-                                                   Number(sc.duration_s) + ")");
+        root.Child("faults").Child("onset_s").Fail(
+            "onsets must fall inside the flight (duration_s " + Number(sc.duration_s) + ")");
       }
       cc.scenarios.push_back(std::move(sc));
     }
@@ -272,7 +294,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     }
   }
   if (c.fly < 0) {
-    root.Child("fly").Fail("must name one of the configurations or be 'each' ('" + fly + "' is none)");
+    root.Child("fly").Fail("must name one of the configurations or be 'each' ('" + fly +
+                           "' is none)");
   }
   root.Finish();
   return c;
@@ -282,9 +305,10 @@ nlohmann::json CampaignIdentity(const Campaign& c, const std::string& program) {
   doc.erase("runs");
   std::vector<std::string> set = c.scenario_set;
   set.push_back("output.kml=false");
-  return {{"campaign", doc},
-          {"scenario", scenarios::ResolvedScenarioDocument(ResolveScenario(c.file, c.scenario), set)},
-          {"program", program}};
+  return {
+      {"campaign", doc},
+      {"scenario", scenarios::ResolvedScenarioDocument(ResolveScenario(c.file, c.scenario), set)},
+      {"program", program}};
 }
 
 namespace {
@@ -309,18 +333,19 @@ void Diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& p
     return;
   }
   if (a.is_array() && b.is_array() && a.size() == b.size()) {
-    for (std::size_t i = 0; i < a.size(); ++i) Diff(a[i], b[i], path + "[" + std::to_string(i) + "]", out, max);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      Diff(a[i], b[i], path + "[" + std::to_string(i) + "]", out, max);
     return;
   }
   out->push_back(path + ": " + Short(a) + " -> " + Short(b));
 }
 }  // namespace
 
-std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nlohmann::json& now, std::size_t max) {
+std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nlohmann::json& now,
+                                             std::size_t max) {
   std::vector<std::string> out;
   Diff(was, now, "", &out, max);
   return out;
 }
-
 
 }  // namespace rocketsim::montecarlo

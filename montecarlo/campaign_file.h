@@ -2,10 +2,9 @@
 // directory keeps to refuse resuming a different campaign.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "montecarlo/campaign.h"
 
@@ -14,7 +13,8 @@ namespace rocketsim::montecarlo {
 // Parses and validates a campaign (InputError naming file, line, key and rule). `runs`
 // > 0 overrides the file's run count; `extra_set` are overrides applied to the campaign's
 // scenario after its own `set:` (`rocketsim run --campaign ... --set`).
-Campaign LoadCampaign(const std::string& path, long runs = 0, const std::vector<std::string>& extra_set = {});
+Campaign LoadCampaign(const std::string& path, long runs = 0,
+                      const std::vector<std::string>& extra_set = {});
 // The same from the campaign's text; `file` names it in errors and resolves its scenario.
 Campaign ParseCampaign(const std::string& text, const std::string& file, long runs = 0,
                        const std::vector<std::string>& extra_set = {});

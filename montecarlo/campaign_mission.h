@@ -5,13 +5,12 @@
 #pragma once
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "montecarlo/campaign.h"
 #include "flight/orbit_report.h"
+#include "montecarlo/campaign.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {

@@ -18,7 +18,8 @@ std::string Number(double v) { return CsvNumber(v); }
 }  // namespace
 
 std::string CampaignRunsHeader(const Campaign& c) {
-  return "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,"
+  return "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,"
+         "fault_unit,"
          "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
          "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
          "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset" +
@@ -60,31 +61,33 @@ flight::FdiMonitor::CampaignFigures FiguresOf(const Campaign& c, const flight::F
 // One runs.csv row of configuration k. `ins`: the flown row's insertion (null: a monitor's
 // row, or a failed flight).
 std::string RunRow(const Campaign& c, long index, const RunDraw& d, std::size_t k, bool flown,
-                   const flight::FdiMonitor::CampaignFigures& fg, const flight::FdiMonitor::CampaignFigures& fa, double nav_end,
-                   bool ok, const flight::Insertion* ins) {
+                   const flight::FdiMonitor::CampaignFigures& fg,
+                   const flight::FdiMonitor::CampaignFigures& fa, double nav_end, bool ok,
+                   const flight::Insertion* ins) {
   const bool g = d.spec.kind == sensors::SensorKind::Gyro;
   const flight::FdiMonitor::CampaignFigures& ff = g ? fg : fa;  // the faulty channel's
   std::ostringstream r;
   r << index << ',' << c.configs[k].name << ','
-    << (c.sweep.values.empty() ? "" : Number(c.sweep.values[c.SweepIndex(index)])) << ',' << d.seed << ','
-    << (flown ? 1 : 0) << ',' << (d.fault ? 1 : 0) << ',';
+    << (c.sweep.values.empty() ? "" : Number(c.sweep.values[c.SweepIndex(index)])) << ',' << d.seed
+    << ',' << (flown ? 1 : 0) << ',' << (d.fault ? 1 : 0) << ',';
   if (d.fault) {
     const bool detected = ff.detected_s >= 0.0;
-    r << sensors::ToString(d.spec.kind) << ',' << d.spec.sensor_index + 1 << ',' << sensors::ToString(d.spec.type)
-      << ',' << Number(d.size) << ',' << d.unit << ',' << Number(d.spec.onset_s) << ',' << (detected ? 1 : 0)
-      << ',' << (detected ? Number(ff.detected_s) : "") << ','
-      << (detected ? Number(ff.detected_s - d.spec.onset_s) : "") << ',' << ff.isolated_sensor << ','
-      << (ff.isolated_sensor == d.spec.sensor_index + 1 ? 1 : 0) << ',';
+    r << sensors::ToString(d.spec.kind) << ',' << d.spec.sensor_index + 1 << ','
+      << sensors::ToString(d.spec.type) << ',' << Number(d.size) << ',' << d.unit << ','
+      << Number(d.spec.onset_s) << ',' << (detected ? 1 : 0) << ','
+      << (detected ? Number(ff.detected_s) : "") << ','
+      << (detected ? Number(ff.detected_s - d.spec.onset_s) : "") << ',' << ff.isolated_sensor
+      << ',' << (ff.isolated_sensor == d.spec.sensor_index + 1 ? 1 : 0) << ',';
   } else {
     r << ",0,,0,,,0,,,0,0,";
   }
   const long fa_samples = fg.fa_samples + fa.fa_samples, samples = fg.samples + fa.samples;
   r << fa_samples << ',' << samples << ',' << (fa_samples > 0 ? 1 : 0) << ','
     << Number(std::max(fg.peak_fault_free, fa.peak_fault_free)) << ','
-    << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ',' << Number(nav_end) << ','
-    << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples << ',' << fa.fa_samples << ','
-    << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0) << SampleWindowCells(c, d, fg, fa)
-    << MissionCells(c, ok ? ins : nullptr) << '\n';
+    << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ','
+    << Number(nav_end) << ',' << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples
+    << ',' << fa.fa_samples << ',' << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0)
+    << SampleWindowCells(c, d, fg, fa) << MissionCells(c, ok ? ins : nullptr) << '\n';
   return r.str();
 }
 
@@ -100,8 +103,9 @@ std::string FlyEach(const Campaign& c, long index) {
     SetWindows(c, d, loop.fdi_accel());
     flight::OrbitReport orbit(s);
     const bool ok = FlyToEnd(loop, c.mission.enabled ? &orbit : nullptr);
-    rows += RunRow(c, index, d, k, true, FiguresOf(c, loop.fdi_gyro()), FiguresOf(c, loop.fdi_accel()),
-                   loop.nav_error().position_ned_m.norm(), ok, &orbit.insertion());
+    rows +=
+        RunRow(c, index, d, k, true, FiguresOf(c, loop.fdi_gyro()), FiguresOf(c, loop.fdi_accel()),
+               loop.nav_error().position_ned_m.norm(), ok, &orbit.insertion());
   }
   return rows;
 }
@@ -118,7 +122,8 @@ std::string FlyCampaignRun(const Campaign& c, long index) {
   for (std::size_t k = 0; k < c.configs.size(); ++k) {
     g.push_back(c.configs[k].scenarios[c.SweepIndex(index)].fdi_gyro);
     a.push_back(c.configs[k].scenarios[c.SweepIndex(index)].fdi_accel);
-    if (static_cast<int>(k) == c.fly) g.back().enabled = a.back().enabled = false;  // the loop's own
+    if (static_cast<int>(k) == c.fly)
+      g.back().enabled = a.back().enabled = false;  // the loop's own
     // A plain GLT's row uses only FD: its compensation filter would never be read.
     for (flight::Scenario::FdiChannelSpec* spec : {&g.back(), &a.back()}) {
       if (spec->config.decide == fdi::ChannelConfig::Decide::Raw) spec->config.compensate = false;

@@ -1,10 +1,9 @@
 // One campaign run flown: its rows of runs.csv.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "montecarlo/campaign.h"
 

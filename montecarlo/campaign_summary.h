@@ -2,10 +2,9 @@
 // table, and the runs.csv cell formats it shares with the rows.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "montecarlo/campaign.h"
 

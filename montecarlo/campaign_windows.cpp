@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "montecarlo/stats.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_summary.h"
+#include "montecarlo/stats.h"
 
 namespace rocketsim::montecarlo {
 
@@ -51,7 +51,8 @@ std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root)
     list->Fail("must be a non-empty list of windows {name, from_onset_s, to_onset_s}");
   }
   if (list->size() > kMaxSampleWindows) {
-    list->Fail("at most " + std::to_string(kMaxSampleWindows) + " windows, found " + std::to_string(list->size()));
+    list->Fail("at most " + std::to_string(kMaxSampleWindows) + " windows, found " +
+               std::to_string(list->size()));
   }
   for (std::size_t i = 0; i < list->size(); ++i) {
     const scenarios::Node e = list->Element(i);
@@ -62,17 +63,21 @@ std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root)
       e.Child("name").Fail("must be 1 to 40 characters of a-z, 0-9 and _, found '" + w.name + "'");
     }
     for (const auto& o : out) {
-      if (o.name == w.name) e.Child("name").Fail("window names must be unique: '" + w.name + "' repeats");
+      if (o.name == w.name)
+        e.Child("name").Fail("window names must be unique: '" + w.name + "' repeats");
     }
     w.from_onset_s = e.Number("from_onset_s", kOffsetRange);
     w.to_onset_s = e.Number("to_onset_s", kOffsetRange);
     if (!(w.to_onset_s > w.from_onset_s)) {
-      e.Child("to_onset_s").Fail("must be greater than from_onset_s (" + Number(w.from_onset_s) + "), found " +
-                                 Number(w.to_onset_s));
+      e.Child("to_onset_s")
+          .Fail("must be greater than from_onset_s (" + Number(w.from_onset_s) + "), found " +
+                Number(w.to_onset_s));
     }
     if (w.from_onset_s < 0.0 && w.to_onset_s > 0.0) {
-      e.Fail("a window lies wholly before the onset (to_onset_s <= 0) or wholly after it (from_onset_s >= 0): "
-             "a faulty run counts false alarms before it and detections after it; split it in two");
+      e.Fail(
+          "a window lies wholly before the onset (to_onset_s <= 0) or wholly after it "
+          "(from_onset_s >= 0): "
+          "a faulty run counts false alarms before it and detections after it; split it in two");
     }
     e.Finish();
     out.push_back(std::move(w));
@@ -80,9 +85,11 @@ std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root)
   return out;
 }
 
-std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c, const RunDraw& d) {
+std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c,
+                                                                const RunDraw& d) {
   std::vector<flight::FdiMonitor::SampleWindow> out;
-  for (const auto& w : c.sample_windows) out.push_back({d.drawn_onset_s + w.from_onset_s, d.drawn_onset_s + w.to_onset_s});
+  for (const auto& w : c.sample_windows)
+    out.push_back({d.drawn_onset_s + w.from_onset_s, d.drawn_onset_s + w.to_onset_s});
   return out;
 }
 
@@ -95,9 +102,10 @@ std::string SampleWindowColumns(const Campaign& c) {
 }
 
 flight::FdiMonitor::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
-                                         const flight::FdiMonitor::CampaignFigures& gyro,
-                                         const flight::FdiMonitor::CampaignFigures& accel) {
-  if (w >= gyro.windows.size() || w >= accel.windows.size()) return {};  // the monitors had no windows
+                                                 const flight::FdiMonitor::CampaignFigures& gyro,
+                                                 const flight::FdiMonitor::CampaignFigures& accel) {
+  if (w >= gyro.windows.size() || w >= accel.windows.size())
+    return {};  // the monitors had no windows
   if (d.fault && c.sample_windows[w].after_onset()) {
     return (d.spec.kind == sensors::SensorKind::Gyro ? gyro : accel).windows[w].faulty;
   }
@@ -106,12 +114,14 @@ flight::FdiMonitor::SampleCounts RunWindowCounts(const Campaign& c, const RunDra
   return s;
 }
 
-std::string SampleWindowCells(const Campaign& c, const RunDraw& d, const flight::FdiMonitor::CampaignFigures& gyro,
+std::string SampleWindowCells(const Campaign& c, const RunDraw& d,
+                              const flight::FdiMonitor::CampaignFigures& gyro,
                               const flight::FdiMonitor::CampaignFigures& accel) {
   std::string out;
   for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
     const flight::FdiMonitor::SampleCounts s = RunWindowCounts(c, d, w, gyro, accel);
-    for (const long v : {s.n_raw, s.k_raw, s.n_comp, s.k_comp}) out.append(",").append(std::to_string(v));
+    for (const long v : {s.n_raw, s.k_raw, s.n_comp, s.k_comp})
+      out.append(",").append(std::to_string(v));
   }
   return out;
 }
@@ -126,7 +136,8 @@ void SampleWindowTotals::Add(const Campaign& c, bool faulty_run,
       v[i] = Count(cell(column), column);
     }
     if (v[1] > v[0] || v[3] > v[2]) {
-      throw std::runtime_error("window " + c.sample_windows[w].name + ": more alarm samples than samples");
+      throw std::runtime_error("window " + c.sample_windows[w].name +
+                               ": more alarm samples than samples");
     }
     totals_[w][faulty_run ? 1 : 0] += flight::FdiMonitor::SampleCounts{v[0], v[1], v[2], v[3]};
   }
@@ -136,7 +147,8 @@ json SampleWindowTotals::Json(const Campaign& c) const {
   json out = json::array();
   for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
     const CampaignSampleWindow& sw = c.sample_windows[w];
-    const auto t = w < totals_.size() ? totals_[w] : std::array<flight::FdiMonitor::SampleCounts, 2>{};
+    const auto t =
+        w < totals_.size() ? totals_[w] : std::array<flight::FdiMonitor::SampleCounts, 2>{};
     auto rates = [](const flight::FdiMonitor::SampleCounts& s) {
       return json{{"raw", Rate(s.k_raw, s.n_raw)}, {"compensated", Rate(s.k_comp, s.n_comp)}};
     };
@@ -162,10 +174,12 @@ std::string SampleWindowTable(const json& summary) {
     std::snprintf(b, sizeof b, "%.3g", r["rate"].get<double>());
     return std::string(b);
   };
-  std::string o = "\nper-sample rates in the windows (from_s, to_s after the onset), no persistence:\n";
+  std::string o =
+      "\nper-sample rates in the windows (from_s, to_s after the onset), no persistence:\n";
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-12s %-20s %8s %8s %10s %10s %10s %10s %8s\n", "config", "window", "from_s", "to_s",
-                "ff_raw", "ff_comp", "faulty_raw", "faulty_comp", "faulty");
+  std::snprintf(buf, sizeof buf, "%-12s %-20s %8s %8s %10s %10s %10s %10s %8s\n", "config",
+                "window", "from_s", "to_s", "ff_raw", "ff_comp", "faulty_raw", "faulty_comp",
+                "faulty");
   o += buf;
   for (const auto& c : summary["configurations"]) {
     if (!c.contains("per_sample_windows")) continue;
@@ -173,14 +187,17 @@ std::string SampleWindowTable(const json& summary) {
       std::snprintf(buf, sizeof buf, "%-12s %-20s %8g %8g %10s %10s %10s %10s %8s\n",
                     c["name"].get<std::string>().c_str(), w["name"].get<std::string>().c_str(),
                     w["from_onset_s"].get<double>(), w["to_onset_s"].get<double>(),
-                    rate(w["fault_free_runs"]["raw"]).c_str(), rate(w["fault_free_runs"]["compensated"]).c_str(),
-                    rate(w["faulty_runs"]["raw"]).c_str(), rate(w["faulty_runs"]["compensated"]).c_str(),
+                    rate(w["fault_free_runs"]["raw"]).c_str(),
+                    rate(w["fault_free_runs"]["compensated"]).c_str(),
+                    rate(w["faulty_runs"]["raw"]).c_str(),
+                    rate(w["faulty_runs"]["compensated"]).c_str(),
                     w["faulty_runs_measure"] == "detection" ? "detect" : "FA");
       o += buf;
     }
   }
   o += "(ff: fault-free runs, false alarms per sample on both channels; faulty: faulty runs, per\n"
-       "sample detections on the faulty channel (detect) or false alarms on both channels before the\n"
+       "sample detections on the faulty channel (detect) or false alarms on both channels before "
+       "the\n"
        "onset (FA); 95 % Wilson intervals in summary.json)\n";
   return o;
 }

@@ -6,14 +6,13 @@
 
 #include <array>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "flight/fdi_monitor.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
-#include "flight/fdi_monitor.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
@@ -26,7 +25,8 @@ inline constexpr std::size_t kMaxSampleWindows = 8;
 std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root);
 
 // The windows in flight time for a run: [onset + from, onset + to) of its drawn onset.
-std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c, const RunDraw& d);
+std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c,
+                                                                const RunDraw& d);
 
 // The runs.csv columns of the windows, each with its leading comma ("" without windows):
 // w_<name>_n_raw, w_<name>_k_raw, w_<name>_n_comp, w_<name>_k_comp per window.
@@ -37,11 +37,12 @@ std::string SampleWindowColumns(const Campaign& c);
 // other case (a window before the onset, a fault-free run) the fault-free samples of both
 // channels (false-alarm trials).
 flight::FdiMonitor::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
-                                         const flight::FdiMonitor::CampaignFigures& gyro,
-                                         const flight::FdiMonitor::CampaignFigures& accel);
+                                                 const flight::FdiMonitor::CampaignFigures& gyro,
+                                                 const flight::FdiMonitor::CampaignFigures& accel);
 
 // The row's cells for SampleWindowColumns, each with its leading comma.
-std::string SampleWindowCells(const Campaign& c, const RunDraw& d, const flight::FdiMonitor::CampaignFigures& gyro,
+std::string SampleWindowCells(const Campaign& c, const RunDraw& d,
+                              const flight::FdiMonitor::CampaignFigures& gyro,
                               const flight::FdiMonitor::CampaignFigures& accel);
 
 // The counts of one configuration's rows summed over fault-free and over faulty runs, for
@@ -50,13 +51,15 @@ class SampleWindowTotals {
  public:
   // One row whose flight completed; `cell` returns the text of a column of that row.
   // Throws std::runtime_error if a cell is not a count.
-  void Add(const Campaign& c, bool faulty_run, const std::function<const std::string&(const std::string&)>& cell);
+  void Add(const Campaign& c, bool faulty_run,
+           const std::function<const std::string&(const std::string&)>& cell);
   // [{name, from_onset_s, to_onset_s, faulty_runs_measure, fault_free_runs: {raw,
   // compensated}, faulty_runs: {raw, compensated}}], each rate {k, n, rate, ci95}.
   nlohmann::json Json(const Campaign& c) const;
 
  private:
-  std::vector<std::array<flight::FdiMonitor::SampleCounts, 2>> totals_;  // per window: [fault-free, faulty]
+  std::vector<std::array<flight::FdiMonitor::SampleCounts, 2>>
+      totals_;  // per window: [fault-free, faulty]
 };
 
 // The table's lines on the windows ("" when the summary has none).

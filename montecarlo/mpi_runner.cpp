@@ -326,7 +326,7 @@ long RunWorker(MPI_Comm comm, const std::vector<long>& mine, int jobs,
                const std::function<std::string(long)>& work, const std::atomic<bool>* cancel) {
   std::mutex mutex;  // guards everything below up to local_error
   std::condition_variable changed;
-  std::deque<std::pair<long, std::string>> queue;
+  std::deque<std::pair<long, std::string> > queue;
   bool local_done = false;
   bool failure_seen = false;
   std::string failure_message;  // first local work failure, to send as kError
@@ -390,7 +390,7 @@ long RunWorker(MPI_Comm comm, const std::vector<long>& mine, int jobs,
       }
       if (cancel && *cancel) stop = true;
 
-      std::deque<std::pair<long, std::string>> batch;
+      std::deque<std::pair<long, std::string> > batch;
       std::optional<std::string> error_to_send;
       bool done = false;
       {

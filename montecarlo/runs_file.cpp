@@ -41,14 +41,14 @@ long RunOf(const fs::path& path, const std::string& line, long number) {
   long run = 0;
   const auto [ptr, ec] = std::from_chars(line.data(), end, run);
   if (ec != std::errc{} || ptr != end)
-    throw Error(path, "line " + std::to_string(number) + " has no integer run index: '" +
-                          line + "'");
+    throw Error(path,
+                "line " + std::to_string(number) + " has no integer run index: '" + line + "'");
   return run;
 }
 
 struct Scan {
-  bool has_header = false;       // a complete first line exists (and matched)
-  std::map<long, int> rows;      // complete data lines per run
+  bool has_header = false;   // a complete first line exists (and matched)
+  std::map<long, int> rows;  // complete data lines per run
 };
 
 Scan ScanFile(const fs::path& path, const std::string& expected_header, int rows_per_run) {
@@ -57,16 +57,16 @@ Scan ScanFile(const fs::path& path, const std::string& expected_header, int rows
   ForEachCompleteLine(path, [&](const std::string& line, long number) {
     if (number == 1) {
       if (line != expected_header)
-        throw Error(path, "header mismatch: file has '" + line + "', expected '" +
-                              expected_header + "'");
+        throw Error(path,
+                    "header mismatch: file has '" + line + "', expected '" + expected_header + "'");
       s.has_header = true;
       return;
     }
     const long run = RunOf(path, line, number);
     if (++s.rows[run] > rows_per_run)
       throw Error(path, "run " + std::to_string(run) + " has more than " +
-                            std::to_string(rows_per_run) + " rows (line " +
-                            std::to_string(number) + ")");
+                            std::to_string(rows_per_run) + " rows (line " + std::to_string(number) +
+                            ")");
   });
   return s;
 }

@@ -72,8 +72,12 @@ Summary Summarize(std::span<const double> sample) {
   if (sample.empty()) return {0, kNaN, kNaN, kNaN, kNaN, kNaN};
   const std::vector<double> s = Sorted(sample, "Summarize");
   const double n = static_cast<double>(s.size());
-  return {static_cast<long>(s.size()), std::reduce(s.begin(), s.end()) / n,
-          SortedPercentile(s, 50), SortedPercentile(s, 95), s.front(), s.back()};
+  return {static_cast<long>(s.size()),
+          std::reduce(s.begin(), s.end()) / n,
+          SortedPercentile(s, 50),
+          SortedPercentile(s, 95),
+          s.front(),
+          s.back()};
 }
 
 Histogram MakeHistogram(std::span<const double> sample, std::span<const double> edges) {

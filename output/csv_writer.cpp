@@ -1,17 +1,16 @@
 #include "output/csv_writer.h"
 
+#include <stdio_ext.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-
-#include <stdio_ext.h>
-#include <sys/stat.h>
-
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 namespace rocketsim::output {
 
@@ -174,7 +173,8 @@ void CsvWriter::TrimToWholeRows() {
   off_t end = st.st_size;
   char buf[4096];
   while (end > 0) {
-    const off_t start = end > static_cast<off_t>(sizeof buf) ? end - static_cast<off_t>(sizeof buf) : 0;
+    const off_t start =
+        end > static_cast<off_t>(sizeof buf) ? end - static_cast<off_t>(sizeof buf) : 0;
     const ssize_t got = pread(fd, buf, static_cast<std::size_t>(end - start), start);
     if (got <= 0) return;
     for (ssize_t i = got - 1; i >= 0; --i) {

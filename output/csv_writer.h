@@ -49,7 +49,7 @@ class CsvWriter final : public TableSink {
   void Flush();
 
  private:
-  void Submit();                       // hands the filling block to the writer thread
+  void Submit();                                 // hands the filling block to the writer thread
   void Write(const std::vector<double>& block);  // formats and writes whole rows
   void WaitIdle(std::unique_lock<std::mutex>& lock);
   void ThrowIfFailed();
@@ -61,17 +61,17 @@ class CsvWriter final : public TableSink {
   std::size_t n_ = 0;
   std::size_t rows_per_block_;
   std::string path_;
-  std::vector<double> filling_;        // rows not yet handed over
-  std::vector<char> text_;             // the writer's formatting buffer
+  std::vector<double> filling_;  // rows not yet handed over
+  std::vector<char> text_;       // the writer's formatting buffer
 
   std::thread thread_;
   std::mutex mu_;
   std::condition_variable cv_;
-  std::vector<double> pending_;        // guarded by mu_: the block being written
-  bool has_pending_ = false;           // guarded by mu_
-  bool stop_ = false;                  // guarded by mu_
-  std::string error_;                  // guarded by mu_: the first write failure
-  std::atomic<bool> failed_{false};    // error_ is set
+  std::vector<double> pending_;      // guarded by mu_: the block being written
+  bool has_pending_ = false;         // guarded by mu_
+  bool stop_ = false;                // guarded by mu_
+  std::string error_;                // guarded by mu_: the first write failure
+  std::atomic<bool> failed_{false};  // error_ is set
   bool trimmed_ = false;
 };
 

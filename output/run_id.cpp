@@ -1,7 +1,6 @@
 #include "output/run_id.h"
 
 #include <boost/crc.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -32,18 +31,18 @@ RunId RunId::Start(const std::string& scenario, std::uint64_t seed, const std::s
   std::tm utc{};
   gmtime_r(&secs, &utc);
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", utc.tm_year + 1900, utc.tm_mon + 1,
-                utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, ms);
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", utc.tm_year + 1900,
+                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, ms);
   r.start_utc = buf;
   r.scenario_hash = Crc64Hex(resolved);
-  r.id = Crc64Hex(r.scenario + '\n' + std::to_string(r.seed) + '\n' + r.version + '\n' + r.start_utc + '\n' +
-                  r.scenario_hash);
+  r.id = Crc64Hex(r.scenario + '\n' + std::to_string(r.seed) + '\n' + r.version + '\n' +
+                  r.start_utc + '\n' + r.scenario_hash);
   return r;
 }
 
 std::string RunId::Line() const {
-  return "rocketsim run_id=" + id + " scenario=" + scenario + " seed=" + std::to_string(seed) + " version=" + version +
-         " start_utc=" + start_utc + " scenario_hash=" + scenario_hash;
+  return "rocketsim run_id=" + id + " scenario=" + scenario + " seed=" + std::to_string(seed) +
+         " version=" + version + " start_utc=" + start_utc + " scenario_hash=" + scenario_hash;
 }
 
 nlohmann::json RunId::Json() const {

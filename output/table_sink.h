@@ -23,7 +23,8 @@ class TableSink {
 class ColumnTable final : public TableSink {
  public:
   // reserve_rows: capacity taken at once (no reallocation while the rows fit).
-  explicit ColumnTable(std::vector<std::string> names, std::size_t reserve_rows = 0) : names_(std::move(names)) {
+  explicit ColumnTable(std::vector<std::string> names, std::size_t reserve_rows = 0)
+      : names_(std::move(names)) {
     cols_.resize(names_.size());
     for (auto& c : cols_) c.reserve(reserve_rows);
   }

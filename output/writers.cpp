@@ -21,12 +21,23 @@ std::string XmlEscape(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -50,7 +61,8 @@ EventWriter::~EventWriter() {
 }
 
 void EventWriter::Write(double t_s, const std::string& event, const std::string& detail) {
-  if (std::fprintf(f_, "%.9g,%s,%s\n", t_s, CsvEscape(event).c_str(), CsvEscape(detail).c_str()) < 0 ||
+  if (std::fprintf(f_, "%.9g,%s,%s\n", t_s, CsvEscape(event).c_str(), CsvEscape(detail).c_str()) <
+          0 ||
       std::fflush(f_) != 0) {
     throw OutputError(std::string("write to events.csv failed: ") + std::strerror(errno));
   }
@@ -87,10 +99,12 @@ void KmlWriter::Point(double lon_deg, double lat_deg, double alt_m) {
 
 void KmlWriter::Close() {
   if (f_ == nullptr) return;
-  const bool ok = std::fputs("</coordinates>\n</LineString>\n</Placemark>\n</Document>\n</kml>\n", f_) >= 0;
+  const bool ok =
+      std::fputs("</coordinates>\n</LineString>\n</Placemark>\n</Document>\n</kml>\n", f_) >= 0;
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
-  if (!ok || !closed) throw OutputError(std::string("write to trajectory.kml failed: ") + std::strerror(errno));
+  if (!ok || !closed)
+    throw OutputError(std::string("write to trajectory.kml failed: ") + std::strerror(errno));
 }
 
 ReservedJsonFile::ReservedJsonFile(const std::string& path, std::size_t reserve_bytes)
@@ -138,8 +152,9 @@ void ReservedJsonFile::Write(const nlohmann::json& j, const std::vector<std::str
   if (f_ == nullptr) throw OutputError("'" + path_ + "' was written already");
   const std::string text = DumpWithKeysFirst(j, first_keys) + "\n";
   // Over the reserved spaces from the start (no new blocks while the text fits), then cut.
-  bool ok = std::fseek(f_, 0, SEEK_SET) == 0 && std::fwrite(text.data(), 1, text.size(), f_) == text.size() &&
-            std::fflush(f_) == 0 && ftruncate(fileno(f_), static_cast<off_t>(text.size())) == 0;
+  bool ok = std::fseek(f_, 0, SEEK_SET) == 0 &&
+            std::fwrite(text.data(), 1, text.size(), f_) == text.size() && std::fflush(f_) == 0 &&
+            ftruncate(fileno(f_), static_cast<off_t>(text.size())) == 0;
   const std::string why = ok ? "" : std::strerror(errno);
   ok = std::fclose(f_) == 0 && ok;
   f_ = nullptr;
@@ -165,9 +180,9 @@ void WriteJsonFile(const std::string& path, const nlohmann::json& j) {
 }
 
 std::vector<std::string> RemoveRunFiles(const std::string& dir) {
-  std::vector<std::string> files = {"trajectory.csv", "events.csv",  "summary.json",  "summary.json.tmp",
-                                    "trajectory.kml", "navigation.csv", "imu.csv", "fdi_gyro.csv",
-                                    "fdi_accel.csv"};
+  std::vector<std::string> files = {"trajectory.csv",   "events.csv",     "summary.json",
+                                    "summary.json.tmp", "trajectory.kml", "navigation.csv",
+                                    "imu.csv",          "fdi_gyro.csv",   "fdi_accel.csv"};
   // The plot scripts' figures: plots/trajectory*.png and plots/fdi_*.png.
   std::error_code ec;
   const std::filesystem::path plots = std::filesystem::path(dir) / "plots";
@@ -176,7 +191,8 @@ std::vector<std::string> RemoveRunFiles(const std::string& dir) {
     for (const auto& e : std::filesystem::directory_iterator(plots, ec)) {
       const std::string n = e.path().filename().string();
       const bool png = n.size() > 4 && n.compare(n.size() - 4, 4, ".png") == 0;
-      if (png && (n.rfind("trajectory", 0) == 0 || n.rfind("fdi_", 0) == 0)) figures.push_back("plots/" + n);
+      if (png && (n.rfind("trajectory", 0) == 0 || n.rfind("fdi_", 0) == 0))
+        figures.push_back("plots/" + n);
     }
     std::sort(figures.begin(), figures.end());
     files.insert(files.end(), figures.begin(), figures.end());
@@ -186,7 +202,8 @@ std::vector<std::string> RemoveRunFiles(const std::string& dir) {
     const std::filesystem::path p = std::filesystem::path(dir) / f;
     if (!std::filesystem::is_regular_file(p, ec)) continue;
     if (!std::filesystem::remove(p, ec) || ec) {
-      throw OutputError("cannot remove '" + p.string() + "' left by an earlier run: " + ec.message());
+      throw OutputError("cannot remove '" + p.string() +
+                        "' left by an earlier run: " + ec.message());
     }
     removed.push_back(f);
   }

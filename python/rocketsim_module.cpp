@@ -12,21 +12,21 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dynamics/truth_simulation.h"
-#include "montecarlo/executor.h"
-#include "montecarlo/runs_file.h"
-#include "output/writers.h"
+#include "flight/closed_loop.h"
+#include "flight/fdi_monitor.h"
+#include "flight/runner.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
-#include "flight/closed_loop.h"
-#include "flight/fdi_monitor.h"
-#include "flight/runner.h"
+#include "montecarlo/executor.h"
+#include "montecarlo/runs_file.h"
+#include "output/writers.h"
 #include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
@@ -46,8 +46,8 @@ namespace {
 py::array_t<double> Adopt(std::vector<double>&& v) {
   auto* heap = new std::vector<double>(std::move(v));
   py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<double>*>(p); });
-  return py::array_t<double>({static_cast<py::ssize_t>(heap->size())}, {static_cast<py::ssize_t>(sizeof(double))},
-                             heap->data(), owner);
+  return py::array_t<double>({static_cast<py::ssize_t>(heap->size())},
+                             {static_cast<py::ssize_t>(sizeof(double))}, heap->data(), owner);
 }
 
 py::array_t<double> Copy(const Eigen::VectorXd& v) {
@@ -62,12 +62,14 @@ py::array_t<double> Copy3(const Eigen::Vector3d& v) { return Copy(Eigen::VectorX
 py::dict Columns(std::unique_ptr<rocketsim::output::ColumnTable>& t) {
   py::dict d;
   if (!t) return d;
-  for (std::size_t i = 0; i < t->columns(); ++i) d[py::str(t->names()[i])] = Adopt(std::move(t->mutable_column(i)));
+  for (std::size_t i = 0; i < t->columns(); ++i)
+    d[py::str(t->names()[i])] = Adopt(std::move(t->mutable_column(i)));
   t.reset();
   return d;
 }
 
-std::shared_ptr<Scenario> Load(const std::string& path_or_name, const std::vector<std::string>& sets) {
+std::shared_ptr<Scenario> Load(const std::string& path_or_name,
+                               const std::vector<std::string>& sets) {
   auto s = std::make_shared<Scenario>(rocketsim::scenarios::LoadScenarioFile(path_or_name, sets));
   rocketsim::dynamics::TruthSimulation probe(s->truth);  // what `rocketsim check` also builds
   return s;
@@ -75,7 +77,8 @@ std::shared_ptr<Scenario> Load(const std::string& path_or_name, const std::vecto
 
 // run(): flies the scenario with the GIL released. Returns (tables, summary JSON text,
 // digest); files only when out_dir is given.
-py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string& out_dir, long long seed) {
+py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string& out_dir,
+              long long seed) {
   Scenario s = *scenario;
   if (seed >= 0) s.seed = static_cast<std::uint64_t>(seed);
   rocketsim::flight::RunTables tables;
@@ -94,8 +97,8 @@ py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string
   t["imu"] = Columns(tables.imu);
   t["fdi_gyro"] = Columns(tables.fdi_gyro);
   t["fdi_accel"] = Columns(tables.fdi_accel);
-  return py::make_tuple(t, r.summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), r.digest, r.ok,
-                        r.reason);
+  return py::make_tuple(t, r.summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                        r.digest, r.ok, r.reason);
 }
 
 // montecarlo(): a campaign into out_dir (runs.csv, campaign.json and summary.json as
@@ -104,18 +107,22 @@ py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string
 // for Ctrl-C (no new flight starts, those in flight finish, the summary covers what is
 // done, then KeyboardInterrupt) and calls progress(done, total). Returns (summary JSON
 // text, campaign table text).
-py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std::string& out_dir, py::object progress) {
+py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std::string& out_dir,
+                     py::object progress) {
   namespace fs = std::filesystem;
   const rocketsim::montecarlo::Campaign c = rocketsim::montecarlo::LoadCampaign(campaign, runs);
   const fs::path dir(out_dir);
   const fs::path runs_csv = dir / "runs.csv";
   if (fs::exists(runs_csv)) {
-    throw py::value_error(runs_csv.string() + " exists: continue it with `rocketsim montecarlo --resume`, or choose another out");
+    throw py::value_error(
+        runs_csv.string() +
+        " exists: continue it with `rocketsim montecarlo --resume`, or choose another out");
   }
   rocketsim::output::CreateDirectories(dir.string());
   rocketsim::output::WriteJsonFile(
       (dir / "campaign.json").string(),
-      rocketsim::montecarlo::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
+      rocketsim::montecarlo::CampaignIdentity(
+          c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
   rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::montecarlo::CampaignRunsHeader(c),
                                          static_cast<int>(c.configs.size()));
   std::ofstream out(runs_csv, std::ios::app | std::ios::binary);
@@ -178,7 +185,8 @@ class Flight {
   explicit Flight(std::shared_ptr<const Scenario> s) : s_(std::move(s)), loop_(*s_) {}
 
   void Step() {
-    if (loop_.finished()) throw py::value_error("the flight has ended (duration reached or impact)");
+    if (loop_.finished())
+      throw py::value_error("the flight has ended (duration reached or impact)");
     loop_.Step(&events_);
   }
   // Steps until the tick time reaches t_s (to round-off) or the flight ends; the GIL is
@@ -187,7 +195,8 @@ class Flight {
     long n = 0;
     const double reached = t_s - 1e-9 * std::max(1.0, std::abs(t_s));
     py::gil_scoped_release release;
-    while (!loop_.finished() && loop_.outputs(rocketsim::dynamics::OutputDetail::Flight).t_s < reached) {
+    while (!loop_.finished() &&
+           loop_.outputs(rocketsim::dynamics::OutputDetail::Flight).t_s < reached) {
       loop_.Step(&events_);
       ++n;
     }
@@ -237,9 +246,10 @@ class Flight {
 
   py::object Fdi(const std::string& channel) const {
     const rocketsim::flight::FdiMonitor* m = channel == "gyro"    ? loop_.fdi_gyro()
-                                                : channel == "accel" ? loop_.fdi_accel()
-                                                                     : nullptr;
-    if (channel != "gyro" && channel != "accel") throw py::value_error("channel must be 'gyro' or 'accel'");
+                                             : channel == "accel" ? loop_.fdi_accel()
+                                                                  : nullptr;
+    if (channel != "gyro" && channel != "accel")
+      throw py::value_error("channel must be 'gyro' or 'accel'");
     if (m == nullptr) return py::none();
     const auto& o = m->channel().output();
     py::dict d;
@@ -290,7 +300,8 @@ class Flight {
 
   // A fault given as a YAML/JSON map of imu.faults fields (units as in the scenario).
   void InjectFault(const std::string& map_text) {
-    if (!s_->imu) throw py::value_error("the scenario has no imu section: no sensor to inject a fault into");
+    if (!s_->imu)
+      throw py::value_error("the scenario has no imu section: no sensor to inject a fault into");
     loop_.InjectFault(rocketsim::scenarios::LoadFault(map_text, *s_->imu, "inject_fault"));
   }
   double NextTickTime() const { return loop_.next_tick_time(); }
@@ -324,7 +335,8 @@ PYBIND11_MODULE(_rocketsim, m) {
   m.doc() = "rocketsim's C++ core (use the rocketsim package, which wraps it).";
   m.attr("__version__") = ROCKETSIM_VERSION;
 
-  static py::exception<rocketsim::scenarios::InputError> scenario_error(m, "ScenarioError", PyExc_ValueError);
+  static py::exception<rocketsim::scenarios::InputError> scenario_error(m, "ScenarioError",
+                                                                        PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -339,23 +351,27 @@ PYBIND11_MODULE(_rocketsim, m) {
     }
   });
 
-  py::class_<Scenario, std::shared_ptr<Scenario>>(m, "Scenario", "A validated scenario (rocketsim.load).")
+  py::class_<Scenario, std::shared_ptr<Scenario>>(m, "Scenario",
+                                                  "A validated scenario (rocketsim.load).")
       .def_readonly("name", &Scenario::name, "Scenario name (names runs/<name>/).")
       .def_readonly("description", &Scenario::description)
-      .def_readonly("source", &Scenario::source, "File path, or embedded:<name>.yaml for a shipped scenario.")
+      .def_readonly("source", &Scenario::source,
+                    "File path, or embedded:<name>.yaml for a shipped scenario.")
       .def_readonly("seed", &Scenario::seed, "Random seed (sensor errors and noise).")
       .def_readonly("duration_s", &Scenario::duration_s, "Flight time [s].")
       .def_readonly("tick_rate_hz", &Scenario::tick_rate_hz, "Control, IMU and FDI rate [Hz].")
-      .def_property_readonly("yaml", [](const Scenario& s) { return s.resolved_yaml; },
-                             "The resolved scenario (base: and overrides applied) as YAML.")
+      .def_property_readonly(
+          "yaml", [](const Scenario& s) { return s.resolved_yaml; },
+          "The resolved scenario (base: and overrides applied) as YAML.")
       .def("__repr__", [](const Scenario& s) {
-        return "<rocketsim.Scenario '" + s.name + "' " + std::to_string(s.duration_s) + " s from " + s.source + ">";
+        return "<rocketsim.Scenario '" + s.name + "' " + std::to_string(s.duration_s) + " s from " +
+               s.source + ">";
       });
 
   m.def("_load", &Load, py::arg("path_or_name"), py::arg("sets"));
   m.def("_run", &Run, py::arg("scenario"), py::arg("out_dir"), py::arg("seed"));
-  m.def("_montecarlo", &MonteCarlo, py::arg("campaign"), py::arg("runs"), py::arg("jobs"), py::arg("out_dir"),
-        py::arg("progress"));
+  m.def("_montecarlo", &MonteCarlo, py::arg("campaign"), py::arg("runs"), py::arg("jobs"),
+        py::arg("out_dir"), py::arg("progress"));
   m.def("_shipped_scenarios", &rocketsim::scenarios::EmbeddedScenarioNames);
   m.def("_shipped_campaigns", &rocketsim::scenarios::EmbeddedCampaignNames);
 

@@ -20,7 +20,8 @@ std::string RegressorRule(fdi::ChannelConfig::RegressorSource r, bool gyro) {
   using Source = fdi::ChannelConfig::RegressorSource;
   const std::string what = gyro ? "angular rate" : "specific force";
   if (r == Source::Truth) {
-    return "'truth' needs a flight (the true " + what + "); recorded data has only the sensor outputs: use ls";
+    return "'truth' needs a flight (the true " + what +
+           "); recorded data has only the sensor outputs: use ls";
   }
   if (r == Source::Model) {
     return "'model' needs a flight (the onboard dynamics model's predicted " + what +
@@ -57,22 +58,27 @@ void RefuseFlightRegressors(ReplayConfig* c, const YAML::Node& root) {
     if (!spec.enabled) continue;
     const std::string rule = RegressorRule(spec.config.regressor, gyro);
     const std::string ch = gyro ? "gyro" : "accel";
-    if (!rule.empty()) throw InputError(c->file, LineOf(root, {"fdi", ch, "regressor"}), "fdi." + ch + ".regressor", rule);
+    if (!rule.empty())
+      throw InputError(c->file, LineOf(root, {"fdi", ch, "regressor"}), "fdi." + ch + ".regressor",
+                       rule);
   }
   if (!c->gyro.enabled && !c->accel.enabled) {
-    throw InputError(c->file, LineOf(root, {"fdi"}), "fdi", "no FDI channel is enabled: nothing to replay");
+    throw InputError(c->file, LineOf(root, {"fdi"}), "fdi",
+                     "no FDI channel is enabled: nothing to replay");
   }
 }
 
-ReplayConfig FromScenario(const std::string& path_or_name, const std::vector<std::string>& overrides,
-                          const YAML::Node& own_root) {
+ReplayConfig FromScenario(const std::string& path_or_name,
+                          const std::vector<std::string>& overrides, const YAML::Node& own_root) {
   const flight::Scenario s = scenarios::LoadScenarioFile(path_or_name, overrides);
   ReplayConfig c;
   c.name = s.name;
   c.file = s.source;
   c.resolved_json = s.resolved_json;
   c.from_scenario = true;
-  if (!s.imu) throw InputError(c.file, 0, "imu", "the scenario has no imu section: there is no sensor to replay");
+  if (!s.imu)
+    throw InputError(c.file, 0, "imu",
+                     "the scenario has no imu section: there is no sensor to replay");
   c.imu = *s.imu;
   c.gyro = s.fdi_gyro;
   c.accel = s.fdi_accel;
@@ -81,7 +87,8 @@ ReplayConfig FromScenario(const std::string& path_or_name, const std::vector<std
   return c;
 }
 
-ReplayConfig FromReplayFile(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+ReplayConfig FromReplayFile(const std::string& text, const std::string& file,
+                            const std::vector<std::string>& overrides) {
   Node root = Node::Parse(text, file);
   if (!root.IsMap()) root.Fail("must be a map with the keys name, samples, imu and fdi");
   YAML::Node doc = root.raw();
@@ -92,11 +99,15 @@ ReplayConfig FromReplayFile(const std::string& text, const std::string& file, co
   }
   ReplayConfig c;
   c.file = file;
-  c.resolved_json = scenarios::YamlToJson(doc).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  c.resolved_json =
+      scenarios::YamlToJson(doc).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   c.name = root.StringOr("name", std::filesystem::path(file).stem().string());
-  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty()) root.Child("name").Fail(rule);
+  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty())
+    root.Child("name").Fail(rule);
   (void)root.StringOr("description", "");
-  c.samples = root.ChoiceOr("samples", "rate", {"rate", "increment"}) == "rate" ? SampleForm::Rate : SampleForm::Increment;
+  c.samples = root.ChoiceOr("samples", "rate", {"rate", "increment"}) == "rate"
+                  ? SampleForm::Rate
+                  : SampleForm::Increment;
   const Node imu = root.Child("imu");
   // The data's own rate: no flight supplies a tick rate to default to.
   const double rate = imu.Number("rate_hz", Range::OpenClosed(0.0, 1e5));
@@ -106,7 +117,8 @@ ReplayConfig FromReplayFile(const std::string& text, const std::string& file, co
   const bool fdi_on = f.BoolOr("enabled", true);
   c.gyro.enabled = c.accel.enabled = false;
   if (auto g = f.OptionalChild("gyro")) c.gyro = scenarios::ReadFdiChannel(*g, c.imu, true, rate);
-  if (auto a = f.OptionalChild("accel")) c.accel = scenarios::ReadFdiChannel(*a, c.imu, false, rate);
+  if (auto a = f.OptionalChild("accel"))
+    c.accel = scenarios::ReadFdiChannel(*a, c.imu, false, rate);
   c.fdi_csv = f.BoolOr("csv", true);
   if (!fdi_on) c.gyro.enabled = c.accel.enabled = false;
   f.Finish();
@@ -119,7 +131,8 @@ ReplayConfig FromReplayFile(const std::string& text, const std::string& file, co
 
 std::string SensorColumn(sensors::SensorKind kind, int i, SampleForm form) {
   const bool gyro = kind == sensors::SensorKind::Gyro;
-  const std::string unit = form == SampleForm::Rate ? (gyro ? "_rad_s" : "_m_s2") : (gyro ? "_rad" : "_m_s");
+  const std::string unit =
+      form == SampleForm::Rate ? (gyro ? "_rad_s" : "_m_s2") : (gyro ? "_rad" : "_m_s");
   return std::string(sensors::ToString(kind)) + "_" + std::to_string(i) + unit;
 }
 
@@ -127,7 +140,8 @@ std::string FaultColumn(sensors::SensorKind kind, int i) {
   return std::string(sensors::ToString(kind)) + "_" + std::to_string(i) + "_fault";
 }
 
-ReplayConfig LoadReplayConfig(const std::string& path_or_name, const std::vector<std::string>& overrides) {
+ReplayConfig LoadReplayConfig(const std::string& path_or_name,
+                              const std::vector<std::string>& overrides) {
   if (!std::filesystem::is_regular_file(path_or_name)) {
     // Not a file: a shipped scenario's name (LoadScenarioFile lists them when it is none).
     return FromScenario(path_or_name, overrides, YAML::Node());

@@ -21,21 +21,22 @@ namespace rocketsim::replay {
 enum class SampleForm { Rate, Increment };
 
 struct ReplayConfig {
-  std::string name;         // the configuration's (or scenario's) name: the run id's
-  std::string file;         // as given, or embedded:<name>.yaml
+  std::string name;           // the configuration's (or scenario's) name: the run id's
+  std::string file;           // as given, or embedded:<name>.yaml
   std::string resolved_json;  // the document after overrides, canonical JSON
   bool from_scenario = false;
   SampleForm samples = SampleForm::Rate;
-  sensors::ImuConfig imu;   // rate_hz, axes, R_BC, error parameters, faults known in the data
+  sensors::ImuConfig imu;  // rate_hz, axes, R_BC, error parameters, faults known in the data
   flight::Scenario::FdiChannelSpec gyro, accel;  // enabled: replayed
-  bool fdi_csv = true;      // write fdi_<channel>.csv
+  bool fdi_csv = true;                           // write fdi_<channel>.csv
 };
 
 // Loads a replay configuration file, or a scenario (a shipped scenario's name, or a file
 // with a top-level `vehicle` or `base` key). `overrides` are "key.path=value" as for a
 // scenario. Throws scenarios::InputError (file, line, key, rule), also for an FDI channel
 // whose regressor needs a flight (truth, model).
-ReplayConfig LoadReplayConfig(const std::string& path_or_name, const std::vector<std::string>& overrides = {});
+ReplayConfig LoadReplayConfig(const std::string& path_or_name,
+                              const std::vector<std::string>& overrides = {});
 
 // The column names of one channel's sensor i (1-based) in DATA.csv for a sample form.
 std::string SensorColumn(sensors::SensorKind kind, int i, SampleForm form);

@@ -1,8 +1,8 @@
 #include "replay/data.h"
 
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -18,7 +18,8 @@ namespace {
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -27,7 +28,8 @@ std::vector<std::string_view> Split(std::string_view line) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = line.find(',', start);
-    out.push_back(Trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    out.push_back(Trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) return out;
     start = comma + 1;
   }
@@ -39,7 +41,8 @@ struct ChannelColumns {
 };
 
 ChannelColumns FindChannel(sensors::SensorKind kind, int n, SampleForm form,
-                           const std::map<std::string, int>& index, const std::string& file, int line) {
+                           const std::map<std::string, int>& index, const std::string& file,
+                           int line) {
   const std::string ch = sensors::ToString(kind);
   const std::string axes_key = "imu." + ch + "_axes";
   const SampleForm other = form == SampleForm::Rate ? SampleForm::Increment : SampleForm::Rate;
@@ -55,16 +58,19 @@ ChannelColumns FindChannel(sensors::SensorKind kind, int n, SampleForm form,
   // The same sensors in the other form: the configuration's `samples` is wrong.
   if (present == 0 && index.count(SensorColumn(kind, 1, other))) {
     throw InputError(file, line, SensorColumn(kind, 1, other),
-                     std::string("the data gives ") + (other == SampleForm::Rate ? "rates" : "increments") +
-                         " but the configuration says samples: " + (form == SampleForm::Rate ? "rate" : "increment") +
-                         " (expected " + SensorColumn(kind, 1, form) + ")",
+                     std::string("the data gives ") +
+                         (other == SampleForm::Rate ? "rates" : "increments") +
+                         " but the configuration says samples: " +
+                         (form == SampleForm::Rate ? "rate" : "increment") + " (expected " +
+                         SensorColumn(kind, 1, form) + ")",
                      "column");
   }
   for (int i = 1; i <= n; ++i) {
     if (c.value[static_cast<std::size_t>(i - 1)] < 0) {
       throw InputError(file, line, SensorColumn(kind, i, form),
-                       "missing: the configuration has " + std::to_string(n) + " " + ch + " axes (" + axes_key +
-                           "), the data " + std::to_string(present) + " " + ch + " columns",
+                       "missing: the configuration has " + std::to_string(n) + " " + ch +
+                           " axes (" + axes_key + "), the data " + std::to_string(present) + " " +
+                           ch + " columns",
                        "column");
     }
   }
@@ -78,8 +84,8 @@ ChannelColumns FindChannel(sensors::SensorKind kind, int n, SampleForm form,
     const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), k);
     if (r.ec != std::errc() || k > n) {  // (too many digits for an int: beyond any n too)
       throw InputError(file, line, name,
-                       "the configuration has " + std::to_string(n) + " " + ch + " axes (" + axes_key +
-                           "), the data more " + ch + " columns",
+                       "the configuration has " + std::to_string(n) + " " + ch + " axes (" +
+                           axes_key + "), the data more " + ch + " columns",
                        "column");
     }
   }
@@ -91,8 +97,8 @@ ChannelColumns FindChannel(sensors::SensorKind kind, int n, SampleForm form,
   if (any_fault && !all_fault) {
     for (int i = 1; i <= n; ++i) {
       if (c.fault[static_cast<std::size_t>(i - 1)] < 0) {
-        throw InputError(file, line, FaultColumn(kind, i), "missing: give a fault column for every sensor or none",
-                         "column");
+        throw InputError(file, line, FaultColumn(kind, i),
+                         "missing: give a fault column for every sensor or none", "column");
       }
     }
   }
@@ -117,15 +123,18 @@ std::string Shown(std::string_view s) {
   return s.size() > 40 ? out + "..." : out;
 }
 
-double ParseNumber(std::string_view s, const std::string& file, int line, const std::string& column) {
+double ParseNumber(std::string_view s, const std::string& file, int line,
+                   const std::string& column) {
   double v = 0.0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
     throw InputError(file, line, column,
-                     s.empty() ? std::string("missing sample (empty field)") : "'" + Shown(s) + "' is not a number",
+                     s.empty() ? std::string("missing sample (empty field)")
+                               : "'" + Shown(s) + "' is not a number",
                      "column");
   }
-  if (!std::isfinite(v)) throw InputError(file, line, column, "non-finite sample '" + Shown(s) + "'", "column");
+  if (!std::isfinite(v))
+    throw InputError(file, line, column, "non-finite sample '" + Shown(s) + "'", "column");
   return v;
 }
 
@@ -156,17 +165,22 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
       std::map<std::string, int> index;
       for (std::size_t i = 0; i < fields.size(); ++i) {
         const std::string name(fields[i]);
-        if (name.empty()) throw InputError(path, line_no, "", "column " + std::to_string(i + 1) + " has no name");
+        if (name.empty())
+          throw InputError(path, line_no, "", "column " + std::to_string(i + 1) + " has no name");
         if (!index.emplace(name, static_cast<int>(i)).second) {
           throw InputError(path, line_no, name, "appears twice in the header", "column");
         }
         header.push_back(name);
       }
       const auto t = index.find("t_s");
-      if (t == index.end()) throw InputError(path, line_no, "t_s", "missing: the sample time in s", "column");
+      if (t == index.end())
+        throw InputError(path, line_no, "t_s", "missing: the sample time in s", "column");
       t_col = t->second;
-      if (d.gyro.n > 0) gc = FindChannel(sensors::SensorKind::Gyro, d.gyro.n, config.samples, index, path, line_no);
-      if (d.accel.n > 0) ac = FindChannel(sensors::SensorKind::Accel, d.accel.n, config.samples, index, path, line_no);
+      if (d.gyro.n > 0)
+        gc = FindChannel(sensors::SensorKind::Gyro, d.gyro.n, config.samples, index, path, line_no);
+      if (d.accel.n > 0)
+        ac = FindChannel(sensors::SensorKind::Accel, d.accel.n, config.samples, index, path,
+                         line_no);
       d.gyro.has_fault_columns = !gc.fault.empty();
       d.accel.has_fault_columns = !ac.fault.empty();
       std::vector<bool> used(header.size(), false);
@@ -182,21 +196,25 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
     }
     if (fields.size() != header.size()) {
       throw InputError(path, line_no, "",
-                       "the row has " + std::to_string(fields.size()) + " fields, the header (line " +
-                           std::to_string(header_line) + ") " + std::to_string(header.size()));
+                       "the row has " + std::to_string(fields.size()) +
+                           " fields, the header (line " + std::to_string(header_line) + ") " +
+                           std::to_string(header.size()));
     }
     const double t = ParseNumber(fields[static_cast<std::size_t>(t_col)], path, line_no, "t_s");
     if (!d.t_s.empty()) {
       const double prev = d.t_s.back();
       if (!(t > prev)) {
-        throw InputError(path, line_no, "t_s", "time must increase (" + Shown(fields[static_cast<std::size_t>(t_col)]) +
-                                                   " after " + std::to_string(prev) + ")", "column");
+        throw InputError(path, line_no, "t_s",
+                         "time must increase (" + Shown(fields[static_cast<std::size_t>(t_col)]) +
+                             " after " + std::to_string(prev) + ")",
+                         "column");
       }
       // The FDI assumes one sample per interval: a gap or another rate is refused.
       if (std::fabs((t - prev) * rate - 1.0) > 0.01) {
         char msg[200];
         std::snprintf(msg, sizeof msg,
-                      "time step %.6g s where imu.rate_hz %.6g Hz gives %.6g s (within 1 %%): samples missing, "
+                      "time step %.6g s where imu.rate_hz %.6g Hz gives %.6g s (within 1 %%): "
+                      "samples missing, "
                       "or the data is at another rate",
                       t - prev, rate, dt);
         throw InputError(path, line_no, "t_s", msg, "column");
@@ -207,7 +225,8 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
       if (c->n == 0) continue;
       for (int i = 0; i < c->n; ++i) {
         const int col = cols->value[static_cast<std::size_t>(i)];
-        c->z.push_back(scale * ParseNumber(fields[static_cast<std::size_t>(col)], path, line_no, header[static_cast<std::size_t>(col)]));
+        c->z.push_back(scale * ParseNumber(fields[static_cast<std::size_t>(col)], path, line_no,
+                                           header[static_cast<std::size_t>(col)]));
       }
       if (!cols->fault.empty()) {
         std::uint32_t mask = 0;
@@ -215,7 +234,8 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
           const int col = cols->fault[static_cast<std::size_t>(i)];
           const std::string_view f = fields[static_cast<std::size_t>(col)];
           if (f != "0" && f != "1") {
-            throw InputError(path, line_no, header[static_cast<std::size_t>(col)], "must be 0 or 1, not '" + Shown(f) + "'", "column");
+            throw InputError(path, line_no, header[static_cast<std::size_t>(col)],
+                             "must be 0 or 1, not '" + Shown(f) + "'", "column");
           }
           if (f == "1") mask |= 1u << i;
         }
@@ -223,7 +243,8 @@ ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config) {
       }
     }
   }
-  if (header.empty()) throw InputError(path, 0, "", "no header line (t_s and one column per sensor)");
+  if (header.empty())
+    throw InputError(path, 0, "", "no header line (t_s and one column per sensor)");
   if (d.t_s.empty()) throw InputError(path, header_line, "", "no samples after the header");
   return d;
 }

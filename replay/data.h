@@ -20,9 +20,9 @@
 namespace rocketsim::replay {
 
 struct ChannelData {
-  int n = 0;                          // sensors (0: the channel is not replayed)
-  std::vector<double> z;              // rows x n, row-major, in rad/s or m/s^2 (increments
-                                      // already divided by the interval)
+  int n = 0;              // sensors (0: the channel is not replayed)
+  std::vector<double> z;  // rows x n, row-major, in rad/s or m/s^2 (increments
+                          // already divided by the interval)
   bool has_fault_columns = false;
   std::vector<std::uint32_t> fault_mask;  // per row (empty without fault columns)
 };

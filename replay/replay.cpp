@@ -4,10 +4,10 @@
 #include <cmath>
 #include <memory>
 
-#include "output/writers.h"
 #include "flight/closed_loop.h"
 #include "flight/fdi_monitor.h"
 #include "flight/runner.h"
+#include "output/writers.h"
 #include "sensors/imu.h"
 
 namespace rocketsim::replay {
@@ -33,24 +33,29 @@ struct Timeline {
     if (o.alarm && !alarm_on) alarms.push_back({{"start_s", t_s}, {"end_s", nullptr}});
     if (!o.alarm && alarm_on) alarms.back()["end_s"] = t_s;
     alarm_on = o.alarm;
-    if (o.isolated_sensor >= 0) isolations.push_back({{"t_s", t_s}, {"sensor", o.isolated_sensor + 1}});
+    if (o.isolated_sensor >= 0)
+      isolations.push_back({{"t_s", t_s}, {"sensor", o.isolated_sensor + 1}});
     if (o.trusted_mask != mask || static_cast<int>(o.state) != state) {
       json trusted = json::array();
       for (int j = 0; j < 32; ++j) {
         if ((o.trusted_mask >> j) & 1u) trusted.push_back(j + 1);
       }
-      trusted_sets.push_back({{"from_s", t_s}, {"trusted_mask", o.trusted_mask}, {"trusted", trusted},
-                              {"n_trusted", o.n_trusted}, {"state", fdi::ToString(o.state)}});
+      trusted_sets.push_back({{"from_s", t_s},
+                              {"trusted_mask", o.trusted_mask},
+                              {"trusted", trusted},
+                              {"n_trusted", o.n_trusted},
+                              {"state", fdi::ToString(o.state)}});
       mask = o.trusted_mask;
       state = static_cast<int>(o.state);
     }
   }
   json Json() const {
-    return {{"samples", samples},
-            {"alarm_samples", {{"raw", alarm_raw}, {"compensated", alarm_comp}, {"decision", alarm}}},
-            {"alarms", alarms},
-            {"isolations", isolations},
-            {"trusted_sets", trusted_sets}};
+    return {
+        {"samples", samples},
+        {"alarm_samples", {{"raw", alarm_raw}, {"compensated", alarm_comp}, {"decision", alarm}}},
+        {"alarms", alarms},
+        {"isolations", isolations},
+        {"trusted_sets", trusted_sets}};
   }
 };
 
@@ -60,7 +65,8 @@ uint32_t ConfiguredFaultMask(const sensors::ImuConfig& imu, sensors::SensorKind 
   uint32_t mask = 0;
   for (const auto& f : imu.faults) {
     if (f.kind != kind) continue;
-    if (k >= sensors::FirstTickAtOrAfter(f.onset_s, imu.rate_hz) && k < sensors::FirstTickAtOrAfter(f.end_s, imu.rate_hz)) {
+    if (k >= sensors::FirstTickAtOrAfter(f.onset_s, imu.rate_hz) &&
+        k < sensors::FirstTickAtOrAfter(f.end_s, imu.rate_hz)) {
       mask |= 1u << f.sensor_index;
     }
   }
@@ -101,11 +107,13 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
     const auto& spec = gyro ? c.gyro : c.accel;
     if (!spec.enabled) continue;
     const std::string name = sensors::ToString(kind);
-    channels.push_back({kind, gyro ? &d.gyro : &d.accel,
-                        std::make_unique<flight::FdiMonitor>(
-                            kind, flight::MakeChannelConfig(spec.config, kind, imu, c.imu), c.imu.faults,
-                            files && c.fdi_csv ? dir + "fdi_" + name + ".csv" : "", id_line),
-                        {}});
+    channels.push_back(
+        {kind,
+         gyro ? &d.gyro : &d.accel,
+         std::make_unique<flight::FdiMonitor>(
+             kind, flight::MakeChannelConfig(spec.config, kind, imu, c.imu), c.imu.faults,
+             files && c.fdi_csv ? dir + "fdi_" + name + ".csv" : "", id_line),
+         {}});
   }
   json events = json::array();
   std::vector<dynamics::SimEvent> tick_events;
@@ -116,8 +124,9 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
       for (Channel& ch : channels) {
         const int n = ch.data->n;
         const sensors::VecN z = Eigen::Map<const Eigen::VectorXd>(ch.data->z.data() + r * n, n);
-        const uint32_t mask = ch.data->has_fault_columns ? ch.data->fault_mask[static_cast<std::size_t>(r)]
-                                                         : ConfiguredFaultMask(c.imu, ch.kind, t);
+        const uint32_t mask = ch.data->has_fault_columns
+                                  ? ch.data->fault_mask[static_cast<std::size_t>(r)]
+                                  : ConfiguredFaultMask(c.imu, ch.kind, t);
         ch.timeline.Push(t, ch.monitor->Update(t, z, nullptr, &tick_events, mask));
       }
       for (const auto& e : tick_events) {
@@ -137,10 +146,14 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
   summary["run"] = result.run_id.Json();
   summary["status"] = result.ok ? "ok" : "failed";
   if (!result.ok) {
-    summary["failure"] = {{"t_s", replayed < d.rows() ? json(d.t_s[static_cast<std::size_t>(replayed)]) : json(nullptr)},
-                          {"reason", result.reason}};
+    summary["failure"] = {
+        {"t_s",
+         replayed < d.rows() ? json(d.t_s[static_cast<std::size_t>(replayed)]) : json(nullptr)},
+        {"reason", result.reason}};
   }
-  summary["config"] = {{"name", c.name}, {"source", c.file}, {"from_scenario", c.from_scenario},
+  summary["config"] = {{"name", c.name},
+                       {"source", c.file},
+                       {"from_scenario", c.from_scenario},
                        {"samples", c.samples == SampleForm::Rate ? "rate" : "increment"},
                        {"rate_hz", c.imu.rate_hz}};
   summary["data"] = {{"file", d.file},
@@ -149,11 +162,13 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
                      {"t_first_s", d.t_s.front()},
                      {"t_last_s", d.t_s.back()},
                      {"ignored_columns", d.ignored_columns},
-                     {"fault_columns", {{"gyro", d.gyro.has_fault_columns}, {"accel", d.accel.has_fault_columns}}}};
+                     {"fault_columns",
+                      {{"gyro", d.gyro.has_fault_columns}, {"accel", d.accel.has_fault_columns}}}};
   // The faults known to be in the data, where a run's summary has them (rocketsim plot
   // marks them).
   summary["imu"] = {{"rate_hz", c.imu.rate_hz}, {"faults", flight::FaultListJson(c.imu.faults)}};
-  json faults = json::array(), fa = json::object(), fin = json::object(), timelines = json::object();
+  json faults = json::array(), fa = json::object(), fin = json::object(),
+       timelines = json::object();
   for (const Channel& ch : channels) {
     const std::string name = sensors::ToString(ch.kind);
     // As a flight's, with navigation_error_at_detection null (a replay has no navigation).
@@ -167,7 +182,8 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
   summary["fdi"] = fin;
   summary["channels"] = timelines;
   summary["events"] = events;
-  summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  summary["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (summary_file) summary_file->Write(summary, {"run", "status", "failure", "config", "data"});
   result.summary = std::move(summary);
   return result;

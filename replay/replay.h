@@ -5,10 +5,9 @@
 // with its own scenario gives that flight's fdi_<channel>.csv rows and FDI events exactly.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "output/run_id.h"
 #include "replay/config.h"
@@ -32,6 +31,7 @@ struct ReplayResult {
 // Writes fdi_<channel>.csv (when config.fdi_csv), events.csv and summary.json into
 // options.out_dir. A failure inside the FDI keeps the rows written so far and marks the
 // summary "failed". Throws output::OutputError when the directory cannot be written.
-ReplayResult RunReplay(const ReplayConfig& config, const ReplayData& data, const ReplayOptions& options);
+ReplayResult RunReplay(const ReplayConfig& config, const ReplayData& data,
+                       const ReplayOptions& options);
 
 }  // namespace rocketsim::replay

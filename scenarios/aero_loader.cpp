@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-
 #include <string>
 #include <vector>
 
@@ -38,7 +37,8 @@ void CheckCoefficientValues(const Node& n) {
     const double v = n.AsNumber();
     if (std::abs(v) > 100.0) {
       char msg[96];
-      std::snprintf(msg, sizeof msg, "an aerodynamic coefficient must be within [-100, 100], found %g", v);
+      std::snprintf(msg, sizeof msg,
+                    "an aerodynamic coefficient must be within [-100, 100], found %g", v);
       n.Fail(msg);
     }
     return;
@@ -58,8 +58,7 @@ void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mac
                 Eigen::MatrixXd::Constant(1, 1, v), n.path());
     return;
   }
-  const std::size_t nm = mach.values.size(), na = angle.values.size(),
-                    nt = third.values.size();
+  const std::size_t nm = mach.values.size(), na = angle.values.size(), nt = third.values.size();
   if (!n.IsSequence() || n.size() != nm) {
     n.Fail("must be a number, or a list with " + Per(mach));
   }
@@ -125,11 +124,15 @@ AeroParams ReadAero(const Node& n) {
   // Reference area and lengths of a launch vehicle: up to 1,000 m^2 (a 35 m diameter) and 1 km.
   a.reference_area_m2 = n.Number("reference_area_m2", Range::OpenClosed(0.0, 1000.0));
   a.reference_length_m = n.NumberOr("reference_length_m", 1.0, Range::OpenClosed(0.0, 1000.0));
-  a.reference_span_m = n.NumberOr("reference_span_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
-  a.reference_chord_m = n.NumberOr("reference_chord_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
+  a.reference_span_m =
+      n.NumberOr("reference_span_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
+  a.reference_chord_m =
+      n.NumberOr("reference_chord_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
   a.moment_reference_m = n.Vector3Or("moment_reference_m", Vec3::Zero());
   Axis mach{"mach", {0.0}};
-  if (n.Has("mach")) mach.values = n.Numbers("mach", 1, true, Range::Closed(0.0, 50.0));  // beyond orbital speed in air
+  if (n.Has("mach"))
+    mach.values =
+        n.Numbers("mach", 1, true, Range::Closed(0.0, 50.0));  // beyond orbital speed in air
   const Axis angle = ReadAngleAxis(n, "angle_deg", 180.0);
   // The third axis: sideslip (asin, so within +-90 deg) in alpha_beta mode, the aerodynamic
   // roll angle (atan2, +-180 deg) in total mode.
@@ -169,8 +172,8 @@ AeroParams ReadAero(const Node& n) {
     a.Cmq = d->NumberOr("Cmq_per_rad", 0.0);
     a.Cnr = d->NumberOr("Cnr_per_rad", 0.0);
     const std::string rates = d->ChoiceOr("rates", "air", {"air", "inertial"});
-    a.damping_rates = rates == "air" ? AeroParams::DampingRates::Air
-                                     : AeroParams::DampingRates::Inertial;
+    a.damping_rates =
+        rates == "air" ? AeroParams::DampingRates::Air : AeroParams::DampingRates::Inertial;
     d->Finish();
   }
   n.Finish();

@@ -20,13 +20,16 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   }
   g.azimuth_rad = n.Number("azimuth_deg", Range::Closed(-360.0, 360.0)) * kDegToRad;
   const Node phases = n.Child("phases");
-  if (!phases.IsSequence() || phases.size() < 1) phases.Fail("must be a list of at least one phase");
+  if (!phases.IsSequence() || phases.size() < 1)
+    phases.Fail("must be a list of at least one phase");
   double prev_end = 0.0;
   for (std::size_t i = 0; i < phases.size(); ++i) {
     const Node p = phases.Element(i);
     gnc::GuidancePhase ph;
-    const std::string type = p.Choice("type", {"vertical", "kick", "pitch_rate", "gravity_turn", "table"});
-    ph.end_s = p.Number("end_s", Range::OpenClosed(0.0, 1e6));  // times: within a flight of at most 1e6 s
+    const std::string type =
+        p.Choice("type", {"vertical", "kick", "pitch_rate", "gravity_turn", "table"});
+    ph.end_s =
+        p.Number("end_s", Range::OpenClosed(0.0, 1e6));  // times: within a flight of at most 1e6 s
     if (!(ph.end_s > prev_end)) {
       p.Child("end_s").Fail("phase end times must be strictly increasing (previous end " +
                             std::to_string(prev_end) + " s)");
@@ -42,7 +45,8 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
       ph.pitch_rate_rad_s = p.Number("pitch_rate_deg_s", Range::Closed(-20.0, 20.0)) * kDegToRad;
     } else if (type == "gravity_turn") {
       ph.type = gnc::GuidancePhase::Type::GravityTurn;
-      ph.blend_time_constant_s = p.NumberOr("blend_time_constant_s", 5.0, Range::OpenClosed(0.0, 1e4));
+      ph.blend_time_constant_s =
+          p.NumberOr("blend_time_constant_s", 5.0, Range::OpenClosed(0.0, 1e4));
     } else {
       ph.type = gnc::GuidancePhase::Type::Table;
       const auto time = p.Numbers("time_s", 1, true);
@@ -50,7 +54,8 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
         if (!p.Has(key)) return;
         auto v = p.Numbers(key, 1, false, Range::Closed(-360.0, 360.0));
         if (v.size() != time.size()) {
-          p.Child(key).Fail("must have as many entries as time_s (" + std::to_string(time.size()) + ")");
+          p.Child(key).Fail("must have as many entries as time_s (" + std::to_string(time.size()) +
+                            ")");
         }
         for (double& x : v) x *= kDegToRad;
         out->emplace(time, v, p.path() + "." + key);
@@ -85,10 +90,12 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
       const Node e = w->Element(i);
       gnc::Weave wv;
       const std::string axis = e.Choice("axis", {"roll", "pitch", "yaw"});
-      wv.axis = axis == "roll" ? gnc::Weave::Axis::Roll
-                : axis == "pitch" ? gnc::Weave::Axis::Pitch : gnc::Weave::Axis::Yaw;
+      wv.axis = axis == "roll"    ? gnc::Weave::Axis::Roll
+                : axis == "pitch" ? gnc::Weave::Axis::Pitch
+                                  : gnc::Weave::Axis::Yaw;
       wv.amplitude_rad = e.Number("amplitude_deg", Range::Closed(0.0, 45.0)) * kDegToRad;
-      wv.frequency_hz = e.Number("frequency_hz", Range::OpenClosed(0.0, 50.0));  // below a 100 Hz loop's Nyquist rate
+      wv.frequency_hz = e.Number(
+          "frequency_hz", Range::OpenClosed(0.0, 50.0));  // below a 100 Hz loop's Nyquist rate
       wv.start_s = e.Number("start_s", Range::Closed(0.0, 1e6));
       wv.end_s = e.Number("end_s", Range::OpenClosed(0.0, 1e6));
       if (!(wv.end_s > wv.start_s)) e.Child("end_s").Fail("must be > start_s");
@@ -105,7 +112,10 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
     // eccentricity (converted once the reference radius is known: CompleteOrbitGuidance).
     if (o->Has("semi_major_axis_km") || o->Has("eccentricity")) {
       for (const char* k : {"perigee_alt_km", "apogee_alt_km"}) {
-        if (o->Has(k)) o->Child(k).Fail("give either perigee_alt_km and apogee_alt_km or semi_major_axis_km and eccentricity");
+        if (o->Has(k))
+          o->Child(k).Fail(
+              "give either perigee_alt_km and apogee_alt_km or semi_major_axis_km and "
+              "eccentricity");
       }
       orbit_ae->first = o->Number("semi_major_axis_km", Range::Closed(6000.0, 1e6)) * 1e3;
       orbit_ae->second = o->Number("eccentricity", Range::Closed(0.0, 0.99));
@@ -117,13 +127,17 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
       }
     }
     if (o->Has("inclination_deg")) {
-      op.target.inclination_rad = o->Number("inclination_deg", Range::Closed(0.0, 180.0)) * kDegToRad;
+      op.target.inclination_rad =
+          o->Number("inclination_deg", Range::Closed(0.0, 180.0)) * kDegToRad;
     }
     op.cycle_s = o->NumberOr("cycle_s", 0.5, Range::Closed(0.01, 10.0));
     op.terminal_s = o->NumberOr("terminal_s", 4.0, Range::Closed(0.1, 60.0));
-    op.max_turn_rate_rad_s = o->NumberOr("max_turn_rate_deg_s", 3.0, Range::OpenClosed(0.0, 90.0)) * kDegToRad;
-    op.thrust_trim_time_constant_s = o->NumberOr("thrust_trim_time_constant_s", 2.0, Range::Closed(0.0, 1e3));
-    op.max_thrust_trim_rad = o->NumberOr("max_thrust_trim_deg", 2.0, Range::Closed(0.0, 10.0)) * kDegToRad;
+    op.max_turn_rate_rad_s =
+        o->NumberOr("max_turn_rate_deg_s", 3.0, Range::OpenClosed(0.0, 90.0)) * kDegToRad;
+    op.thrust_trim_time_constant_s =
+        o->NumberOr("thrust_trim_time_constant_s", 2.0, Range::Closed(0.0, 1e3));
+    op.max_thrust_trim_rad =
+        o->NumberOr("max_thrust_trim_deg", 2.0, Range::Closed(0.0, 10.0)) * kDegToRad;
     o->Finish();
     g.orbit = op;
   }
@@ -131,34 +145,41 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   return g;
 }
 
-void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae, flight::Scenario* s) {
+void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae,
+                           flight::Scenario* s) {
   if (!s->guidance.orbit) return;
   gnc::OrbitGuidanceParams& op = *s->guidance.orbit;
   const Node o = root.Child("guidance").Child("orbit");
   const auto& stages = s->nominal_vehicle.stages;
-  const auto it = std::find_if(stages.begin(), stages.end(), [&](const auto& st) { return st.name == op.stage; });
+  const auto it = std::find_if(stages.begin(), stages.end(),
+                               [&](const auto& st) { return st.name == op.stage; });
   std::vector<std::string> names;
   for (const auto& st : stages) names.push_back(st.name);
-  if (it == stages.end()) o.Child("stage").Fail("no stage of that name (stages: " + Join(names) + ")");
-  if (!it->engine || it->boosters) o.Child("stage").Fail("must name a stage with an engine that is not a booster group");
+  if (it == stages.end())
+    o.Child("stage").Fail("no stage of that name (stages: " + Join(names) + ")");
+  if (!it->engine || it->boosters)
+    o.Child("stage").Fail("must name a stage with an engine that is not a booster group");
   const dynamics::EngineParams& e = *it->engine;
   const double mdot = dynamics::MassFlow(e, 0.0);
   op.exhaust_velocity_m_s = dynamics::VacuumThrust(e, 0.0) / mdot;
   op.tail_off_s = e.tail_off_s;
   op.mu_m3_s2 = s->truth.environment.gravity.gm_m3_s2;
   const auto& earth = s->truth.environment.earth;
-  op.reference_radius_m = earth.shape == dynamics::EarthParams::Shape::Sphere ? earth.sphere_radius_m
-                                                                               : earth.equatorial_radius_m;
+  op.reference_radius_m = earth.shape == dynamics::EarthParams::Shape::Sphere
+                              ? earth.sphere_radius_m
+                              : earth.equatorial_radius_m;
   if (orbit_ae.first > 0.0) {
     const auto [a, ecc] = orbit_ae;
     op.target.perigee_alt_m = a * (1.0 - ecc) - op.reference_radius_m;
     op.target.apogee_alt_m = a * (1.0 + ecc) - op.reference_radius_m;
     if (op.target.perigee_alt_m < 80e3) {
-      o.Child("eccentricity").Fail("the perigee a (1 - e) lies " + std::to_string(op.target.perigee_alt_m / 1e3) +
-                                   " km above the equatorial radius: at least 80 km");
+      o.Child("eccentricity")
+          .Fail("the perigee a (1 - e) lies " + std::to_string(op.target.perigee_alt_m / 1e3) +
+                " km above the equatorial radius: at least 80 km");
     }
   }
-  if (!s->autopilot.enabled) o.Fail("closed-loop guidance needs the autopilot (autopilot.enabled: true)");
+  if (!s->autopilot.enabled)
+    o.Fail("closed-loop guidance needs the autopilot (autopilot.enabled: true)");
 }
 
 gnc::AutopilotParams ReadAutopilot(const Node& n) {
@@ -167,7 +188,8 @@ gnc::AutopilotParams ReadAutopilot(const Node& n) {
   a.rate_feedforward = n.BoolOr("rate_feedforward", true);
   auto axis = [&](const char* key, gnc::AxisGains* g) {
     if (auto c = n.OptionalChild(key)) {
-      g->natural_frequency_rad_s = c->Number("natural_frequency_rad_s", Range::OpenClosed(0.0, 1000.0));
+      g->natural_frequency_rad_s =
+          c->Number("natural_frequency_rad_s", Range::OpenClosed(0.0, 1000.0));
       g->damping_ratio = c->Number("damping_ratio", Range::OpenClosed(0.0, 10.0));
       c->Finish();
     }

@@ -18,7 +18,8 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
 
 // Completes guidance.orbit from the vehicle (the guided stage's exhaust velocity and
 // tail-off) and the environment (GM, the equatorial radius the altitudes are measured from).
-void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae, flight::Scenario* s);
+void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae,
+                           flight::Scenario* s);
 
 // The autopilot section.
 gnc::AutopilotParams ReadAutopilot(const Node& n);

@@ -1,5 +1,7 @@
 // Scenario loader: YAML text -> Scenario, validated strictly (see yaml_reader.h).
 // Units: every key carries its unit suffix and is converted to SI here.
+#include "scenarios/loader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,11 +11,10 @@
 #include <utility>
 
 #include "scenarios/guidance_loader.h"
-#include "scenarios/loader.h"
 #include "scenarios/section_readers.h"
 #include "scenarios/vehicle_loader.h"
-#include "sensors/geometry.h"
 #include "scenarios/yaml_reader.h"
+#include "sensors/geometry.h"
 
 namespace rocketsim::scenarios {
 
@@ -33,7 +34,8 @@ dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
                                        : dynamics::EarthParams::Shape::Sphere;
     if (shape == "sphere") {
       // Bodies from a small moon (100 km) to a gas giant (100,000 km).
-      env.earth.sphere_radius_m = e->NumberOr("radius_m", env.earth.sphere_radius_m, Range::Closed(1e5, 1e8));
+      env.earth.sphere_radius_m =
+          e->NumberOr("radius_m", env.earth.sphere_radius_m, Range::Closed(1e5, 1e8));
     }
     const bool rotating = e->BoolOr("rotating", true);
     env.earth.rotation_rate_rad_s =
@@ -71,13 +73,15 @@ dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
         if (w->Has(keys[c])) {
           comp[c] = w->Numbers(keys[c], 1);
           if (comp[c].size() != k) {
-            w->Child(keys[c]).Fail("must have as many entries as alt_m (" + std::to_string(k) + ")");
+            w->Child(keys[c]).Fail("must have as many entries as alt_m (" + std::to_string(k) +
+                                   ")");
           }
         } else {
           comp[c].assign(k, 0.0);
         }
       }
-      for (std::size_t i = 0; i < k; ++i) env.wind.table_ned_m_s.emplace_back(comp[0][i], comp[1][i], comp[2][i]);
+      for (std::size_t i = 0; i < k; ++i)
+        env.wind.table_ned_m_s.emplace_back(comp[0][i], comp[1][i], comp[2][i]);
     }
     w->Finish();
   }
@@ -95,15 +99,20 @@ dynamics::IntegrationParams ReadIntegrator(const Node& n) {
   // solution is not a trajectory. The absolute tolerances span the same 12 decades around
   // their defaults (they matter where a component passes through zero).
   p.rel_tol = n.NumberOr("rel_tol", p.rel_tol, Range::Closed(1e-14, 1e-2));
-  p.abs_tol_position_m = n.NumberOr("abs_tol_position_m", p.abs_tol_position_m, Range::Closed(1e-9, 1e3));
-  p.abs_tol_velocity_m_s = n.NumberOr("abs_tol_velocity_m_s", p.abs_tol_velocity_m_s, Range::Closed(1e-12, 1.0));
-  p.abs_tol_attitude = n.NumberOr("abs_tol_attitude", p.abs_tol_attitude, Range::Closed(1e-15, 1e-3));
-  p.abs_tol_rate_rad_s = n.NumberOr("abs_tol_rate_rad_s", p.abs_tol_rate_rad_s, Range::Closed(1e-15, 1e-3));
+  p.abs_tol_position_m =
+      n.NumberOr("abs_tol_position_m", p.abs_tol_position_m, Range::Closed(1e-9, 1e3));
+  p.abs_tol_velocity_m_s =
+      n.NumberOr("abs_tol_velocity_m_s", p.abs_tol_velocity_m_s, Range::Closed(1e-12, 1.0));
+  p.abs_tol_attitude =
+      n.NumberOr("abs_tol_attitude", p.abs_tol_attitude, Range::Closed(1e-15, 1e-3));
+  p.abs_tol_rate_rad_s =
+      n.NumberOr("abs_tol_rate_rad_s", p.abs_tol_rate_rad_s, Range::Closed(1e-15, 1e-3));
   p.abs_tol_mass_kg = n.NumberOr("abs_tol_mass_kg", p.abs_tol_mass_kg, Range::Closed(1e-9, 1e3));
   // 0: no limit; otherwise at least 1 us (a limit below that makes a flight crawl: 0.2 us
   // steps flew 0.5 s in 11 s).
   p.max_step_s = n.NumberOr("max_step_s", 0.0, Range::Closed(0.0, 1e6));
-  if (p.max_step_s > 0.0 && p.max_step_s < 1e-6) n.Child("max_step_s").Fail("must be 0 (no limit) or >= 1e-06");
+  if (p.max_step_s > 0.0 && p.max_step_s < 1e-6)
+    n.Child("max_step_s").Fail("must be 0 (no limit) or >= 1e-06");
   p.max_order = n.IntegerOr("max_order", 0, Range::Closed(0, 12));
   if (p.method == dynamics::IntegratorOptions::Method::Bdf && p.max_order > 5) {
     n.Child("max_order").Fail("must be <= 5 for bdf");
@@ -130,9 +139,11 @@ dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
   if (rad) ic.omega_IB_B_rad_s = n.Vector3("body_rates_rad_s");
   // One turn per second about any axis bounds a vehicle that is still in one piece.
   if ((deg || rad) && ic.omega_IB_B_rad_s.cwiseAbs().maxCoeff() > 2.0 * M_PI) {
-    n.Child(deg ? "body_rates_deg_s" : "body_rates_rad_s").Fail("each component must be within one turn per second (360 deg/s)");
+    n.Child(deg ? "body_rates_deg_s" : "body_rates_rad_s")
+        .Fail("each component must be within one turn per second (360 deg/s)");
   }
-  ic.rates_relative_to_earth = n.ChoiceOr("rates_relative_to", "inertial", {"inertial", "earth"}) == "earth";
+  ic.rates_relative_to_earth =
+      n.ChoiceOr("rates_relative_to", "inertial", {"inertial", "earth"}) == "earth";
   *ground_alt_m = n.NumberOr("ground_alt_m", std::min(0.0, ic.alt_m), Range::Closed(-1e4, 1e5));
   if (*ground_alt_m > ic.alt_m) n.Child("ground_alt_m").Fail("must not be above alt_m");
   n.Finish();
@@ -161,13 +172,16 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
       n.NumberOr("scale_factor_3sigma", 3.0 * p.scale_factor_sigma, Range::Closed(0.0, 0.1)) / 3.0;
   p.misalignment_sigma_rad =
       n.NumberOr("misalignment_3sigma_arcsec", 3.0 * p.misalignment_sigma_rad / kArcsecToRad,
-                 Range::Closed(0.0, 3600.0)) / 3.0 * kArcsecToRad;
+                 Range::Closed(0.0, 3600.0)) /
+      3.0 * kArcsecToRad;
   if (n.Has(noise_key) && n.Has(density_key)) {
-    n.Child(density_key).Fail(std::string("give at most one of ") + noise_key + " and " + density_key);
+    n.Child(density_key)
+        .Fail(std::string("give at most one of ") + noise_key + " and " + density_key);
   }
   if (n.Has(noise_key)) p.noise_sigma = n.Number(noise_key, error_range) * unit;
   if (n.Has(density_key)) {
-    const double d = n.Number(density_key, Range::Closed(0.0, gyro ? 100.0 : 10.0));  // deg/sqrt(h), m/s/sqrt(h)
+    const double d =
+        n.Number(density_key, Range::Closed(0.0, gyro ? 100.0 : 10.0));  // deg/sqrt(h), m/s/sqrt(h)
     p.noise_sigma = 0.0;
     p.noise_density_per_sqrt_s = gyro ? sensors::ArwDegPerSqrtHourToRadPerSqrtS(d)
                                       : sensors::VrwMPerSPerSqrtHourToMPerSPerSqrtS(d);
@@ -177,15 +191,18 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
     if (f->Has(fb)) {
       const auto v = f->Numbers(fb, 1);
       p.fixed_bias = sensors::VecN(static_cast<Eigen::Index>(v.size()));
-      for (std::size_t i = 0; i < v.size(); ++i) (*p.fixed_bias)[static_cast<Eigen::Index>(i)] = v[i] * unit;
+      for (std::size_t i = 0; i < v.size(); ++i)
+        (*p.fixed_bias)[static_cast<Eigen::Index>(i)] = v[i] * unit;
     }
     if (f->Has("scale_factor")) {
       const auto v = f->Numbers("scale_factor", 1, false, Range::Open(-1.0, 1.0));
       p.fixed_scale_factor = sensors::VecN(static_cast<Eigen::Index>(v.size()));
-      for (std::size_t i = 0; i < v.size(); ++i) (*p.fixed_scale_factor)[static_cast<Eigen::Index>(i)] = v[i];
+      for (std::size_t i = 0; i < v.size(); ++i)
+        (*p.fixed_scale_factor)[static_cast<Eigen::Index>(i)] = v[i];
     }
     if (auto m = f->OptionalChild("misalignment_arcsec")) {
-      if (!m->IsSequence() || m->size() < 1) m->Fail("must be a list of [d1, d2] pairs, one per sensor");
+      if (!m->IsSequence() || m->size() < 1)
+        m->Fail("must be a list of [d1, d2] pairs, one per sensor");
       sensors::MatN2 a(static_cast<Eigen::Index>(m->size()), 2);
       for (std::size_t i = 0; i < m->size(); ++i) {
         const Node row = m->Element(i);
@@ -199,7 +216,8 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
     f->Finish();
   }
   if (auto gm = n.OptionalChild("gauss_markov")) {
-    p.gm_sigma = gm->Number(gyro ? "sigma_deg_h" : "sigma_g", Range::Closed(0.0, gyro ? 1e4 : 1.0)) * unit;
+    p.gm_sigma =
+        gm->Number(gyro ? "sigma_deg_h" : "sigma_g", Range::Closed(0.0, gyro ? 1e4 : 1.0)) * unit;
     p.gm_tau_s = gm->Number("tau_s", Range::OpenClosed(0.0, 1e7));
     gm->Finish();
   }
@@ -219,11 +237,14 @@ sensors::MatN3 ReadAxes(const Node& parent, const std::string& key) {
   if (!parent.Has(key)) return sensors::DodecahedronAxes();
   const Node n = parent.Child(key);
   if (n.IsScalar()) {
-    if (n.raw().Scalar() != "dodecahedron") n.Fail("must be 'dodecahedron' or a list of [x, y, z] axes");
+    if (n.raw().Scalar() != "dodecahedron")
+      n.Fail("must be 'dodecahedron' or a list of [x, y, z] axes");
     return sensors::DodecahedronAxes();
   }
-  if (!n.IsSequence() || n.size() < 4 || n.size() > static_cast<std::size_t>(sensors::kMaxSensors)) {
-    n.Fail("must be 'dodecahedron' or a list of 4 to " + std::to_string(sensors::kMaxSensors) + " [x, y, z] axes");
+  if (!n.IsSequence() || n.size() < 4 ||
+      n.size() > static_cast<std::size_t>(sensors::kMaxSensors)) {
+    n.Fail("must be 'dodecahedron' or a list of 4 to " + std::to_string(sensors::kMaxSensors) +
+           " [x, y, z] axes");
   }
   sensors::MatN3 H(static_cast<Eigen::Index>(n.size()), 3);
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -244,7 +265,8 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   f.kind = gyro ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel;
   const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
   f.sensor_index = n.Integer("sensor", Range::Closed(1, count)) - 1;
-  const std::string type = n.Choice("type", {"step", "ramp", "stuck", "zero", "noise", "scale_factor"});
+  const std::string type =
+      n.Choice("type", {"step", "ramp", "stuck", "zero", "noise", "scale_factor"});
   f.onset_s = n.Number("onset_s", Range::Closed(0.0, 1e6));
   f.end_s = n.NumberOr("end_s", kInf, Range::Positive());
   if (!(f.end_s > f.onset_s)) n.Child("end_s").Fail("must be > onset_s");
@@ -259,7 +281,8 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
     for (const auto& [k, scale] : keys) {
       n.Declare(k, "number", "exactly one of " + all + " (" + type + " faults)");
       if (!n.Has(k)) continue;
-      if (!found.empty()) n.Child(k).Fail("give only one of the magnitude keys (" + found + " already given)");
+      if (!found.empty())
+        n.Child(k).Fail("give only one of the magnitude keys (" + found + " already given)");
       found = k;
       value = n.Number(k) * scale;
       if (!r.Contains(value)) {
@@ -278,15 +301,19 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   };
   if (type == "step") {
     f.type = sensors::FaultType::Step;
-    f.magnitude = gyro ? one_of({{"bias_deg_h", sensors::kDegPerHourToRadPerS}, {"bias_deg_s", kDegToRad}}, Range::Any())
-                       : one_of({{"bias_mg", 1e-3 * g0}, {"bias_m_s2", 1.0}}, Range::Any());
+    f.magnitude =
+        gyro ? one_of({{"bias_deg_h", sensors::kDegPerHourToRadPerS}, {"bias_deg_s", kDegToRad}},
+                      Range::Any())
+             : one_of({{"bias_mg", 1e-3 * g0}, {"bias_m_s2", 1.0}}, Range::Any());
   } else if (type == "ramp") {
     f.type = sensors::FaultType::Ramp;
-    f.magnitude = gyro ? one_of({{"rate_deg_h_per_s", sensors::kDegPerHourToRadPerS}}, Range::Any())
-                       : one_of({{"rate_mg_per_s", 1e-3 * g0}, {"rate_m_s2_per_s", 1.0}}, Range::Any());
+    f.magnitude =
+        gyro ? one_of({{"rate_deg_h_per_s", sensors::kDegPerHourToRadPerS}}, Range::Any())
+             : one_of({{"rate_mg_per_s", 1e-3 * g0}, {"rate_m_s2_per_s", 1.0}}, Range::Any());
   } else if (type == "noise") {
     f.type = sensors::FaultType::NoiseScale;
-    f.magnitude = n.Number("factor", Range::Closed(0.0, 100.0));  // a scale-factor fault of up to 100x
+    f.magnitude =
+        n.Number("factor", Range::Closed(0.0, 100.0));  // a scale-factor fault of up to 100x
   } else if (type == "scale_factor") {
     f.type = sensors::FaultType::ScaleFactor;
     f.magnitude = one_of({{"delta", 1.0}, {"delta_ppm", 1e-6}}, Range::Open(-1.0, 1.0));
@@ -336,14 +363,15 @@ sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSec
 
 namespace {
 double EffectiveNoiseSigma(const sensors::SensorErrorParams& p, double rate_hz) {
-  if (p.noise_density_per_sqrt_s) return sensors::NoiseSigmaFromDensity(*p.noise_density_per_sqrt_s, rate_hz);
+  if (p.noise_density_per_sqrt_s)
+    return sensors::NoiseSigmaFromDensity(*p.noise_density_per_sqrt_s, rate_hz);
   return p.noise_sigma;
 }
 
 }  // namespace
 
-flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
-                                         double tick_rate_hz) {
+flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu,
+                                                bool gyro, double tick_rate_hz) {
   flight::Scenario::FdiChannelSpec spec;
   spec.enabled = n.BoolOr("enabled", true);
   fdi::ChannelConfig& c = spec.config;
@@ -383,18 +411,22 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::Im
     const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
     const Node ex = n.Child("exclude");
     for (const double v : n.Numbers("exclude", 1, false, Range::Closed(1, count))) {
-      if (v != std::floor(v)) ex.Fail("must list sensor numbers (integers 1.." + std::to_string(count) + ")");
+      if (v != std::floor(v))
+        ex.Fail("must list sensor numbers (integers 1.." + std::to_string(count) + ")");
       const int j = static_cast<int>(v) - 1;
-      if (std::find(c.excluded_at_start.begin(), c.excluded_at_start.end(), j) != c.excluded_at_start.end()) {
+      if (std::find(c.excluded_at_start.begin(), c.excluded_at_start.end(), j) !=
+          c.excluded_at_start.end()) {
         ex.Fail("lists sensor " + std::to_string(j + 1) + " twice");
       }
       c.excluded_at_start.push_back(j);
     }
     if (count - static_cast<int>(c.excluded_at_start.size()) < 3) {
-      ex.Fail("must leave at least 3 of the " + std::to_string(count) + " sensors (navigation needs 3)");
+      ex.Fail("must leave at least 3 of the " + std::to_string(count) +
+              " sensors (navigation needs 3)");
     }
   }
-  c.settle_ticks = static_cast<int>(std::lround(n.NumberOr("settle_s", 0.0, Range::Closed(0.0, 1e4)) * tick_rate_hz));
+  c.settle_ticks = static_cast<int>(
+      std::lround(n.NumberOr("settle_s", 0.0, Range::Closed(0.0, 1e4)) * tick_rate_hz));
   const sensors::SensorErrorParams& e = gyro ? imu.gyro : imu.accel;
   const double sigma = EffectiveNoiseSigma(e, imu.rate_hz);
   if (spec.enabled && !(sigma > 0.0)) {
@@ -407,9 +439,12 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::Im
   // any real sensor (the paper's low-noise case is 1e-3 deg/h).
   const double floor = gyro ? 1e-6 * sensors::kDegPerHourToRadPerS : 1e-9 * sensors::kG0;
   if (spec.enabled && sigma < floor) {
-    n.Fail(std::string("FDI needs a sensor noise of at least ") + (gyro ? "1e-06 deg/h" : "1e-09 g") +
-           " per sample (the compensation filter is not positive in double precision below it): raise imu." +
-           (gyro ? "gyro.noise_1sigma_deg_h" : "accel.noise_1sigma_g") + " or disable fdi." + (gyro ? "gyro" : "accel"));
+    n.Fail(std::string("FDI needs a sensor noise of at least ") +
+           (gyro ? "1e-06 deg/h" : "1e-09 g") +
+           " per sample (the compensation filter is not positive in double precision below it): "
+           "raise imu." +
+           (gyro ? "gyro.noise_1sigma_deg_h" : "accel.noise_1sigma_g") + " or disable fdi." +
+           (gyro ? "gyro" : "accel"));
   }
   n.Finish();
   return spec;
@@ -433,7 +468,8 @@ dynamics::Dispersions ReadDispersions(const Node& n) {
 
 void ReadNavigation(const Node& n, flight::Scenario* s) {
   const std::string fb = n.ChoiceOr("feedback", "navigation", {"navigation", "truth"});
-  s->feedback = fb == "truth" ? flight::Scenario::Feedback::Truth : flight::Scenario::Feedback::Navigation;
+  s->feedback =
+      fb == "truth" ? flight::Scenario::Feedback::Truth : flight::Scenario::Feedback::Navigation;
   if (auto a = n.OptionalChild("alignment")) {
     s->alignment.attitude_rad = a->Vector3Or("attitude_deg", Vec3::Zero()) * dynamics::kDegToRad;
     s->alignment.position_ned_m = a->Vector3Or("position_ned_m", Vec3::Zero());
@@ -471,7 +507,8 @@ std::string ReadBaseText(const Node& root, const std::string& file, std::string*
     return ss.str();
   }
   const std::string text = EmbeddedScenarioText(name);
-  if (text.empty()) b.Fail("no such file next to the scenario and no shipped scenario '" + name + "'");
+  if (text.empty())
+    b.Fail("no such file next to the scenario and no shipped scenario '" + name + "'");
   *base_file = "embedded:" + name + ".yaml";
   return text;
 }
@@ -517,7 +554,8 @@ void StripNulls(YAML::Node n) {
 // The document to validate: base: resolved, the overrides applied, nulls removed, and a file
 // with base: but no name of its own named after itself (its file stem), not after its base
 // (otherwise it would write into the base's runs/<name>/ directory).
-YAML::Node ResolveDocument(const Node& root, const std::string& file, const std::vector<std::string>& overrides) {
+YAML::Node ResolveDocument(const Node& root, const std::string& file,
+                           const std::vector<std::string>& overrides) {
   bool named_here = root.Has("name") || !root.Has("base") || file.rfind("embedded:", 0) == 0;
   for (const auto& o : overrides) named_here = named_here || o.rfind("name=", 0) == 0;
   YAML::Node raw = ResolveBase(root, file, 0);
@@ -529,16 +567,20 @@ YAML::Node ResolveDocument(const Node& root, const std::string& file, const std:
 
 // output.files: exactly the files listed are written (summary.json always is).
 void ReadOutputFiles(const Node& o, flight::Scenario* s) {
-  o.Declare("files", "list of: " + Join(flight::OutputFileNames()), "each at most once; summary.json is always written");
+  o.Declare("files", "list of: " + Join(flight::OutputFileNames()),
+            "each at most once; summary.json is always written");
   const Node list = o.Child("files");
-  if (!list.IsSequence()) list.Fail("must be a list of file kinds (" + Join(flight::OutputFileNames()) + "), e.g. [trajectory, fdi]");
+  if (!list.IsSequence())
+    list.Fail("must be a list of file kinds (" + Join(flight::OutputFileNames()) +
+              "), e.g. [trajectory, fdi]");
   std::set<std::string> chosen;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Node e = list.Element(i);
     const std::string name = e.IsScalar() ? e.raw().Scalar() : "";
     bool known = false;
     for (const auto& k : flight::OutputFileNames()) known = known || k == name;
-    if (!known) e.Fail("must be one of: " + Join(flight::OutputFileNames()) + ", found '" + name + "'");
+    if (!known)
+      e.Fail("must be one of: " + Join(flight::OutputFileNames()) + ", found '" + name + "'");
     if (!chosen.insert(name).second) e.Fail("'" + name + "' is listed twice");
   }
   s->output.trajectory = chosen.count("trajectory") > 0;
@@ -548,11 +590,12 @@ void ReadOutputFiles(const Node& o, flight::Scenario* s) {
   s->imu_csv = chosen.count("imu") > 0;
   s->fdi_csv = chosen.count("fdi") > 0;
   if (s->imu_csv && !s->imu) list.Fail("lists imu, but the scenario has no imu section");
-  if (s->fdi_csv && !(s->fdi_gyro.enabled || s->fdi_accel.enabled)) list.Fail("lists fdi, but no FDI channel is enabled");
+  if (s->fdi_csv && !(s->fdi_gyro.enabled || s->fdi_accel.enabled))
+    list.Fail("lists fdi, but no FDI channel is enabled");
 }
 
 flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
-                               const std::vector<std::string>& overrides) {
+                                       const std::vector<std::string>& overrides) {
   Node root = Node::Parse(text, file);
   const YAML::Node raw = ResolveDocument(root, file, overrides);
   // Without base: and overrides the nodes are this file's own, with their lines.
@@ -564,7 +607,8 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
     emit << raw;
     s.resolved_yaml = std::string(emit.c_str()) + "\n";
     // Text that is not UTF-8 is refused below (name, description); until then U+FFFD.
-    s.resolved_json = YamlToJson(raw).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    s.resolved_json =
+        YamlToJson(raw).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
   s.name = root.String("name");
   if (const std::string rule = NameRule(s.name); !rule.empty()) root.Child("name").Fail(rule);
@@ -574,22 +618,27 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
   s.tick_rate_hz = root.NumberOr("tick_rate_hz", 100.0, Range::Closed(1.0, 10000.0));
   const std::optional<Node> output_node = root.OptionalChild("output");
   if (const Node* o = output_node ? &*output_node : nullptr) {
-    s.output.trajectory_rate_hz = o->NumberOr("trajectory_rate_hz", 10.0, Range::OpenClosed(0.0, 1e5));
+    s.output.trajectory_rate_hz =
+        o->NumberOr("trajectory_rate_hz", 10.0, Range::OpenClosed(0.0, 1e5));
     if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
-      o->Child("trajectory_rate_hz").Fail("must divide tick_rate_hz (" + std::to_string(s.tick_rate_hz) + ") evenly");
+      o->Child("trajectory_rate_hz")
+          .Fail("must divide tick_rate_hz (" + std::to_string(s.tick_rate_hz) + ") evenly");
     }
     s.output.kml = o->BoolOr("kml", true);
     if (o->Has("orbit_elements_after")) {
       const Node e = o->Child("orbit_elements_after");
       const std::string v = o->String("orbit_elements_after");
-      static const std::vector<std::string> types = {"launch", "ignition", "cutoff", "burnout", "separation", "apogee"};
+      static const std::vector<std::string> types = {"launch",  "ignition",   "cutoff",
+                                                     "burnout", "separation", "apogee"};
       const auto colon = v.find(':');
       s.output.orbit_after_event = v.substr(0, colon);
       s.output.orbit_after_detail = colon == std::string::npos ? "" : v.substr(colon + 1);
       if (std::find(types.begin(), types.end(), s.output.orbit_after_event) == types.end()) {
-        e.Fail("must be launch or <event>[:<stage>] with event one of " + Join(types) + ", e.g. ignition:stage2; found '" + v + "'");
+        e.Fail("must be launch or <event>[:<stage>] with event one of " + Join(types) +
+               ", e.g. ignition:stage2; found '" + v + "'");
       }
-      if (s.output.orbit_after_event == "launch" && !s.output.orbit_after_detail.empty()) e.Fail("launch takes no stage");
+      if (s.output.orbit_after_event == "launch" && !s.output.orbit_after_detail.empty())
+        e.Fail("launch takes no stage");
     }
     // output.files is read at the end, once the sections it refers to are known.
   } else if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
@@ -611,8 +660,11 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
     s.autopilot.enabled = false;
   }
   if (auto imu = root.OptionalChild("imu")) {
-    if (s.truth.vehicle.imu_position_m != Vec3::Zero() && root.Child("vehicle").Has("imu_position_m")) {
-      imu->Fail("give the IMU position once, as imu.position_m (vehicle.imu_position_m is for scenarios without an imu section)");
+    if (s.truth.vehicle.imu_position_m != Vec3::Zero() &&
+        root.Child("vehicle").Has("imu_position_m")) {
+      imu->Fail(
+          "give the IMU position once, as imu.position_m (vehicle.imu_position_m is for scenarios "
+          "without an imu section)");
     }
     s.imu = ReadImu(*imu, s.tick_rate_hz, &s.imu_csv, ImuSectionUse::Flight);
     s.truth.vehicle.imu_position_m = s.imu->position_B_m;
@@ -624,26 +676,31 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
   }
   s.feedback = s.imu ? flight::Scenario::Feedback::Navigation : flight::Scenario::Feedback::Truth;
   if (auto nav = root.OptionalChild("navigation")) {
-    if (!s.imu) nav->Fail("navigation needs an imu section (without one the flight software flies on truth)");
+    if (!s.imu)
+      nav->Fail("navigation needs an imu section (without one the flight software flies on truth)");
     ReadNavigation(*nav, &s);
   }
   if (auto m = root.OptionalChild("onboard_model")) {
-    if (!s.imu) m->Fail("the onboard model needs an imu section (it is anchored to the navigation)");
+    if (!s.imu)
+      m->Fail("the onboard model needs an imu section (it is anchored to the navigation)");
     s.onboard_model.time_constant_s = m->NumberOr("time_constant_s", 2.0, Range::Closed(0.02, 1e6));
     m->Finish();
   }
   if (auto f = root.OptionalChild("fdi")) {
     if (!s.imu) f->Fail("the fdi section needs an imu section");
     const bool fdi_on = f->BoolOr("enabled", true);
-    if (auto g = f->OptionalChild("gyro")) s.fdi_gyro = ReadFdiChannel(*g, *s.imu, true, s.tick_rate_hz);
-    if (auto a = f->OptionalChild("accel")) s.fdi_accel = ReadFdiChannel(*a, *s.imu, false, s.tick_rate_hz);
+    if (auto g = f->OptionalChild("gyro"))
+      s.fdi_gyro = ReadFdiChannel(*g, *s.imu, true, s.tick_rate_hz);
+    if (auto a = f->OptionalChild("accel"))
+      s.fdi_accel = ReadFdiChannel(*a, *s.imu, false, s.tick_rate_hz);
     s.fdi_csv = f->BoolOr("csv", true);
     if (!fdi_on) s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
     f->Finish();
   }
   CompleteOrbitGuidance(root, orbit_ae, &s);
   if (s.autopilot.enabled && !s.guidance.enabled) {
-    root.Child("autopilot").Fail("an enabled autopilot needs a guidance programme (guidance.mode: program)");
+    root.Child("autopilot")
+        .Fail("an enabled autopilot needs a guidance programme (guidance.mode: program)");
   }
   if (output_node) {
     if (output_node->Has("files")) ReadOutputFiles(*output_node, &s);
@@ -654,13 +711,14 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
 }
 }  // namespace
 
-sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu, const std::string& file) {
+sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu,
+                             const std::string& file) {
   const Node n = Node::Parse(yaml_map, file);
   return ReadFault(n, imu);
 }
 
 flight::Scenario LoadScenario(const std::string& text, const std::string& file,
-                      const std::vector<std::string>& overrides) {
+                              const std::vector<std::string>& overrides) {
   try {
     return LoadScenarioUnchecked(text, file, overrides);
   } catch (const std::invalid_argument& e) {
@@ -682,13 +740,15 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
     if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
     text = EmbeddedScenarioText(name);
     file = "embedded:" + name + ".yaml";
-    if (text.empty()) throw InputError(path_or_name, 0, "", "no such file, and no shipped scenario of that name");
+    if (text.empty())
+      throw InputError(path_or_name, 0, "", "no such file, and no shipped scenario of that name");
   }
   const Node root = Node::Parse(text, file);
   return YamlToJson(ResolveDocument(root, file, overrides));
 }
 
-flight::Scenario LoadScenarioFile(const std::string& path_or_name, const std::vector<std::string>& overrides) {
+flight::Scenario LoadScenarioFile(const std::string& path_or_name,
+                                  const std::vector<std::string>& overrides) {
   // A regular file of that name wins; otherwise a shipped scenario (so a folder called
   // like a scenario, e.g. a previous run's output, does not shadow it).
   std::ifstream in;

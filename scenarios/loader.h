@@ -3,10 +3,9 @@
 // yaml_reader.h, names file, line, key and rule).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "flight/scenario.h"
 
@@ -15,7 +14,7 @@ namespace rocketsim::scenarios {
 // Parses and validates a scenario. `file` names the source in messages; `overrides` are
 // "key.path=value" assignments applied before validation. Throws InputError.
 flight::Scenario LoadScenario(const std::string& text, const std::string& file,
-                                      const std::vector<std::string>& overrides = {});
+                              const std::vector<std::string>& overrides = {});
 
 // The scenario document after base: and the overrides, as canonical JSON (yaml_reader.h
 // YamlToJson): what a campaign directory's identity records of its scenario.
@@ -25,12 +24,13 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
 // Loads a scenario by path, or by the name of a shipped scenario (embedded in the binary,
 // e.g. "ascent_nominal" or "ascent_nominal.yaml") when no such file exists.
 flight::Scenario LoadScenarioFile(const std::string& path_or_name,
-                                          const std::vector<std::string>& overrides = {});
+                                  const std::vector<std::string>& overrides = {});
 
 // One fault as a scenario's imu.faults entry gives it (a YAML map: channel, sensor, type,
 // onset_s, end_s and the magnitude key in its unit), for this IMU. `file` names the source in
 // messages. Throws InputError.
-sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu, const std::string& file);
+sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu,
+                             const std::string& file);
 
 // Names of the shipped scenarios (scenarios/data/*.yaml, embedded at build time).
 std::vector<std::string> EmbeddedScenarioNames();

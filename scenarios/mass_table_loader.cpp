@@ -29,8 +29,8 @@ std::vector<double> Column(const Node& t, const std::string& key, std::size_t n,
   if (!required && !t.Has(key)) return std::vector<double>(n, 0.0);
   std::vector<double> c = t.Numbers(key, 1, false, r);
   if (c.size() != n) {
-    t.Child(key).Fail("must have as many entries as breakpoints (" + std::to_string(n) + "), found " +
-                      std::to_string(c.size()));
+    t.Child(key).Fail("must have as many entries as breakpoints (" + std::to_string(n) +
+                      "), found " + std::to_string(c.size()));
   }
   return c;
 }
@@ -39,7 +39,8 @@ std::vector<double> Column(const Node& t, const std::string& key, std::size_t n,
 
 double EnginePropellantUse(const dynamics::EngineParams& e, double burn_time_s) {
   using Mode = dynamics::EngineParams::ThrustMode;
-  if (e.mass_flow_kg_s > 0.0 || e.mode == Mode::Vacuum) return dynamics::MassFlow(e, 0.0) * burn_time_s;
+  if (e.mass_flow_kg_s > 0.0 || e.mode == Mode::Vacuum)
+    return dynamics::MassFlow(e, 0.0) * burn_time_s;
   // Isp with a thrust table: the mass flow is linear between the table's times (and constant
   // beyond its ends), so trapezoids between those times are exact.
   double used = 0.0, t0 = 0.0;
@@ -49,16 +50,18 @@ double EnginePropellantUse(const dynamics::EngineParams& e, double burn_time_s) 
     used += 0.5 * (dynamics::MassFlow(e, t0) + dynamics::MassFlow(e, x)) * (x - t0);
     t0 = x;
   }
-  return used + 0.5 * (dynamics::MassFlow(e, t0) + dynamics::MassFlow(e, burn_time_s)) * (burn_time_s - t0);
+  return used + 0.5 * (dynamics::MassFlow(e, t0) + dynamics::MassFlow(e, burn_time_s)) *
+                    (burn_time_s - t0);
 }
 
 dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
                                   double* propellant_mass_kg) {
-  const std::string variable =
-      t.Choice("variable", {"propellant_fraction", "consumed_propellant_kg", "time_since_ignition_s"});
+  const std::string variable = t.Choice(
+      "variable", {"propellant_fraction", "consumed_propellant_kg", "time_since_ignition_s"});
   const bool fraction = variable == "propellant_fraction";
   const bool by_time = variable == "time_since_ignition_s";
-  if (by_time && engine == nullptr) t.Child("variable").Fail("time_since_ignition_s needs an engine on this stage");
+  if (by_time && engine == nullptr)
+    t.Child("variable").Fail("time_since_ignition_s needs an engine on this stage");
   const Node bp_node = t.Child("breakpoints");
   const std::vector<double> bp =
       t.Numbers("breakpoints", 2, true, fraction ? Range::Closed(0.0, 1.0) : Range::NonNegative());
@@ -68,9 +71,11 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
                  Num(bp.front()) + ", " + Num(bp.back()) + "]");
   }
   if (!fraction && bp.front() != 0.0) {
-    bp_node.Element(0).Fail("must start at 0 (the full stage at ignition), found " + Num(bp.front()));
+    bp_node.Element(0).Fail("must start at 0 (the full stage at ignition), found " +
+                            Num(bp.front()));
   }
-  const std::vector<double> mass = Column(t, "mass_kg", n, true, Range::OpenClosed(0.0, 1e7));  // as stage masses
+  const std::vector<double> mass =
+      Column(t, "mass_kg", n, true, Range::OpenClosed(0.0, 1e7));  // as stage masses
   const std::vector<double> cx = Column(t, "cg_x_m", n, true);
   const std::vector<double> cy = Column(t, "cg_y_m", n, false);
   const std::vector<double> cz = Column(t, "cg_z_m", n, false);
@@ -90,14 +95,16 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
   for (std::size_t k = 1; k < n; ++k) {
     if (mass[order[k]] > mass[order[k - 1]]) {
       mass_node.Element(order[k]).Fail(
-          "mass must not increase as propellant is consumed: " + Num(mass[order[k]]) + " kg at breakpoint " +
-          Num(bp[order[k]]) + " after " + Num(mass[order[k - 1]]) + " kg at breakpoint " + Num(bp[order[k - 1]]));
+          "mass must not increase as propellant is consumed: " + Num(mass[order[k]]) +
+          " kg at breakpoint " + Num(bp[order[k]]) + " after " + Num(mass[order[k - 1]]) +
+          " kg at breakpoint " + Num(bp[order[k - 1]]));
     }
   }
   const double drop = mass[order.front()] - mass[order.back()];
   if (!(drop > 0.0)) {
-    mass_node.Fail("the mass must fall from full to empty (the fall is the stage's propellant; a stage "
-                   "without propellant is described by dry)");
+    mass_node.Fail(
+        "the mass must fall from full to empty (the fall is the stage's propellant; a stage "
+        "without propellant is described by dry)");
   }
   const double tol = kMassTableTolerance * drop;
   const std::string tol_text = " within 0.5 % of the mass drop";
@@ -110,18 +117,19 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
     if (by_time) used[i] = EnginePropellantUse(*engine, bp[i]);
   }
   if (!fraction && std::fabs(used[n - 1] - drop) > tol) {
-    const std::string what = by_time ? "the engine's nominal propellant use from 0 to " + Num(bp[n - 1]) +
-                                           " s (" + Num(used[n - 1]) + " kg)"
+    const std::string what = by_time ? "the engine's nominal propellant use from 0 to " +
+                                           Num(bp[n - 1]) + " s (" + Num(used[n - 1]) + " kg)"
                                      : "the last breakpoint (" + Num(bp[n - 1]) + " kg)";
-    bp_node.Element(n - 1).Fail(what + " must equal the table's mass drop from full to empty (" + Num(drop) +
-                                " kg)" + tol_text);
+    bp_node.Element(n - 1).Fail(what + " must equal the table's mass drop from full to empty (" +
+                                Num(drop) + " kg)" + tol_text);
   }
   // Only propellant leaves the stage: the mass column must fall by the propellant consumed.
   for (std::size_t i = 0; i < n; ++i) {
     const double fallen = mass[order.front()] - mass[i];
     if (std::fabs(fallen - used[i]) > tol) {
-      mass_node.Element(i).Fail("mass must fall by the propellant consumed: at breakpoint " + Num(bp[i]) + " " +
-                                Num(used[i]) + " kg are consumed but the mass has fallen by " + Num(fallen) +
+      mass_node.Element(i).Fail("mass must fall by the propellant consumed: at breakpoint " +
+                                Num(bp[i]) + " " + Num(used[i]) +
+                                " kg are consumed but the mass has fallen by " + Num(fallen) +
                                 " kg (tolerance 0.5 % of the mass drop)");
     }
   }
@@ -142,9 +150,9 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
     if (about_reference) J -= dynamics::ParallelAxis(mass[i], cg);
     const std::string problem = InertiaTensorProblem(J);
     if (!problem.empty()) {
-      ixx_node.Element(i).Fail("row " + std::to_string(i) + " (breakpoint " + Num(bp[i]) + "): " + problem +
-                               (about_reference ? " (about the CG, from the inertia about the reference point)"
-                                                : ""));
+      ixx_node.Element(i).Fail(
+          "row " + std::to_string(i) + " (breakpoint " + Num(bp[i]) + "): " + problem +
+          (about_reference ? " (about the CG, from the inertia about the reference point)" : ""));
     }
     table.inertia_cg_kg_m2.push_back(J);
   }

@@ -17,7 +17,7 @@ enum class ImuSectionUse { Flight, Replay };
 sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use);
 
 // fdi.gyro (gyro true) or fdi.accel of a configuration whose IMU is `imu`.
-flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu, bool gyro,
-                                         double tick_rate_hz);
+flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu,
+                                                bool gyro, double tick_rate_hz);
 
 }  // namespace rocketsim::scenarios

@@ -2,14 +2,13 @@
 // separation), the staging sequence check, and TVC.
 #include "scenarios/vehicle_loader.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
 
 #include "dynamics/rocket_model.h"
 #include "scenarios/aero_loader.h"
@@ -65,7 +64,8 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
     const auto time = t.Numbers("time_s", 2, true, Range::Closed(0.0, 1e5));
     const auto thrust = t.Numbers("thrust_vac_N", 2, false, Range::Closed(0.0, 1e9));
     if (thrust.size() != time.size()) {
-      t.Child("thrust_vac_N").Fail("must have as many entries as time_s (" + std::to_string(time.size()) + ")");
+      t.Child("thrust_vac_N")
+          .Fail("must have as many entries as time_s (" + std::to_string(time.size()) + ")");
     }
     e.thrust_vac_table.emplace(time, thrust, t.path());
     t.Finish();
@@ -74,7 +74,9 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   if (has_isp == has_mdot) n.Fail("give exactly one of isp_vac_s and mass_flow_kg_s");
   // Specific impulse up to 10,000 s (electric propulsion; chemical engines stay below 470 s).
   if (has_isp) e.isp_vac_s = n.Number("isp_vac_s", Range::OpenClosed(0.0, 1e4));
-  if (has_mdot) e.mass_flow_kg_s = n.Number("mass_flow_kg_s", Range::OpenClosed(0.0, 1e5));  // 8x a Saturn V first stage
+  if (has_mdot)
+    e.mass_flow_kg_s =
+        n.Number("mass_flow_kg_s", Range::OpenClosed(0.0, 1e5));  // 8x a Saturn V first stage
   e.nozzle_exit_area_m2 = n.NumberOr("nozzle_exit_area_m2", 0.0, Range::Closed(0.0, 100.0));
   e.gimbal_point_m = n.Vector3("gimbal_point_m");
   if (n.Has("nozzle_exit_m")) e.nozzle_exit_m = n.Vector3("nozzle_exit_m");
@@ -83,7 +85,9 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   const Node ign = n.Child("ignition");
   const bool at = ign.Has("time_s"), after = ign.Has("after_separation_s");
   if (at == after) ign.Fail("give exactly one of time_s and after_separation_s");
-  if (at) stage->ignition_time_s = ign.Number("time_s", Range::Closed(0.0, 1e6));  // a flight lasts at most 1e6 s
+  if (at)
+    stage->ignition_time_s =
+        ign.Number("time_s", Range::Closed(0.0, 1e6));  // a flight lasts at most 1e6 s
   if (after) {
     stage->ignition_after_separation = true;
     stage->ignition_time_s = ign.Number("after_separation_s", Range::Closed(0.0, 1e6));
@@ -109,7 +113,8 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
     const Node l = n.Child("roll_positions_deg");
     if (!l.IsSequence() || l.size() < 2 || l.size() > 6) l.Fail("must list 2 to 6 roll positions");
     const std::vector<double> deg = l.AsNumbers(l.size());
-    if (deg[0] != 0.0) l.Element(0).Fail("must be 0 (the first booster is the one the stage describes)");
+    if (deg[0] != 0.0)
+      l.Element(0).Fail("must be 0 (the first booster is the one the stage describes)");
     for (std::size_t i = 0; i < deg.size(); ++i) {
       if (!(deg[i] >= 0.0 && deg[i] < 360.0)) l.Element(i).Fail("must be in [0, 360)");
       if (i > 0 && !(deg[i] > deg[i - 1])) l.Element(i).Fail("must be strictly increasing");
@@ -124,7 +129,8 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
 // Positions on the vehicle (body axes from its reference point) within 1 km: no launch
 // vehicle is longer than about 120 m, so this catches a unit slip (mm for m, 1e12).
 void CheckPosition(const Node& n, const std::string& key, const Eigen::Vector3d& p) {
-  if (!(p.cwiseAbs().maxCoeff() <= 1000.0)) n.Child(key).Fail("each component must be within [-1000, 1000] m of the reference point");
+  if (!(p.cwiseAbs().maxCoeff() <= 1000.0))
+    n.Child(key).Fail("each component must be within [-1000, 1000] m of the reference point");
 }
 
 // The dry element and the (optional) draining propellant, then the engine.
@@ -149,7 +155,8 @@ void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
   }
   if (auto e = n.OptionalChild("engine")) {
     s->engine = ReadEngine(*e, s);
-    if (s->propellant_mass_kg <= 0.0) e->Fail("an engine needs propellant (propellant.mass_kg > 0)");
+    if (s->propellant_mass_kg <= 0.0)
+      e->Fail("an engine needs propellant (propellant.mass_kg > 0)");
   }
 }
 
@@ -193,8 +200,9 @@ dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
       b->Fail("a booster group must separate (give separation: time_s or after_burnout_s)");
     }
     if (n.Has("aero")) {
-      n.Child("aero").Fail("a booster group has no configuration of its own: give what it adds to "
-                           "the stage above as aero_increment");
+      n.Child("aero").Fail(
+          "a booster group has no configuration of its own: give what it adds to "
+          "the stage above as aero_increment");
     }
     if (auto a = n.OptionalChild("aero_increment")) s.aero_increment = ReadAero(*a);
   } else if (n.Has("aero_increment")) {
@@ -239,11 +247,14 @@ void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) 
     const dynamics::StageParams& s = v.stages[i];
     double burnout = kInf;
     if (s.engine) {
-      ignition[i] = s.ignition_after_separation ? prev_separation + s.ignition_time_s : s.ignition_time_s;
+      ignition[i] =
+          s.ignition_after_separation ? prev_separation + s.ignition_time_s : s.ignition_time_s;
       burnout = ignition[i] + BurnDuration(s);
     }
-    if (s.separation == dynamics::StageParams::Separation::AtTime) separation[i] = s.separation_time_s;
-    if (s.separation == dynamics::StageParams::Separation::AtBurnout) separation[i] = burnout + s.separation_time_s;
+    if (s.separation == dynamics::StageParams::Separation::AtTime)
+      separation[i] = s.separation_time_s;
+    if (s.separation == dynamics::StageParams::Separation::AtBurnout)
+      separation[i] = burnout + s.separation_time_s;
     if (s.engine) burn_end[i] = std::min(burnout, separation[i]);
     prev_separation = separation[i];
   }
@@ -252,11 +263,13 @@ void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) 
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (separation[i] < separation[j] - 1e-9) {
-        stages.Element(i).Child("separation").Fail(
-            "separates at " + std::to_string(separation[i]) + " s while stage '" + v.stages[j].name +
-            "' below it stays attached until " +
-            (std::isfinite(separation[j]) ? std::to_string(separation[j]) + " s" : std::string("the end")) +
-            " (stages separate from the bottom up)");
+        stages.Element(i)
+            .Child("separation")
+            .Fail("separates at " + std::to_string(separation[i]) + " s while stage '" +
+                  v.stages[j].name + "' below it stays attached until " +
+                  (std::isfinite(separation[j]) ? std::to_string(separation[j]) + " s"
+                                                : std::string("the end")) +
+                  " (stages separate from the bottom up)");
       }
     }
   }
@@ -301,7 +314,9 @@ void CheckThrustToWeight(const Node& stages, const dynamics::VehicleParams& v) {
     const double g = thrust / (mass * dynamics::kG0);
     if (g > 100.0) {
       char msg[200];
-      std::snprintf(msg, sizeof msg, "vacuum thrust %.4g N on %.4g kg is %.4g g at ignition: more than 100 g (check the units)",
+      std::snprintf(msg, sizeof msg,
+                    "vacuum thrust %.4g N on %.4g kg is %.4g g at ignition: more than 100 g (check "
+                    "the units)",
                     thrust, mass, g);
       stages.Element(i).Child("engine").Fail(msg);
     }
@@ -321,7 +336,8 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
   if (!stages.IsSequence() || stages.size() < 1 || stages.size() > dynamics::kMaxStages) {
     stages.Fail("must be a list of 1 to " + std::to_string(dynamics::kMaxStages) + " stages");
   }
-  for (std::size_t i = 0; i < stages.size(); ++i) v.stages.push_back(ReadStage(stages.Element(i), i));
+  for (std::size_t i = 0; i < stages.size(); ++i)
+    v.stages.push_back(ReadStage(stages.Element(i), i));
   for (std::size_t i = 0; i + 1 < v.stages.size(); ++i) {
     if (v.stages[i].separation == dynamics::StageParams::Separation::Never &&
         v.stages[i + 1].ignition_after_separation) {
@@ -337,9 +353,11 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
     std::size_t core = i + 1;
     while (core < v.stages.size() && v.stages[core].boosters) ++core;
     if (core == v.stages.size()) {
-      stages.Element(i).Child("boosters").Fail(
-          "a booster group straps onto the stage above it: a stage that is not a booster group "
-          "must follow it in the list");
+      stages.Element(i)
+          .Child("boosters")
+          .Fail(
+              "a booster group straps onto the stage above it: a stage that is not a booster group "
+              "must follow it in the list");
     }
   }
   CheckStagingSequence(stages, v);
@@ -347,10 +365,12 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
   if (auto t = n.OptionalChild("tvc")) {
     v.tvc.max_gimbal_rad = t->NumberOr("max_gimbal_deg", 5.0, Range::Closed(0.0, 30.0)) * kDegToRad;
     v.tvc.max_gimbal_rate_rad_s =
-        t->NumberOr("max_gimbal_rate_deg_s", 20.0, Range::OpenClosed(0.0, 1000.0)) * kDegToRad;  // TVC actuators: 5-60 deg/s
+        t->NumberOr("max_gimbal_rate_deg_s", 20.0, Range::OpenClosed(0.0, 1000.0)) *
+        kDegToRad;  // TVC actuators: 5-60 deg/s
     v.tvc.time_constant_s = t->NumberOr("time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
     v.tvc.max_roll_torque_Nm = t->NumberOr("max_roll_torque_Nm", 0.0, Range::Closed(0.0, 1e8));
-    v.tvc.roll_time_constant_s = t->NumberOr("roll_time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
+    v.tvc.roll_time_constant_s =
+        t->NumberOr("roll_time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
     t->Finish();
   }
   n.Finish();

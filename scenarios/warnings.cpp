@@ -1,9 +1,8 @@
 #include "scenarios/warnings.h"
 
+#include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/special_functions/beta.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -41,17 +40,19 @@ void FaultWarnings(const flight::Scenario& s, double t_end, std::vector<Warning>
     const auto& f = s.imu->faults[i];
     const std::string key = "imu.faults[" + std::to_string(i) + "]";
     if (f.onset_s >= t_end) {
-      out->push_back({key + ".onset_s", "the fault starts at " + Num(f.onset_s) + " s, at or after the end of the flight (" +
-                                            Num(t_end) + " s): it never acts"});
+      out->push_back({key + ".onset_s", "the fault starts at " + Num(f.onset_s) +
+                                            " s, at or after the end of the flight (" + Num(t_end) +
+                                            " s): it never acts"});
     } else if (f.end_s <= s.truth.initial.t0_s) {
-      out->push_back({key + ".end_s", "the fault ends at " + Num(f.end_s) + " s, before the flight starts (" +
+      out->push_back({key + ".end_s", "the fault ends at " + Num(f.end_s) +
+                                          " s, before the flight starts (" +
                                           Num(s.truth.initial.t0_s) + " s): it never acts"});
     }
   }
 }
 
-void PfaWarning(const flight::Scenario& s, const flight::Scenario::FdiChannelSpec& spec, const char* channel,
-                std::vector<Warning>* out) {
+void PfaWarning(const flight::Scenario& s, const flight::Scenario::FdiChannelSpec& spec,
+                const char* channel, std::vector<Warning>* out) {
   if (!spec.enabled || !s.imu) return;
   const fdi::ChannelConfig& c = spec.config;
   const bool gyro = std::string(channel) == "gyro";
@@ -60,17 +61,23 @@ void PfaWarning(const flight::Scenario& s, const flight::Scenario::FdiChannelSpe
   if (dof < 1) return;
   const double samples = std::max(0.0, s.duration_s * s.tick_rate_hz - c.settle_ticks);
   const boost::math::chi_squared chi(dof);
-  const double threshold = c.threshold ? *c.threshold : boost::math::quantile(complement(chi, c.pfa));
-  const double expected = ExpectedFalseAlarms(threshold, dof, c.persistence_m, c.persistence_n, samples);
+  const double threshold =
+      c.threshold ? *c.threshold : boost::math::quantile(complement(chi, c.pfa));
+  const double expected =
+      ExpectedFalseAlarms(threshold, dof, c.persistence_m, c.persistence_n, samples);
   if (!(expected > 0.1)) return;
   const std::string key = std::string("fdi.") + channel + (c.threshold ? ".threshold" : ".pfa");
   // The pfa that keeps the expectation at 0.1 (single-sample rule; with persistence, less strict).
   const double pfa_ok = samples > 0 ? 0.1 / samples : 1.0;
-  std::string msg = (c.threshold ? "threshold " + Num(*c.threshold) + " (pfa " + Num(cdf(complement(chi, threshold)), "%.2g") + " per sample)"
+  std::string msg = (c.threshold ? "threshold " + Num(*c.threshold) + " (pfa " +
+                                       Num(cdf(complement(chi, threshold)), "%.2g") + " per sample)"
                                  : "pfa " + Num(c.pfa, "%.2g") + " per sample") +
-                    (c.persistence_n > 1 ? " with " + std::to_string(c.persistence_m) + "-of-" + std::to_string(c.persistence_n) + " persistence" : "") +
-                    " predicts " + Num(expected, "%.3g") + " false alarms per flight on noise alone (" +
-                    Num(samples, "%.0f") + " decision samples after settling); each can exclude a healthy sensor";
+                    (c.persistence_n > 1 ? " with " + std::to_string(c.persistence_m) + "-of-" +
+                                               std::to_string(c.persistence_n) + " persistence"
+                                         : "") +
+                    " predicts " + Num(expected, "%.3g") +
+                    " false alarms per flight on noise alone (" + Num(samples, "%.0f") +
+                    " decision samples after settling); each can exclude a healthy sensor";
   if (c.persistence_n <= 1) msg += ". pfa <= " + Num(pfa_ok, "%.2g") + " keeps it under 0.1";
   out->push_back({key, msg});
 }
@@ -79,9 +86,12 @@ void OutputRateWarning(const flight::Scenario& s, std::vector<Warning>* out) {
   if (!s.output.trajectory) return;
   const double rows = s.duration_s * s.output.trajectory_rate_hz;
   if (rows >= 10.0) return;
-  out->push_back({"output.trajectory_rate_hz",
-                  Num(s.output.trajectory_rate_hz) + " Hz gives " + Num(std::floor(rows) + 1, "%.0f") + " trajectory rows over the " +
-                      Num(s.duration_s) + " s flight: staging, manoeuvres and faults fall between rows (events.csv still has them)"});
+  out->push_back({"output.trajectory_rate_hz", Num(s.output.trajectory_rate_hz) + " Hz gives " +
+                                                   Num(std::floor(rows) + 1, "%.0f") +
+                                                   " trajectory rows over the " +
+                                                   Num(s.duration_s) +
+                                                   " s flight: staging, manoeuvres and faults fall "
+                                                   "between rows (events.csv still has them)"});
 }
 
 void BurnWarning(const flight::Scenario& s, double t_end, std::vector<Warning>* out) {
@@ -89,7 +99,8 @@ void BurnWarning(const flight::Scenario& s, double t_end, std::vector<Warning>* 
   double prev_sep = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const auto& st = stages[i];
-    const double ign = st.ignition_after_separation ? prev_sep + st.ignition_time_s : st.ignition_time_s;
+    const double ign =
+        st.ignition_after_separation ? prev_sep + st.ignition_time_s : st.ignition_time_s;
     double burnout = ign;
     if (st.engine) burnout = ign + BurnDuration(*st.engine, st.propellant_mass_kg);
     using Sep = dynamics::StageParams::Separation;
@@ -99,10 +110,11 @@ void BurnWarning(const flight::Scenario& s, double t_end, std::vector<Warning>* 
     // Booster groups burn beside the core: the core's ignition does not wait for them.
     if (!st.boosters) prev_sep = sep;
     if (st.engine && ign < t_end && std::isfinite(burnout) && burnout > t_end + 1e-9) {
-      out->push_back({"vehicle.stages[" + std::to_string(i) + "]",
-                      "stage '" + st.name + "' burns until about " + Num(burnout, "%.1f") +
-                          " s (nominal: its propellant at its mass flow), after the flight ends at " + Num(t_end) +
-                          " s: the flight stops mid-burn (raise duration_s to see burnout)"});
+      out->push_back(
+          {"vehicle.stages[" + std::to_string(i) + "]",
+           "stage '" + st.name + "' burns until about " + Num(burnout, "%.1f") +
+               " s (nominal: its propellant at its mass flow), after the flight ends at " +
+               Num(t_end) + " s: the flight stops mid-burn (raise duration_s to see burnout)"});
       return;
     }
   }

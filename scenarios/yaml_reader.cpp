@@ -24,8 +24,8 @@ std::string ScalarText(const YAML::Node& n) {
 
 InputError::InputError(const std::string& file, int line, const std::string& key,
                        const std::string& rule, const std::string& key_kind)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
-                         ": " + (key.empty() ? std::string("document") : key_kind + " '" + key + "'") +
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                         (key.empty() ? std::string("document") : key_kind + " '" + key + "'") +
                          ": " + rule),
       file_(file),
       line_(line),
@@ -64,17 +64,21 @@ int LineOf(const YAML::Node& n, const std::string& file) {
 
 void CheckExpandedSize(const YAML::Node& n, const std::string& file, const std::string& path,
                        int depth, long* values) {
-  const auto fail = [&](const std::string& rule) { throw InputError(file, LineOf(n, file), path, rule); };
+  const auto fail = [&](const std::string& rule) {
+    throw InputError(file, LineOf(n, file), path, rule);
+  };
   if (depth > kMaxDepth) {
     fail("nested deeper than " + std::to_string(kMaxDepth) + " levels (a self-referential alias?)");
   }
   if (++*values > kMaxValues) {
-    fail("more than " + std::to_string(kMaxValues) + " values once aliases are expanded (limit of a scenario)");
+    fail("more than " + std::to_string(kMaxValues) +
+         " values once aliases are expanded (limit of a scenario)");
   }
   if (n.IsMap()) {
     for (const auto& kv : n) {
       if (!kv.first.IsScalar()) {
-        throw InputError(file, LineOf(kv.first, file), path, "a map key must be a plain name, not a list or a map");
+        throw InputError(file, LineOf(kv.first, file), path,
+                         "a map key must be a plain name, not a list or a map");
       }
       const std::string k = kv.first.Scalar();
       CheckExpandedSize(kv.second, file, path.empty() ? k : path + "." + k, depth + 1, values);
@@ -101,7 +105,8 @@ void RejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std
       const int line = kv.first.Mark().is_null() ? 0 : kv.first.Mark().line + 1;
       const auto [it, inserted] = seen.emplace(k, line);
       if (!inserted) {
-        throw InputError(file, line, p, "duplicate key (first given at line " + std::to_string(it->second) + ")");
+        throw InputError(file, line, p,
+                         "duplicate key (first given at line " + std::to_string(it->second) + ")");
       }
       RejectDuplicateKeys(kv.second, file, p);
     }
@@ -128,7 +133,9 @@ Node Node::Parse(const std::string& text, const std::string& file) {
 }
 
 Node::Node(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
       used_(std::make_shared<Used>()) {}
 
 int Node::line() const {
@@ -172,7 +179,8 @@ void KeyRecorder::Add(KeyRecord r) {
     if (e.path != r.path) continue;
     // Read in several places: optional if optional anywhere; the more specific type wins.
     e.optional = e.optional || r.optional;
-    if ((e.type == "section" || e.type == "list") && r.type != "section" && r.type != "list") e.type = r.type;
+    if ((e.type == "section" || e.type == "list") && r.type != "section" && r.type != "list")
+      e.type = r.type;
     if (e.fallback.empty()) {
       e.fallback = r.fallback;
     } else if (!r.fallback.empty() && r.fallback != e.fallback) {
@@ -190,7 +198,8 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
     }
     std::swap(prev, cur);
   }
@@ -200,7 +209,8 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
 void Node::Record(const std::string& key, const std::string& type, const std::string& fallback,
                   const std::string& rule, bool optional) const {
   if (g_recorder == nullptr) return;
-  g_recorder->Add({PathPattern(KeyPath(key)), type, fallback, rule, optional || used_->probed.count(key) > 0});
+  g_recorder->Add(
+      {PathPattern(KeyPath(key)), type, fallback, rule, optional || used_->probed.count(key) > 0});
 }
 
 void Node::Declare(const std::string& key, const std::string& type, const std::string& rule) const {
@@ -224,13 +234,12 @@ bool Node::Has(const std::string& key) const {
 
 Node Node::RequireChild(const std::string& key) const {
   if (!Present(key)) {
-    throw InputError(file_, line(), KeyPath(key),
-                     "required key is missing" +
-                         (path_.empty() ? std::string() : " (in '" + path_ + "')"));
+    throw InputError(
+        file_, line(), KeyPath(key),
+        "required key is missing" + (path_.empty() ? std::string() : " (in '" + path_ + "')"));
   }
   return Node(node_[key], file_, KeyPath(key));
 }
-
 
 Node Node::Child(const std::string& key) const {
   Node c = RequireChild(key);
@@ -354,7 +363,8 @@ std::string NameRule(const std::string& name) {
   if (name == "." || name == "..") return "must not be '.' or '..' (it names the output directory)";
   for (const char ch : name) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c == '/' || c == '\\') return "must not contain '/' or '\\' (it names the output directory runs/<name>/)";
+    if (c == '/' || c == '\\')
+      return "must not contain '/' or '\\' (it names the output directory runs/<name>/)";
     if (c < 0x20 || c == 0x7F) return "must not contain control characters";
   }
   return "";
@@ -372,7 +382,8 @@ std::string Node::Choice(const std::string& key, const std::vector<std::string>&
   for (const auto& a : allowed) {
     if (s == a) return s;
   }
-  Node(node_[key], file_, KeyPath(key)).Fail("must be one of: " + Join(allowed) + ", found '" + s + "'");
+  Node(node_[key], file_, KeyPath(key))
+      .Fail("must be one of: " + Join(allowed) + ", found '" + s + "'");
 }
 
 std::string Node::ChoiceOr(const std::string& key, const std::string& fallback,
@@ -412,7 +423,8 @@ std::vector<double> Node::Numbers(const std::string& key, std::size_t min_size, 
 
 Eigen::Vector3d Node::Vector3(const std::string& key, Range r) const {
   if (g_recorder) {
-    Record(key, "list of 3 numbers", "", r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), false);
+    Record(key, "list of 3 numbers", "",
+           r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), false);
   }
   const Node c = RequireChild(key);
   if (!c.node_.IsSequence() || c.node_.size() != 3) {
@@ -425,7 +437,9 @@ Eigen::Vector3d Node::Vector3(const std::string& key, Range r) const {
 Eigen::Vector3d Node::Vector3Or(const std::string& key, const Eigen::Vector3d& fallback,
                                 Range r) const {
   if (g_recorder) {
-    Record(key, "list of 3 numbers", "[" + Format(fallback.x()) + ", " + Format(fallback.y()) + ", " + Format(fallback.z()) + "]",
+    Record(key, "list of 3 numbers",
+           "[" + Format(fallback.x()) + ", " + Format(fallback.y()) + ", " + Format(fallback.z()) +
+               "]",
            r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), true);
   }
   used_->probed.insert(key);
@@ -453,7 +467,8 @@ void Node::Finish() const {
         for (const auto& v : valid) {
           const bool related = v == stem || k.rfind(v + "_", 0) == 0 || v.rfind(stem + "_", 0) == 0;
           const std::size_t d = EditDistance(k, v);
-          if ((by_stem ? related : d <= std::max<std::size_t>(2, k.size() / 3)) && d < best_d) best_d = d, best = v;
+          if ((by_stem ? related : d <= std::max<std::size_t>(2, k.size() / 3)) && d < best_d)
+            best_d = d, best = v;
         }
         if (!best.empty()) break;
       }
@@ -461,8 +476,8 @@ void Node::Finish() const {
       if (!valid.empty()) rule += " (valid keys here: " + Join(valid) + ")";
       // A key merged over a base has lost its own mark; its value still has one.
       const YAML::Mark m = kv.first.Mark().is_null() ? kv.second.Mark() : kv.first.Mark();
-      throw InputError(m.is_null() ? file_ + " (--set or base scenario)" : file_, m.is_null() ? 0 : m.line + 1,
-                       KeyPath(k), rule);
+      throw InputError(m.is_null() ? file_ + " (--set or base scenario)" : file_,
+                       m.is_null() ? 0 : m.line + 1, KeyPath(k), rule);
     }
   }
 }
@@ -558,7 +573,8 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
       }
       chain.push_back(cur[static_cast<std::size_t>(tok.index)]);
     } else {
-      if (cur.IsScalar()) throw InputError("--set", 0, path, "'" + tok.key + "' runs through a scalar");
+      if (cur.IsScalar())
+        throw InputError("--set", 0, path, "'" + tok.key + "' runs through a scalar");
       if (!cur[tok.key]) cur[tok.key] = YAML::Node(YAML::NodeType::Map);
       chain.push_back(cur[tok.key]);
     }
@@ -571,7 +587,8 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
     }
     parent[static_cast<std::size_t>(last.index)] = value;
   } else {
-    if (parent.IsScalar()) throw InputError("--set", 0, path, "'" + last.key + "' runs through a scalar");
+    if (parent.IsScalar())
+      throw InputError("--set", 0, path, "'" + last.key + "' runs through a scalar");
     parent[last.key] = value;
   }
 }

@@ -9,11 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <nlohmann/json.hpp>
-
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -47,7 +46,9 @@ struct Range {
   bool hi_open = false;
   static Range Any() { return {}; }
   static Range Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range NonNegative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range Open(double lo, double hi) { return {lo, hi, true, true}; }
   static Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
@@ -75,7 +76,7 @@ class Node {
 
   // Map access (this node must be a map).
   bool Has(const std::string& key) const;
-  Node Child(const std::string& key) const;                 // required
+  Node Child(const std::string& key) const;  // required
   std::optional<Node> OptionalChild(const std::string& key) const;
   double Number(const std::string& key, Range r = Range::Any()) const;
   double NumberOr(const std::string& key, double fallback, Range r = Range::Any()) const;
@@ -111,9 +112,9 @@ class Node {
 
  private:
   struct Used {
-    std::set<std::string> keys;   // present and read
-    std::set<std::string> valid;  // asked for (present or not): the keys this map accepts
-    std::set<std::string> probed; // asked for through Has() (so not required)
+    std::set<std::string> keys;    // present and read
+    std::set<std::string> valid;   // asked for (present or not): the keys this map accepts
+    std::set<std::string> probed;  // asked for through Has() (so not required)
   };
   std::string KeyPath(const std::string& key) const;
   Node RequireChild(const std::string& key) const;
@@ -131,12 +132,12 @@ class Node {
 // thread, every key read through Node on that thread is recorded with its type, default and
 // rule (docs/scenario_reference.md is generated from it: `rocketsim reference`).
 struct KeyRecord {
-  std::string path;      // list indices as [i]: guidance.phases[i].angle_deg
-  std::string type;      // number, integer, boolean, string, one of ..., list of numbers, section, list
+  std::string path;  // list indices as [i]: guidance.phases[i].angle_deg
+  std::string type;  // number, integer, boolean, string, one of ..., list of numbers, section, list
   std::string fallback;  // the default when optional ("" if none or required; kVaries when
                          // it differs between places or loads: derived from other keys)
   static constexpr const char* kVaries = "\x01varies";
-  std::string rule;      // "must be in [0, 1]", ...
+  std::string rule;  // "must be in [0, 1]", ...
   bool optional = true;
 };
 class KeyRecorder {

@@ -1,10 +1,9 @@
 #include "sensors/geometry.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Dense>
 
 namespace rocketsim::sensors {
 
@@ -13,11 +12,11 @@ MatN3 DodecahedronAxes() {
   const double s = std::sin(a);
   const double c = std::cos(a);
   MatN3 H(6, 3);
-  H << s, 0, c,   //
-      -s, 0, c,   //
-      c, s, 0,    //
-      c, -s, 0,   //
-      0, c, s,    //
+  H << s, 0, c,  //
+      -s, 0, c,  //
+      c, s, 0,   //
+      c, -s, 0,  //
+      0, c, s,   //
       0, c, -s;
   return H;
 }
@@ -37,8 +36,7 @@ std::string ValidateAxes(const MatN3& H, double unit_tol) {
     const double len = H.row(i).norm();
     if (!(std::abs(len - 1.0) <= unit_tol)) {
       msg.precision(10);
-      msg << "axis " << i + 1 << " has length " << len << " (must be 1 within " << unit_tol
-          << ")";
+      msg << "axis " << i + 1 << " has length " << len << " (must be 1 within " << unit_tol << ")";
       return msg.str();
     }
   }

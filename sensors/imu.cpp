@@ -1,11 +1,10 @@
 #include "sensors/imu.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <Eigen/Dense>
 
 namespace rocketsim::sensors {
 
@@ -52,8 +51,7 @@ std::string ValidateParams(const std::string& f, const SensorErrorParams& p, int
   if (p.fixed_bias) {
     if (p.fixed_bias->size() != n)
       return bad("fixed_bias", "has " + std::to_string(p.fixed_bias->size()) +
-                                   " values, must have one per sensor (" + std::to_string(n) +
-                                   ")");
+                                   " values, must have one per sensor (" + std::to_string(n) + ")");
     if (!p.fixed_bias->allFinite()) return bad("fixed_bias", "must be finite");
   }
   if (p.fixed_scale_factor) {
@@ -92,10 +90,10 @@ double VrwMPerSPerSqrtHourToMPerSPerSqrtS(double vrw) { return vrw / 60.0; }
 
 SensorErrorParams PaperTable1Gyro() {
   SensorErrorParams p;
-  p.bias_sigma = 0.05 * kDegPerHourToRadPerS;         // 1-sigma
-  p.scale_factor_sigma = 5e-5 / 3.0;                  // 3-sigma in Table 1
+  p.bias_sigma = 0.05 * kDegPerHourToRadPerS;            // 1-sigma
+  p.scale_factor_sigma = 5e-5 / 3.0;                     // 3-sigma in Table 1
   p.misalignment_sigma_rad = 15.0 * kArcsecToRad / 3.0;  // 3-sigma in Table 1
-  p.noise_sigma = 0.01 * kDegPerHourToRadPerS;        // 1-sigma per sample
+  p.noise_sigma = 0.01 * kDegPerHourToRadPerS;           // 1-sigma per sample
   return p;
 }
 
@@ -112,12 +110,18 @@ const char* ToString(SensorKind kind) { return kind == SensorKind::Gyro ? "gyro"
 
 const char* ToString(FaultType type) {
   switch (type) {
-    case FaultType::Step: return "step";
-    case FaultType::Ramp: return "ramp";
-    case FaultType::Stuck: return "stuck";
-    case FaultType::Zero: return "zero";
-    case FaultType::NoiseScale: return "noise_scale";
-    case FaultType::ScaleFactor: return "scale_factor";
+    case FaultType::Step:
+      return "step";
+    case FaultType::Ramp:
+      return "ramp";
+    case FaultType::Stuck:
+      return "stuck";
+    case FaultType::Zero:
+      return "zero";
+    case FaultType::NoiseScale:
+      return "noise_scale";
+    case FaultType::ScaleFactor:
+      return "scale_factor";
   }
   return "unknown";
 }
@@ -156,8 +160,8 @@ std::string ImuConfig::Validate() const {
     const int n = static_cast<int>(AxesOf(*this, f.kind).rows());
     if (f.sensor_index < 0 || f.sensor_index >= n) {
       m << name << ".sensor_index: " << f.sensor_index << " out of range for " << n << " "
-        << ToString(f.kind) << " sensors (0-based 0.." << n - 1 << ", i.e. sensor numbers 1.."
-        << n << ")";
+        << ToString(f.kind) << " sensors (0-based 0.." << n - 1 << ", i.e. sensor numbers 1.." << n
+        << ")";
       return m.str();
     }
     if (static_cast<unsigned>(f.type) > static_cast<unsigned>(FaultType::ScaleFactor))
@@ -265,7 +269,8 @@ SensorChannel::SensorChannel(SensorKind kind, const ImuConfig& config, uint64_t 
 }
 
 void SensorChannel::AddFault(int index, const FaultSpec& f) {
-  faults_.push_back(Fault{index, f, FirstTickAtOrAfter(f.onset_s, rate_hz_), FirstTickAtOrAfter(f.end_s, rate_hz_)});
+  faults_.push_back(Fault{index, f, FirstTickAtOrAfter(f.onset_s, rate_hz_),
+                          FirstTickAtOrAfter(f.end_s, rate_hz_)});
   // A stuck fault holds the sensor's previous output, kept from now on (a stuck fault that
   // starts on the very next tick holds that tick's own output).
   has_stuck_ = has_stuck_ || f.type == FaultType::Stuck;
@@ -277,8 +282,8 @@ MatN3 SensorChannel::error_matrix_body() const {
   return (errors_.H_ma + errors_.scale_factor.asDiagonal() * H_case_) * R_BC_.transpose();
 }
 
-void SensorChannel::Sample(int64_t tick, const Eigen::Vector3d& x_B, VecN& z,
-                           uint32_t& fault_mask, ImuSample& out) {
+void SensorChannel::Sample(int64_t tick, const Eigen::Vector3d& x_B, VecN& z, uint32_t& fault_mask,
+                           ImuSample& out) {
   const int n = n_;
   z.resize(n);
   fault_mask = 0;
@@ -306,16 +311,23 @@ void SensorChannel::Sample(int64_t tick, const Eigen::Vector3d& x_B, VecN& z,
     const int s = f.spec.sensor_index;
     fault_mask |= 1u << s;
     switch (f.spec.type) {
-      case FaultType::Step: add[s] += f.spec.magnitude; break;
+      case FaultType::Step:
+        add[s] += f.spec.magnitude;
+        break;
       case FaultType::Ramp: {
         const double t = static_cast<double>(tick) / rate_hz_;
         add[s] += f.spec.magnitude * std::max(0.0, t - f.spec.onset_s);
         break;
       }
-      case FaultType::NoiseScale: noise_k[s] *= f.spec.magnitude; break;
-      case FaultType::ScaleFactor: dsf[s] += f.spec.magnitude; break;
+      case FaultType::NoiseScale:
+        noise_k[s] *= f.spec.magnitude;
+        break;
+      case FaultType::ScaleFactor:
+        dsf[s] += f.spec.magnitude;
+        break;
       case FaultType::Stuck:
-      case FaultType::Zero: break;  // applied after quantisation and saturation
+      case FaultType::Zero:
+        break;  // applied after quantisation and saturation
     }
   }
 
@@ -416,8 +428,9 @@ void Imu::AddFault(const FaultSpec& f, int64_t next_tick) {
   c.faults.push_back(f);
   if (const std::string e = c.Validate(); !e.empty()) throw std::invalid_argument(e);
   if (FirstTickAtOrAfter(f.onset_s, config_.rate_hz) < next_tick) {
-    throw std::invalid_argument("onset_s: " + std::to_string(f.onset_s) + " s is before the next tick (t = " +
-                                std::to_string(static_cast<double>(next_tick) / config_.rate_hz) + " s)");
+    throw std::invalid_argument(
+        "onset_s: " + std::to_string(f.onset_s) + " s is before the next tick (t = " +
+        std::to_string(static_cast<double>(next_tick) / config_.rate_hz) + " s)");
   }
   config_.faults.push_back(f);
   const int index = static_cast<int>(config_.faults.size()) - 1;

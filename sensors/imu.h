@@ -41,6 +41,7 @@
 //   d2_i per sensor); noise draws n deviates per Sample() call when sigma > 0.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -48,8 +49,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "sensors/geometry.h"
 #include "sensors/random.h"
@@ -120,7 +119,7 @@ struct FaultSpec {
   SensorKind kind = SensorKind::Gyro;
   int sensor_index = 0;  ///< 0-based (sensor number in Eq. 18 minus 1)
   FaultType type = FaultType::Step;
-  double onset_s = 0.0;  ///< >= 0
+  double onset_s = 0.0;                                    ///< >= 0
   double end_s = std::numeric_limits<double>::infinity();  ///< > onset_s; inf = never
   /// Step: added output [U]. Ramp: drift rate [U/s], output += rate (t_k - onset_s).
   /// NoiseScale: factor k >= 0 on eps. ScaleFactor: added scale factor (> -1).
@@ -141,11 +140,11 @@ inline constexpr int kMaxTransitionsPerTick = 32;
 /// Default-constructed: the paper's configuration (dodecahedron axes for both
 /// types, case aligned with the body, 100 Hz, Table 1 errors, no faults).
 struct ImuConfig {
-  MatN3 gyro_axes = DodecahedronAxes();   ///< unit rows, case frame C
-  MatN3 accel_axes = DodecahedronAxes();  ///< unit rows, case frame C
-  Eigen::Matrix3d R_BC = Eigen::Matrix3d::Identity();  ///< C components -> B components
+  MatN3 gyro_axes = DodecahedronAxes();                    ///< unit rows, case frame C
+  MatN3 accel_axes = DodecahedronAxes();                   ///< unit rows, case frame C
+  Eigen::Matrix3d R_BC = Eigen::Matrix3d::Identity();      ///< C components -> B components
   Eigen::Vector3d position_B_m = Eigen::Vector3d::Zero();  ///< IMU location in B (lever arm)
-  double rate_hz = 100.0;  ///< sample rate = simulation tick rate
+  double rate_hz = 100.0;                                  ///< sample rate = simulation tick rate
   SensorErrorParams gyro = PaperTable1Gyro();
   SensorErrorParams accel = PaperTable1Accel();
   std::vector<FaultSpec> faults;
@@ -178,9 +177,9 @@ struct FaultTransition {
 
 struct ImuSample {
   int64_t tick = 0;
-  double t_s = 0.0;  ///< tick / rate_hz
-  VecN z_gyro;       ///< gyro outputs [rad/s]
-  VecN z_accel;      ///< accelerometer outputs [m/s^2]
+  double t_s = 0.0;               ///< tick / rate_hz
+  VecN z_gyro;                    ///< gyro outputs [rad/s]
+  VecN z_accel;                   ///< accelerometer outputs [m/s^2]
   uint32_t gyro_fault_mask = 0;   ///< bit i set: some fault active on gyro i
   uint32_t accel_fault_mask = 0;  ///< bit i set: some fault active on accel i
   /// Fault starts/ends on this tick (relative to the previous Sample() call):

@@ -10,11 +10,10 @@
 // e.g. DeriveSeed(seed, kind, stream). See imu.h for the stream layout.
 #pragma once
 
-#include <cstdint>
-#include <random>
-
 #include <boost/random/normal_distribution.hpp>
 #include <boost/random/uniform_01.hpp>
+#include <cstdint>
+#include <random>
 
 namespace rocketsim::sensors {
 

@@ -27,7 +27,8 @@ using rocketsim::scenarios::LoadScenarioFile;
 // flight and the peak resident memory of the process.
 void FlyEachIteration(benchmark::State& state, const rocketsim::flight::Scenario& s,
                       const std::string& tag) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("rocketsim_bench_" + tag)).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("rocketsim_bench_" + tag)).string();
   double sim_s = 0.0;
   long rhs = 0;
   for (auto _ : state) {
@@ -52,7 +53,13 @@ void BM_AscentNominalFlight(benchmark::State& state) {
   if (state.range(0) == 0) s.imu.reset();
   FlyEachIteration(state, s, "flight");
 }
-BENCHMARK(BM_AscentNominalFlight)->ArgName("imu")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_AscentNominalFlight)
+    ->ArgName("imu")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0)
+    ->UseRealTime();
 
 // Stage s's dry + propellant description as an 11-row mass table (every 10 % of its
 // propellant), as a data book would give it.
@@ -104,7 +111,13 @@ void BM_PaperFlight(benchmark::State& state) {
   s.fdi_csv = state.range(0) != 0;
   FlyEachIteration(state, s, "paper");
 }
-BENCHMARK(BM_PaperFlight)->ArgName("fdi_csv")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_PaperFlight)
+    ->ArgName("fdi_csv")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0)
+    ->UseRealTime();
 
 // The same without the per-tick FDI files, flown on truth (feedback: truth; navigation and
 // the onboard model still run): what the flight software on estimates costs on top.
@@ -118,8 +131,8 @@ BENCHMARK(BM_PaperFlightOnTruth)->Unit(benchmark::kMillisecond)->MinTime(3.0)->U
 // state.range(0): 0 = the shipped rigid rotational equation, 1 = vehicle.variable_mass_terms
 // full (inertia rate and jet damping of the burning stage added).
 void BM_RhsEvaluation(benchmark::State& state) {
-  const auto s = LoadScenarioFile(
-      "ascent_nominal", {std::string("vehicle.variable_mass_terms=") + (state.range(0) ? "full" : "rigid")});
+  const auto s = LoadScenarioFile("ascent_nominal", {std::string("vehicle.variable_mass_terms=") +
+                                                     (state.range(0) ? "full" : "rigid")});
   rocketsim::dynamics::TruthSimulation sim(s.truth);
   std::vector<rocketsim::dynamics::SimEvent> ev;
   for (int k = 1; k <= 6000; ++k) sim.Advance(0.01 * k, {}, &ev);  // to t = 60 s, uncontrolled

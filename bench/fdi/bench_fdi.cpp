@@ -25,8 +25,8 @@ Data MakeData() {
   t::Rng rng(1);
   const MatN3 H = t::Dodecahedron();
   const auto eg = t::DrawErrors(H, 0.05 * t::kDegPerHour, 5e-5 / 3, 15 * t::kArcsec / 3, rng);
-  const auto ea = t::DrawErrors(H, t::AccelErrors::bias, t::AccelErrors::sf, t::AccelErrors::ma,
-                                rng);
+  const auto ea =
+      t::DrawErrors(H, t::AccelErrors::bias, t::AccelErrors::sf, t::AccelErrors::ma, rng);
   Data d;
   for (int k = 0; k < kSamples; ++k) {
     d.zg.push_back(t::Measure(H, eg, t::ManoeuvreRate(1e-3 * k), 0.01 * t::kDegPerHour, rng));
@@ -58,7 +58,8 @@ void BM_FdiTickBothChannels(benchmark::State& state) {
     gyro.Update(d.zg[k % kSamples]);
     accel.Update(d.za[k % kSamples]);
   }
-  if (!rocketsim::support::CountsAllocations()) state.SkipWithError("the allocation counter is not live");
+  if (!rocketsim::support::CountsAllocations())
+    state.SkipWithError("the allocation counter is not live");
   const long a0 = rocketsim::support::AllocationCount();
   long ticks = 0;
   int k = 0;
@@ -84,7 +85,8 @@ void BM_FdiTickAccelChannel(benchmark::State& state) {
   const Data d = MakeData();
   Channel accel(Config(false));
   for (int k = 0; k < 1000; ++k) accel.Update(d.za[k % kSamples]);
-  if (!rocketsim::support::CountsAllocations()) state.SkipWithError("the allocation counter is not live");
+  if (!rocketsim::support::CountsAllocations())
+    state.SkipWithError("the allocation counter is not live");
   const long a0 = rocketsim::support::AllocationCount();
   long ticks = 0;
   int k = 0;
@@ -93,7 +95,8 @@ void BM_FdiTickAccelChannel(benchmark::State& state) {
     k = (k + 1) & (kSamples - 1);
     ++ticks;
   }
-  state.counters["allocs_per_tick"] = double(rocketsim::support::AllocationCount() - a0) / double(ticks);
+  state.counters["allocs_per_tick"] =
+      double(rocketsim::support::AllocationCount() - a0) / double(ticks);
 }
 BENCHMARK(BM_FdiTickAccelChannel)->Unit(benchmark::kNanosecond);
 

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "montecarlo/executor.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
+#include "montecarlo/executor.h"
 
 namespace {
 
@@ -35,12 +35,21 @@ void BM_FdiRatesCampaign(benchmark::State& state) {
         [&](long, const std::string& rows) { bytes += rows.size(); });
     runs += static_cast<long>(idx.size());
   }
-  state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
   state.counters["projected_1000_runs_s"] =
-      benchmark::Counter(static_cast<double>(runs) / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(runs) / 1000.0,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   benchmark::DoNotOptimize(bytes);
 }
-BENCHMARK(BM_FdiRatesCampaign)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+BENCHMARK(BM_FdiRatesCampaign)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->UseRealTime();
 
 double FlyRunsSeconds(const rocketsim::montecarlo::Campaign& c, const std::vector<long>& idx,
                       int jobs, std::size_t* bytes) {
@@ -66,7 +75,11 @@ void BM_FdiRatesSpeedup(benchmark::State& state) {
   state.counters["speedup"] = t1 / t2;
   benchmark::DoNotOptimize(bytes);
 }
-BENCHMARK(BM_FdiRatesSpeedup)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(5)->UseRealTime();
+BENCHMARK(BM_FdiRatesSpeedup)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -37,7 +37,8 @@ CsvColumns ReadCsv(const std::string& path) {
   std::size_t line_no = 1;
   // rocketsim's own files start with a "# rocketsim run_id=..." comment line.
   while (line.rfind('#', 0) == 0) {
-    if (!std::getline(in, line)) throw std::runtime_error(path + ": no header after the comment lines");
+    if (!std::getline(in, line))
+      throw std::runtime_error(path + ": no header after the comment lines");
     ++line_no;
   }
   const std::vector<std::string> names = Split(line);

@@ -2,11 +2,11 @@
 // coefficients converted to body axes, total-angle and alpha-beta forms of an axisymmetric
 // body, 3-D tables and their third argument, per-axis reference lengths, and which body rate
 // the damping derivatives act on (down to a whole truth simulation on a rotating Earth).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <optional>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "dynamics/aero.h"
 #include "dynamics/truth_simulation.h"
@@ -247,13 +247,13 @@ TEST(AeroWindAxes, TotalModeLiftLiesInTheTotalAnglePlane) {
   EXPECT_NEAR(F.norm(), 1000.0, 1e-9);
   EXPECT_NEAR(F.dot(air.v_air_B_m_s), 0.0, 1e-9);
   EXPECT_NEAR(F.dot(Vec3::UnitX().cross(n)), 0.0, 1e-9);  // no component out of the plane
-  EXPECT_LT(F.dot(n), 0.0);                                // against the cross-flow
+  EXPECT_LT(F.dot(n), 0.0);                               // against the cross-flow
 }
 
 // A 3-D coefficient on one Mach breakpoint: c(angle3, third) = c0 + c1 angle3 + c2 third +
 // c3 angle3 third is bilinear, so the table reproduces it exactly.
-Table3D Bilinear3D(const std::vector<double>& a_rad, const std::vector<double>& t_rad,
-                   double c0, double c1, double c2, double c3) {
+Table3D Bilinear3D(const std::vector<double>& a_rad, const std::vector<double>& t_rad, double c0,
+                   double c1, double c2, double c3) {
   std::vector<double> v;
   for (double a : a_rad)
     for (double t : t_rad) v.push_back(c0 + c1 * a + c2 * t + c3 * a * t);

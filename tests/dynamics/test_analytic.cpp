@@ -4,16 +4,16 @@
 //
 // Rotations: R_AB maps B components to A components (dynamics/math.h); q_IB / R_IB map body
 // to inertial.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "analytic_support.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
-#include "analytic_support.h"
 
 namespace rocketsim::dynamics {
 namespace {
@@ -148,15 +148,18 @@ TEST(DynamicsAnalytic, TorqueFreeAxisymmetricPrecession) {
     const double c = std::cos(lambda * t), s = std::sin(lambda * t);
     const Vec3 w_exact(w0.x(), w0.y() * c - w0.z() * s, w0.y() * s + w0.z() * c);
     max_w_err = std::max(max_w_err, (o.omega_IB_B - w_exact).norm());
-    max_T_drift = std::max(max_T_drift, std::fabs(0.5 * o.omega_IB_B.dot(J * o.omega_IB_B) / T0 - 1.0));
+    max_T_drift =
+        std::max(max_T_drift, std::fabs(0.5 * o.omega_IB_B.dot(J * o.omega_IB_B) / T0 - 1.0));
     max_H_drift = std::max(max_H_drift, (o.q_IB * (J * o.omega_IB_B) - H0).norm() / H0.norm());
     const double* y = sim.state() + StateLayout::kQuat;
     const double qn = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2] + y[3] * y[3]);
     max_qnorm_err = std::max(max_qnorm_err, std::fabs(qn - 1.0));
   }
   EXPECT_TRUE(events.empty());
-  std::printf("  torque-free, 100 s: |w - w_exact| %.2e rad/s, T drift %.2e, |H| drift %.2e, "
-              "| |q| - 1 | %.2e\n", max_w_err, max_T_drift, max_H_drift, max_qnorm_err);
+  std::printf(
+      "  torque-free, 100 s: |w - w_exact| %.2e rad/s, T drift %.2e, |H| drift %.2e, "
+      "| |q| - 1 | %.2e\n",
+      max_w_err, max_T_drift, max_H_drift, max_qnorm_err);
   // Integrator (rel_tol 1e-10, abs 1e-11 rad/s): the phase error of the transverse rotation
   // accumulates over 19 revolutions: observed 9.6e-9 rad/s of 0.36 rad/s (5.5e-7 at the
   // default tolerances). Bound 1e-7 rad/s; a wrong sign of the gyroscopic term (-lambda) misses
@@ -212,14 +215,17 @@ TEST(DynamicsAnalytic, KeplerOrbitPeriodApogeeAndInvariants) {
     sim.Advance(k <= n ? 10.0 * k : period, Command{}, &events);
     const Vec3 r = Load3(sim.state() + StateLayout::kPos);
     const Vec3 v = Load3(sim.state() + StateLayout::kVel);
-    max_E_drift = std::max(max_E_drift, std::fabs((0.5 * v.squaredNorm() - kGM / r.norm()) / E0 - 1.0));
+    max_E_drift =
+        std::max(max_E_drift, std::fabs((0.5 * v.squaredNorm() - kGM / r.norm()) / E0 - 1.0));
     max_h_drift = std::max(max_h_drift, (r.cross(v) - h0).norm() / h0.norm());
   }
   ASSERT_DOUBLE_EQ(sim.t(), period);
   const Vec3 r = Load3(sim.state() + StateLayout::kPos);
   const Vec3 v = Load3(sim.state() + StateLayout::kVel);
-  std::printf("  Kepler, one period (%.3f s): |dr| %.3e m, |dv| %.3e m/s, energy drift %.2e, "
-              "|h| drift %.2e\n", period, (r - r0).norm(), (v - v0).norm(), max_E_drift, max_h_drift);
+  std::printf(
+      "  Kepler, one period (%.3f s): |dr| %.3e m, |dv| %.3e m/s, energy drift %.2e, "
+      "|h| drift %.2e\n",
+      period, (r - r0).norm(), (v - v0).norm(), max_E_drift, max_h_drift);
   // Energy and angular momentum: conserved exactly by the equations; the drift is integrator
   // error: observed 3.6e-10 and 1.5e-10 relative (1.1e-6 and 5e-7 at the default tolerances:
   // over a 6500 s coast the defaults lose 44 m). Bound 3e-9 relative.
@@ -339,16 +345,19 @@ double Rk4Actuator(double x0, double c, double tau, double r, double s_end) {
 
 TEST(DynamicsAnalytic, RateLimitedLagMatchesNumericalIntegration) {
   const double tau = 0.05, r = 20.0 * kDegToRad;  // band r tau = 0.0175 rad
-  struct Case { double x0, c; };
-  const Case cases[] = {{0.0, 0.01},                 // inside the band: pure exponential
-                        {0.0, 5.0 * kDegToRad},      // ramp, then exponential
-                        {0.05, -0.08},               // downward ramp
-                        {0.02, 0.02},                // at the command
-                        {0.0, r * tau}};             // exactly at the band edge
+  struct Case {
+    double x0, c;
+  };
+  const Case cases[] = {{0.0, 0.01},             // inside the band: pure exponential
+                        {0.0, 5.0 * kDegToRad},  // ramp, then exponential
+                        {0.05, -0.08},           // downward ramp
+                        {0.02, 0.02},            // at the command
+                        {0.0, r * tau}};         // exactly at the band edge
   for (const Case& k : cases) {
     for (double s : {0.0, 0.01, 0.03, 0.1, 0.2, 0.5}) {
       EXPECT_NEAR(RateLimitedLagResponse(k.x0, k.c, tau, r, s), Rk4Actuator(k.x0, k.c, tau, r, s),
-                  1e-9) << "x0 " << k.x0 << " c " << k.c << " s " << s;
+                  1e-9)
+          << "x0 " << k.x0 << " c " << k.c << " s " << s;
     }
   }
   // Continuity at the end of the ramp (s1 = (|e0| - r tau) / r) in value and slope (the slope is
@@ -359,8 +368,9 @@ TEST(DynamicsAnalytic, RateLimitedLagMatchesNumericalIntegration) {
   const double before = RateLimitedLagResponse(x0, c, tau, r, s1 - eps);
   const double after = RateLimitedLagResponse(x0, c, tau, r, s1 + eps);
   EXPECT_NEAR(after - before, 2 * eps * r, 1e-14);
-  const double slope_after =
-      (RateLimitedLagResponse(x0, c, tau, r, s1 + 2e-6) - RateLimitedLagResponse(x0, c, tau, r, s1 + 1e-6)) / 1e-6;
+  const double slope_after = (RateLimitedLagResponse(x0, c, tau, r, s1 + 2e-6) -
+                              RateLimitedLagResponse(x0, c, tau, r, s1 + 1e-6)) /
+                             1e-6;
   EXPECT_NEAR(slope_after, r, 1e-4 * r);
   for (double s : {0.0, 0.02, 0.1}) {
     EXPECT_NEAR(RateLimitedLagResponse(0.0, r * tau * (1 + 1e-12), tau, r, s),
@@ -454,7 +464,9 @@ TEST(DynamicsAnalytic, LeverArmSpecificForceAtImu) {
   // m/s^4 -> 2e-6 m/s^2; integration error (rel 1e-12) / h ~ 1e-9. Bound 1e-4 m/s^2, vs
   // lever-arm terms of ~1 m/s^2 (a sign error in either term changes it by > 0.1 m/s^2).
   const double h = 1e-3, t = sim.t();
-  auto v_imu = [&](const ModelOutputs& x) { return Vec3(x.v_IB_I + x.q_IB * x.omega_IB_B.cross(r)); };
+  auto v_imu = [&](const ModelOutputs& x) {
+    return Vec3(x.v_IB_I + x.q_IB * x.omega_IB_B.cross(r));
+  };
   TruthSimulation fd(p);
   ModelOutputs om, op;
   for (int k = 1; k <= 49; ++k) fd.Advance(0.01 * k, kLeverCmd, &events);
@@ -517,10 +529,11 @@ TEST(DynamicsAnalytic, TakeIncrementsIntegrateImuSpecificForceAndRate) {
   // the integrator error of the quadrature states (rel_tol 1e-12: 1e-12 m/s, 1e-14 rad).
   const double bound_trap_f = 1.5 * T * hs * hs * f2 / 12.0 + 1e-11;
   const double bound_trap_w = 1.5 * T * hs * hs * w2 / 12.0 + 1e-13;
-  std::printf("  increments: |dv| %.3f m/s: |dv - trapz| %.2e (bound %.2e), |dv - simpson| %.2e;"
-              " |dtheta| %.2e rad: |dtheta - trapz| %.2e (bound %.2e), |dtheta - simpson| %.2e\n",
-              dv.norm(), (dv - trap_f).norm(), bound_trap_f, (dv - simp_f).norm(), dtheta.norm(),
-              (dtheta - trap_w).norm(), bound_trap_w, (dtheta - simp_w).norm());
+  std::printf(
+      "  increments: |dv| %.3f m/s: |dv - trapz| %.2e (bound %.2e), |dv - simpson| %.2e;"
+      " |dtheta| %.2e rad: |dtheta - trapz| %.2e (bound %.2e), |dtheta - simpson| %.2e\n",
+      dv.norm(), (dv - trap_f).norm(), bound_trap_f, (dv - simp_f).norm(), dtheta.norm(),
+      (dtheta - trap_w).norm(), bound_trap_w, (dtheta - simp_w).norm());
   ASSERT_GT(dv.norm(), 0.1);
   EXPECT_LT((dv - trap_f).norm(), bound_trap_f);
   EXPECT_LT((dtheta - trap_w).norm(), bound_trap_w);

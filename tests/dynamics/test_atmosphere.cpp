@@ -5,14 +5,14 @@
 // bases, otherwise 5; temperature to 3 decimals; density to 5 significant figures, 4 at 86 km).
 // Tolerance = half a unit of the last printed digit: the table was computed from the same defining
 // constants, so a correct implementation rounds to the printed value.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "dynamics/atmosphere.h"
 #include "nesc_csv.h"
@@ -32,23 +32,19 @@ double HalfUlpOfPrinted(double value, int printed_sig_digits) {
 
 struct Published {
   double h_geopotential_m;
-  double t_K;     // 3 decimals
-  double p_Pa;    // 7 significant figures
-  double rho;     // kg/m^3, 5 significant figures (4 at 84.852 km)
+  double t_K;   // 3 decimals
+  double p_Pa;  // 7 significant figures
+  double rho;   // kg/m^3, 5 significant figures (4 at 84.852 km)
   int rho_digits;
 };
 
 // Layer bases (geopotential), U.S. Standard Atmosphere 1976: T_b and P_b from Table 4 and the
 // text (P_b to 7 figures), rho from Table I at the same heights.
 const Published kLayerBases[] = {
-    {0.0, 288.150, 101325.0, 1.2250, 5},
-    {11000.0, 216.650, 22632.06, 0.36392, 5},
-    {20000.0, 216.650, 5474.889, 0.088035, 5},
-    {32000.0, 228.650, 868.0187, 0.013225, 5},
-    {47000.0, 270.650, 110.9063, 0.0014275, 5},
-    {51000.0, 270.650, 66.93887, 0.00086160, 5},
-    {71000.0, 214.650, 3.956420, 6.4211e-5, 5},
-    {84852.0, 186.946, 0.3733836, 6.958e-6, 4},
+    {0.0, 288.150, 101325.0, 1.2250, 5},        {11000.0, 216.650, 22632.06, 0.36392, 5},
+    {20000.0, 216.650, 5474.889, 0.088035, 5},  {32000.0, 228.650, 868.0187, 0.013225, 5},
+    {47000.0, 270.650, 110.9063, 0.0014275, 5}, {51000.0, 270.650, 66.93887, 0.00086160, 5},
+    {71000.0, 214.650, 3.956420, 6.4211e-5, 5}, {84852.0, 186.946, 0.3733836, 6.958e-6, 4},
 };
 
 TEST(EnvironmentAtmosphere, LayerBasesMatchPublished1976Table) {
@@ -178,7 +174,7 @@ constexpr double kPa_per_PsF = 47.88025898033584;
 constexpr double kK_per_R = 5.0 / 9.0;
 
 struct RelErr {
-  double t = 0, p = 0, rho = 0, a = 0;           // max |ref / ours - 1|
+  double t = 0, p = 0, rho = 0, a = 0;                     // max |ref / ours - 1|
   double p_min = std::numeric_limits<double>::infinity();  // min signed (ref / ours - 1) of P
 };
 

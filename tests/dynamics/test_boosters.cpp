@@ -1,18 +1,18 @@
 // Strap-on booster groups (parallel staging), checked against closed-form answers: the mass
 // properties of boosters placed around the core, and the vacuum rocket equation of a core
 // and its boosters burning together, the boosters dropped at burnout, the core burning on.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "analytic_support.h"
 #include "dynamics/dispersions.h"
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
-#include "analytic_support.h"
 
 namespace rocketsim::dynamics {
 namespace {
@@ -81,7 +81,8 @@ TEST(Boosters, TwoBoostersInThePitchPlaneAreNotAxisymmetric) {
   const double prop[2] = {0.0, 0.0};
   const bool attached[2] = {true, true};
   const MassProperties mp = ComputeMassProperties(v, prop, attached);
-  EXPECT_NEAR(mp.inertia_kg_m2(1, 1) - mp.inertia_kg_m2(2, 2), 2 * 2000.0 * 4.0 + 2 * (2e4 - 2.2e4), 1e-6);
+  EXPECT_NEAR(mp.inertia_kg_m2(1, 1) - mp.inertia_kg_m2(2, 2), 2 * 2000.0 * 4.0 + 2 * (2e4 - 2.2e4),
+              1e-6);
   // Without the boosters (separated) only the core is left, about its own CG.
   const bool core_only[2] = {false, true};
   const MassProperties c = ComputeMassProperties(v, prop, core_only);
@@ -163,8 +164,8 @@ TEST(Boosters, VacuumRocketEquationWithABoosterGroup) {
   ModelOutputs o;
   sim.Outputs(&o);
   EXPECT_NEAR(o.mass.mass_kg, c.core_dry, 1e-5);
-  const double m1 = m0 - (mdot_c + 2 * mdot_b) * t_b;       // at booster burnout
-  const double m2 = m1 - 2 * c.b_dry;                       // boosters dropped
+  const double m1 = m0 - (mdot_c + 2 * mdot_b) * t_b;  // at booster burnout
+  const double m2 = m1 - 2 * c.b_dry;                  // boosters dropped
   const double c1 = (c.core_F + 2 * c.b_F * std::cos(c.cant)) / (mdot_c + 2 * mdot_b);
   const double dv_exact = c1 * std::log(m0 / m1) + c.core_isp * kG0 * std::log(m2 / c.core_dry);
   const Vec3 dv = o.v_IB_I - v0;
@@ -212,12 +213,15 @@ TEST(Boosters, InertiaRateOfABurningGroupMatchesACentralDifference) {
   const double plus[2] = {prop[0] + h * rate[0], prop[1] + h * rate[1]};
   const double minus[2] = {prop[0] - h * rate[0], prop[1] - h * rate[1]};
   const Mat3 numeric = (ComputeMassProperties(v, plus, attached).inertia_kg_m2 -
-                        ComputeMassProperties(v, minus, attached).inertia_kg_m2) / (2 * h);
+                        ComputeMassProperties(v, minus, attached).inertia_kg_m2) /
+                       (2 * h);
   // The mass properties are quadratic-over-linear in the propellant: the central difference's
   // error is O(h^2) ~ 1e-7 of the rate; 1e-6 of the largest entry leaves margin, and a booster
   // element left unturned would be off by tens of percent.
   EXPECT_LT((analytic - numeric).norm(), 1e-6 * numeric.cwiseAbs().maxCoeff())
-      << "analytic\n" << analytic << "\nnumeric\n" << numeric;
+      << "analytic\n"
+      << analytic << "\nnumeric\n"
+      << numeric;
   EXPECT_GT(std::fabs(numeric(1, 2)), 1.0);  // the products do change: the test has teeth
 }
 

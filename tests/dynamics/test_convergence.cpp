@@ -21,21 +21,20 @@
 // 0.16 arcsec after 380 s) is far below what the IMU errors produce over the same flight
 // (0.01 deg/h gyro bias: 1.8e-5 rad; 50 ug accelerometer bias: 0.19 m/s).
 // Run time: ~5 s in Release (the 1000x run is 2.2 s of it).
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include "dynamics/math.h"
-#include "nesc_csv.h"
 #include "flight/runner.h"
+#include "nesc_csv.h"
 #include "scenarios/loader.h"
 
 namespace rocketsim::scenarios {
@@ -78,10 +77,9 @@ Flight Fly(double tighten) {
   EXPECT_DOUBLE_EQ(s.truth.integration.rel_tol, ip.rel_tol / tighten);
   EXPECT_DOUBLE_EQ(s.truth.integration.abs_tol_rate_rad_s, ip.abs_tol_rate_rad_s / tighten);
 
-
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-      ("rocketsim_convergence_" + std::to_string(::getpid()) + "_" +
-       std::to_string(static_cast<long>(tighten)));
+                                    ("rocketsim_convergence_" + std::to_string(::getpid()) + "_" +
+                                     std::to_string(static_cast<long>(tighten)));
   RunOptions opt;
   opt.out_dir = dir.string();
   const RunResult r = RunScenario(s, opt);
@@ -122,7 +120,8 @@ Diff Compare(const Flight& a, const Flight& b) {
   for (std::size_t i = 0; i < std::min(ea.size(), eb.size()); ++i) {
     EXPECT_EQ(ea[i].at("event"), eb[i].at("event")) << "event " << i;
     EXPECT_EQ(ea[i].at("detail"), eb[i].at("detail")) << "event " << i;
-    d.event = std::max(d.event, std::fabs(ea[i].at("t_s").get<double>() - eb[i].at("t_s").get<double>()));
+    d.event =
+        std::max(d.event, std::fabs(ea[i].at("t_s").get<double>() - eb[i].at("t_s").get<double>()));
   }
   return d;
 }
@@ -144,8 +143,10 @@ TEST(DynamicsConvergence, AscentNominalEndStateAndEventsConvergeWithTolerance) {
   const Diff d = Compare(f1, f10), e1 = Compare(f1, ref), e10 = Compare(f10, ref),
              e100 = Compare(f100, ref);
   auto print = [](const char* what, const Diff& x) {
-    std::printf("  %-18s |dp| %.3e m, |dv| %.3e m/s, attitude %.3e rad, mass %.3e kg, events "
-                "%.3e s\n", what, x.pos, x.vel, x.att, x.mass, x.event);
+    std::printf(
+        "  %-18s |dp| %.3e m, |dv| %.3e m/s, attitude %.3e rad, mass %.3e kg, events "
+        "%.3e s\n",
+        what, x.pos, x.vel, x.att, x.mass, x.event);
   };
   print("default vs 10x", d);
   print("default vs 1000x", e1);

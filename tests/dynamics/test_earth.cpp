@@ -2,12 +2,12 @@
 // Truth: WGS-84 defining values (a = 6378137 m, 1/f = 298.257223563, so b = 6356752.314245 m,
 // NIMA TR8350.2 Table 3.3), the ellipsoid normal from the gradient of x^2/a^2 + y^2/a^2 + z^2/b^2,
 // and finite differences. Tolerances: a few ulp of the quantity (positions ~1e-9 m at 6.4e6 m).
-#include <cmath>
-#include <numbers>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <GeographicLib/Geocentric.hpp>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <numbers>
 
 #include "dynamics/earth.h"
 
@@ -26,8 +26,7 @@ TEST(EnvironmentEarth, KnownPointsOnTheEllipsoid) {
   EXPECT_LT((e.GeodeticToEcef(0, kPi / 2, 0) - Eigen::Vector3d(0, kA, 0)).norm(), 1e-9);
   EXPECT_LT((e.GeodeticToEcef(0, kPi, 100.0) - Eigen::Vector3d(-kA - 100.0, 0, 0)).norm(), 1e-9);
   EXPECT_LT((e.GeodeticToEcef(kPi / 2, 0.7, 0) - Eigen::Vector3d(0, 0, kB)).norm(), 1e-6);
-  EXPECT_LT((e.GeodeticToEcef(-kPi / 2, 0, 10.0) - Eigen::Vector3d(0, 0, -kB - 10.0)).norm(),
-            1e-6);
+  EXPECT_LT((e.GeodeticToEcef(-kPi / 2, 0, 10.0) - Eigen::Vector3d(0, 0, -kB - 10.0)).norm(), 1e-6);
   // NESC case 01 start: lat 0, lon 0, h = 9144 m -> x = 2.09556463253e7 ft (reference CSV).
   EXPECT_NEAR(e.GeodeticToEcef(0, 0, 9144.0).x(), 2.09556463253e7 * 0.3048, 1e-4);
 }
@@ -115,9 +114,9 @@ TEST(EnvironmentEarth, PositionAndVelocityTransformsBetweenIAndE) {
   EXPECT_LT((v_I - e.omega_IE_I().cross(p_I)).norm(), 1e-10);
   EXPECT_LT(e.VelocityInertialToEcef(p_I, v_I, t).norm(), 1e-10);
   // |v_I| = omega * distance from the spin axis (465.1 m/s at the equator for h = 0).
-  EXPECT_NEAR(e.VelocityEcefToInertial(Eigen::Vector3d(kA, 0, 0), Eigen::Vector3d::Zero(), 0.0)
-                  .norm(),
-              kOmega * kA, 1e-9);
+  EXPECT_NEAR(
+      e.VelocityEcefToInertial(Eigen::Vector3d(kA, 0, 0), Eigen::Vector3d::Zero(), 0.0).norm(),
+      kOmega * kA, 1e-9);
   // A moving point: v_I equals the time derivative of p_I(t) = R_IE(t) (p0 + v_E t).
   const Eigen::Vector3d p0(6.0e6, 1.0e6, 2.0e6), v_E(100.0, -250.0, 30.0);
   const double dt = 1e-3;
@@ -126,9 +125,9 @@ TEST(EnvironmentEarth, PositionAndVelocityTransformsBetweenIAndE) {
                              (2 * dt);
   const Eigen::Vector3d v_I2 = e.VelocityEcefToInertial(p0 + v_E * t, v_E, t);
   EXPECT_LT((fd - v_I2).norm(), 1e-6);
-  EXPECT_LT((e.VelocityInertialToEcef(e.PositionEcefToInertial(p0 + v_E * t, t), v_I2, t) - v_E)
-                .norm(),
-            1e-10);
+  EXPECT_LT(
+      (e.VelocityInertialToEcef(e.PositionEcefToInertial(p0 + v_E * t, t), v_I2, t) - v_E).norm(),
+      1e-10);
 }
 
 TEST(EnvironmentEarth, SphereShape) {
@@ -138,8 +137,8 @@ TEST(EnvironmentEarth, SphereShape) {
   EXPECT_EQ(s.equatorial_radius_m(), 6371008.8);
   EXPECT_EQ(s.flattening(), 0.0);
   const double lat = 0.6, lon = 2.0, h = 1000.0, r = 6371008.8 + h;
-  const Eigen::Vector3d expected(r * std::cos(lat) * std::cos(lon), r * std::cos(lat) * std::sin(lon),
-                                 r * std::sin(lat));
+  const Eigen::Vector3d expected(r * std::cos(lat) * std::cos(lon),
+                                 r * std::cos(lat) * std::sin(lon), r * std::sin(lat));
   EXPECT_LT((s.GeodeticToEcef(lat, lon, h) - expected).norm(), 1e-8);
   const Geodetic g = s.EcefToGeodetic(expected);
   EXPECT_NEAR(g.lat_rad, lat, 1e-14);

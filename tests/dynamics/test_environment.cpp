@@ -1,12 +1,12 @@
 // Tables and wind. Expected values are hand-derived: linear and bilinear interpolation reproduce
 // linear / bilinear functions exactly, so tolerances are a few ulp.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "dynamics/table.h"
 #include "dynamics/wind.h"
@@ -73,28 +73,54 @@ TEST(EnvironmentTable, Table1DVector3InterpolatesEachComponent) {
 }
 
 TEST(EnvironmentTable, Table1DValidationMessages) {
-  ExpectInvalid([] { Table1D({0, 1, 2}, {0, 1}); },
-                "Table1D: x and y sizes differ: x has 3 entries, y has 2");
-  ExpectInvalid([] { Table1D({}, {}); }, "Table1D: at least 1 breakpoint required: x is empty");
-  ExpectInvalid([] { Table1D({0, 1, 2, 2}, {0, 0, 0, 0}); },
-                "Table1D: breakpoints must be strictly increasing: x[3] = 2 <= x[2] = 2");
-  ExpectInvalid([] { Table1D({0, 1, 0.5}, {0, 0, 0}); },
-                "Table1D: breakpoints must be strictly increasing: x[2] = 0.5 <= x[1] = 1");
-  ExpectInvalid([] { Table1D({0, kNan}, {0, 0}); },
-                "Table1D: breakpoints must be finite: x[1] = nan");
-  ExpectInvalid([] { Table1D({-kInf, 0}, {0, 0}); },
-                "Table1D: breakpoints must be finite: x[0] = -inf");
-  ExpectInvalid([] { Table1D({0, 1, 2}, {0, 1, kInf}); },
-                "Table1D: values must be finite: y[2] = inf");
   ExpectInvalid(
-      [] { Table1DVector3({0, 1}, {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kNan)}); },
+      [] {
+        Table1D({0, 1, 2}, {0, 1});
+      },
+      "Table1D: x and y sizes differ: x has 3 entries, y has 2");
+  ExpectInvalid([] { Table1D({}, {}); }, "Table1D: at least 1 breakpoint required: x is empty");
+  ExpectInvalid(
+      [] {
+        Table1D({0, 1, 2, 2}, {0, 0, 0, 0});
+      },
+      "Table1D: breakpoints must be strictly increasing: x[3] = 2 <= x[2] = 2");
+  ExpectInvalid(
+      [] {
+        Table1D({0, 1, 0.5}, {0, 0, 0});
+      },
+      "Table1D: breakpoints must be strictly increasing: x[2] = 0.5 <= x[1] = 1");
+  ExpectInvalid(
+      [] {
+        Table1D({0, kNan}, {0, 0});
+      },
+      "Table1D: breakpoints must be finite: x[1] = nan");
+  ExpectInvalid(
+      [] {
+        Table1D({-kInf, 0}, {0, 0});
+      },
+      "Table1D: breakpoints must be finite: x[0] = -inf");
+  ExpectInvalid(
+      [] {
+        Table1D({0, 1, 2}, {0, 1, kInf});
+      },
+      "Table1D: values must be finite: y[2] = inf");
+  ExpectInvalid(
+      [] {
+        Table1DVector3({0, 1}, {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kNan)});
+      },
       "Table1D: values must be finite: y[1][2] = nan");
-  ExpectInvalid([] { Table1D({0, 0.1, 0.1}, {0, 0, 0}, "thrust_N"); },
-                "thrust_N: breakpoints must be strictly increasing: x[2] = 0.1 <= x[1] = 0.1");
+  ExpectInvalid(
+      [] {
+        Table1D({0, 0.1, 0.1}, {0, 0, 0}, "thrust_N");
+      },
+      "thrust_N: breakpoints must be strictly increasing: x[2] = 0.1 <= x[1] = 0.1");
   // Values that differ beyond 15 digits are printed with 17 so the message is not "1 <= 1".
-  ExpectInvalid([] { Table1D({1.0000000000000002, 1.0}, {0, 0}); },
-                "Table1D: breakpoints must be strictly increasing: x[1] = 1 <= x[0] = "
-                "1.0000000000000002");
+  ExpectInvalid(
+      [] {
+        Table1D({1.0000000000000002, 1.0}, {0, 0});
+      },
+      "Table1D: breakpoints must be strictly increasing: x[1] = 1 <= x[0] = "
+      "1.0000000000000002");
 }
 
 // z = 1 + 2x + 3y + 4xy is bilinear, so bilinear interpolation on any grid reproduces it exactly.
@@ -140,25 +166,49 @@ TEST(EnvironmentTable, Table2DSingleBreakpointAxisIsConstantAlongIt) {
 
 TEST(EnvironmentTable, Table2DValidationMessages) {
   const Eigen::MatrixXd z22 = Eigen::MatrixXd::Zero(2, 2);
-  ExpectInvalid([&] { Table2D({0, 1, 2}, {0, 1}, z22); },
-                "Table2D: z must have one row per x breakpoint: z has 2 rows, x has 3 entries");
-  ExpectInvalid([&] { Table2D({0, 1}, {0, 1, 2}, z22); },
-                "Table2D: z must have one column per y breakpoint: z has 2 columns, y has 3 "
-                "entries");
-  ExpectInvalid([&] { Table2D({}, {0, 1}, Eigen::MatrixXd(0, 2)); },
-                "Table2D: at least 1 breakpoint required: x is empty");
-  ExpectInvalid([&] { Table2D({0, 1}, {}, Eigen::MatrixXd(2, 0)); },
-                "Table2D: at least 1 breakpoint required: y is empty");
-  ExpectInvalid([&] { Table2D({1, 0}, {0, 1}, z22); },
-                "Table2D: breakpoints must be strictly increasing: x[1] = 0 <= x[0] = 1");
-  ExpectInvalid([&] { Table2D({0, 1}, {3, 3}, z22); },
-                "Table2D: breakpoints must be strictly increasing: y[1] = 3 <= y[0] = 3");
-  ExpectInvalid([&] { Table2D({0, kInf}, {0, 1}, z22); },
-                "Table2D: breakpoints must be finite: x[1] = inf");
+  ExpectInvalid(
+      [&] {
+        Table2D({0, 1, 2}, {0, 1}, z22);
+      },
+      "Table2D: z must have one row per x breakpoint: z has 2 rows, x has 3 entries");
+  ExpectInvalid(
+      [&] {
+        Table2D({0, 1}, {0, 1, 2}, z22);
+      },
+      "Table2D: z must have one column per y breakpoint: z has 2 columns, y has 3 "
+      "entries");
+  ExpectInvalid(
+      [&] {
+        Table2D({}, {0, 1}, Eigen::MatrixXd(0, 2));
+      },
+      "Table2D: at least 1 breakpoint required: x is empty");
+  ExpectInvalid(
+      [&] {
+        Table2D({0, 1}, {}, Eigen::MatrixXd(2, 0));
+      },
+      "Table2D: at least 1 breakpoint required: y is empty");
+  ExpectInvalid(
+      [&] {
+        Table2D({1, 0}, {0, 1}, z22);
+      },
+      "Table2D: breakpoints must be strictly increasing: x[1] = 0 <= x[0] = 1");
+  ExpectInvalid(
+      [&] {
+        Table2D({0, 1}, {3, 3}, z22);
+      },
+      "Table2D: breakpoints must be strictly increasing: y[1] = 3 <= y[0] = 3");
+  ExpectInvalid(
+      [&] {
+        Table2D({0, kInf}, {0, 1}, z22);
+      },
+      "Table2D: breakpoints must be finite: x[1] = inf");
   Eigen::MatrixXd bad = z22;
   bad(1, 0) = kNan;
-  ExpectInvalid([&] { Table2D({0, 1}, {0, 1}, bad, "cd_mach_alpha"); },
-                "cd_mach_alpha: values must be finite: z(1, 0) = nan");
+  ExpectInvalid(
+      [&] {
+        Table2D({0, 1}, {0, 1}, bad, "cd_mach_alpha");
+      },
+      "cd_mach_alpha: values must be finite: z(1, 0) = nan");
 }
 
 TEST(EnvironmentWind, NoneIsStillAir) {

@@ -1,12 +1,12 @@
 // Gravitation models against the NESC case-01 data, WGS-84 published values and derived bounds.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "dynamics/earth.h"
 #include "dynamics/gravity.h"
@@ -125,13 +125,15 @@ TEST(EnvironmentGravity, NormalGravityMinusJ2IsTheHigherZonalTerms) {
   for (const Eigen::Vector3d& p : SamplePoints()) {
     const double r = p.norm(), g0 = kGM / (r * r), q = kA / r;
     const Eigen::Vector3d diff = ng.GravitationEcef(p) - j2.GravitationEcef(p);
-    const double bound = g0 * (5 * std::fabs(kJ4) * std::pow(q, 4) +
-                               7 * std::fabs(kJ6) * std::pow(q, 6) + 9 * std::fabs(kJ8) + 3 * 1.3e-12);
+    const double bound =
+        g0 * (5 * std::fabs(kJ4) * std::pow(q, 4) + 7 * std::fabs(kJ6) * std::pow(q, 6) +
+              9 * std::fabs(kJ8) + 3 * 1.3e-12);
     EXPECT_LE(diff.norm(), bound);
     EXPECT_LT(bound, 1.2e-4);
     if (r < kA + 10.0) max_diff_surface = std::max(max_diff_surface, diff.norm());
     const Eigen::Vector3d j46 =
-        CentralGradient([](const Eigen::Vector3d& x) { return ZonalPotential(x, 4, kJ4); }, p, 1.0) +
+        CentralGradient([](const Eigen::Vector3d& x) { return ZonalPotential(x, 4, kJ4); }, p,
+                        1.0) +
         CentralGradient([](const Eigen::Vector3d& x) { return ZonalPotential(x, 6, kJ6); }, p, 1.0);
     EXPECT_LT((diff - j46).norm(), 2e-9) << p.transpose();
   }
@@ -145,7 +147,8 @@ TEST(EnvironmentGravity, NormalGravityReproducesWgs84SurfaceGravity) {
   // gamma_p = 9.8321849378 m/s^2 (gravitation + centrifugal, printed to 1e-10).
   const Gravity ng = MakeGravity(GravityParams::Model::NormalGravity);
   auto total = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(ng.GravitationEcef(p) + kOmega * kOmega * Eigen::Vector3d(p.x(), p.y(), 0));
+    return Eigen::Vector3d(ng.GravitationEcef(p) +
+                           kOmega * kOmega * Eigen::Vector3d(p.x(), p.y(), 0));
   };
   EXPECT_NEAR(total({kA, 0, 0}).norm(), 9.7803253359, 1e-9);
   EXPECT_NEAR(total({0, 0, 6356752.314245}).norm(), 9.8321849378, 1e-9);
@@ -193,8 +196,8 @@ TEST(EnvironmentGravity, J2MatchesNescLocalGravityAlongCase01) {
     const auto& g = csv.Col("localGravity_ft_s2");
     double max_rel = 0.0;
     for (std::size_t i = 0; i < csv.rows; ++i) {
-      const Eigen::Vector3d p = e.GeodeticToEcef(lat[i] * kPi / 180, lon[i] * kPi / 180,
-                                                 alt[i] * 0.3048);
+      const Eigen::Vector3d p =
+          e.GeodeticToEcef(lat[i] * kPi / 180, lon[i] * kPi / 180, alt[i] * 0.3048);
       max_rel = std::max(max_rel, std::fabs(g[i] * 0.3048 / j2.GravitationEcef(p).norm() - 1.0));
     }
     std::printf("  %s: max rel err |g| %.2e\n", file, max_rel);

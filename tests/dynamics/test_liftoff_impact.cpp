@@ -11,11 +11,11 @@
 // the 495 pads of the grid below (depending on the last bits of the coordinates) impact at
 // lift-off (e.g. lat 2.9, lon -53.5, near Kourou;
 // the "initial.lat_deg=2.9" / "initial.lon_deg=-53.5" overrides of ascent_nominal reproduce it).
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "scenarios/loader.h"
 
@@ -39,8 +39,8 @@ TEST(DynamicsEvents, NoSpuriousImpactAtLiftOffFromAPadAtGroundAltitude) {
       ++pads;
       if (sim.terminated()) {
         ++impacts;
-        ADD_FAILURE() << "impact at lift-off, pad lat " << lat << " lon " << lon << ", t = "
-                      << sim.t() << " s";
+        ADD_FAILURE() << "impact at lift-off, pad lat " << lat << " lon " << lon
+                      << ", t = " << sim.t() << " s";
       }
     }
   }

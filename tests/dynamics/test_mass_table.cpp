@@ -2,18 +2,18 @@
 // (docs/vehicle_data.md). The expected values are independent of the code under test:
 // closed-form mass properties worked by hand, central finite differences, and the
 // angular-momentum balance of a body-fixed control volume integrated by quadrature.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "analytic_support.h"
 #include "dynamics/dispersions.h"
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
 #include "dynamics/vehicle.h"
-#include "analytic_support.h"
 
 namespace rocketsim::dynamics {
 namespace {
@@ -128,10 +128,10 @@ VehicleParams TwoStageVehicle() {
   J1 << 1600, -30, 10, -30, 7000, -20, 10, -20, 7300;
   J2 << 1000, -20, 8, -20, 4500, -12, 8, -12, 4700;
   J3 << 400, -10, 4, -10, 2500, -6, 4, -6, 2600;
-  StageParams s1 = TableStage({5000, 3800, 2200, 1000},
-                              {Vec3(3.0, 0.02, -0.01), Vec3(2.8, 0.03, -0.01), Vec3(2.4, 0.02, 0.0),
-                               Vec3(2.0, 0.01, 0.01)},
-                              {J0, J1, J2, J3});
+  StageParams s1 = TableStage(
+      {5000, 3800, 2200, 1000},
+      {Vec3(3.0, 0.02, -0.01), Vec3(2.8, 0.03, -0.01), Vec3(2.4, 0.02, 0.0), Vec3(2.0, 0.01, 0.01)},
+      {J0, J1, J2, J3});
   StageParams s2 = HandStage();
   s2.dry.cg_m = Vec3(8, 0.1, 0.05);
   s2.propellant_cg_full_m = Vec3(9, 0.05, 0);
@@ -158,9 +158,10 @@ TEST(MassTable, InertiaRateMatchesCentralDifferenceOfTheMassProperties) {
     const double plus[2] = {prop[0] + h * r[0], prop[1] + h * r[1]};
     const double minus[2] = {prop[0] - h * r[0], prop[1] - h * r[1]};
     const Mat3 fd = (ComputeMassProperties(v, plus, both).inertia_kg_m2 -
-                     ComputeMassProperties(v, minus, both).inertia_kg_m2) / (2.0 * h);
-    std::printf("  J_dot rates (%g, %g): |analytic| %.4e, |analytic - central difference| %.2e\n", r[0],
-                r[1], analytic.norm(), (analytic - fd).norm());
+                     ComputeMassProperties(v, minus, both).inertia_kg_m2) /
+                    (2.0 * h);
+    std::printf("  J_dot rates (%g, %g): |analytic| %.4e, |analytic - central difference| %.2e\n",
+                r[0], r[1], analytic.norm(), (analytic - fd).norm());
     ASSERT_GT(analytic.norm(), 1.0);
     EXPECT_LT((analytic - fd).norm(), 1e-6 * analytic.norm()) << analytic << "\n" << fd;
   }
@@ -168,7 +169,8 @@ TEST(MassTable, InertiaRateMatchesCentralDifferenceOfTheMassProperties) {
   for (std::size_t i = 0; i < 2; ++i) {
     MassElement d;
     StageMass(v.stages[i], prop[i], &d);
-    const MassElement ep = StageMass(v.stages[i], prop[i] + h), em = StageMass(v.stages[i], prop[i] - h);
+    const MassElement ep = StageMass(v.stages[i], prop[i] + h),
+                      em = StageMass(v.stages[i], prop[i] - h);
     EXPECT_NEAR(d.mass_kg, (ep.mass_kg - em.mass_kg) / (2 * h), 1e-9);
     EXPECT_LT((d.cg_m - (ep.cg_m - em.cg_m) / (2 * h)).norm(), 1e-9);
     EXPECT_LT((d.inertia_kg_m2 - (ep.inertia_kg_m2 - em.inertia_kg_m2) / (2 * h)).norm(),
@@ -205,7 +207,8 @@ void ExpectSameFlight(VehicleParams::RotationalTerms terms) {
   s.engine->nozzle_exit_m = Vec3(-0.5, 0, 0);
   a.vehicle.stages = {s};
   TruthParams b = a;
-  StageParams t = TableStage({5000, 3000, 1000}, {Vec3(3, 0, 0), Vec3(3, 0, 0), Vec3(3, 0, 0)}, {J, J, J});
+  StageParams t =
+      TableStage({5000, 3000, 1000}, {Vec3(3, 0, 0), Vec3(3, 0, 0), Vec3(3, 0, 0)}, {J, J, J});
   t.engine = s.engine;
   b.vehicle.stages = {t};
   TruthSimulation sa(a), sb(b);
@@ -226,7 +229,8 @@ void ExpectSameFlight(VehicleParams::RotationalTerms terms) {
       worst = std::max(worst, std::fabs(ya[i] - yb[i]) / std::max(std::fabs(ya[i]), 1.0));
     }
     largest_rate = std::max(largest_rate, Vec3(ya[StateLayout::kTheta], ya[StateLayout::kTheta + 1],
-                                               ya[StateLayout::kTheta + 2]).norm());
+                                               ya[StateLayout::kTheta + 2])
+                                              .norm());
   }
   auto burnout = [](const std::vector<SimEvent>& ev) {
     for (const SimEvent& e : ev) {
@@ -234,8 +238,10 @@ void ExpectSameFlight(VehicleParams::RotationalTerms terms) {
     }
     return -1.0;
   };
-  std::printf("  constant table vs rigid body (%s): worst relative RHS difference %.2e (rates up to %.2f rad/s)\n",
-              terms == VehicleParams::RotationalTerms::Full ? "full" : "rigid", worst, largest_rate);
+  std::printf(
+      "  constant table vs rigid body (%s): worst relative RHS difference %.2e (rates up to %.2f "
+      "rad/s)\n",
+      terms == VehicleParams::RotationalTerms::Full ? "full" : "rigid", worst, largest_rate);
   ASSERT_NEAR(burnout(ea), 4000.0 / (4e5 / (300.0 * kG0)), 1e-6);
   EXPECT_NEAR(burnout(ea), burnout(eb), 1e-9);
   ASSERT_GT(largest_rate, 0.3);
@@ -277,8 +283,8 @@ TEST(MassTable, DryMassScaleAndCgOffsetDisperseATableAsTheDryAndPropellantStage)
 // thrust along x through the gimbal point (0, 0, 0): no external moment. The inertia shrinks
 // strongly (Ixx 2000 -> 400).
 StageParams BurningTable(const Mat3& J0, const Mat3& J1, const Mat3& J2) {
-  StageParams s = TableStage({5000, 3000, 1000}, {Vec3(3.0, 0, 0), Vec3(2.6, 0, 0), Vec3(2.0, 0, 0)},
-                             {J0, J1, J2});
+  StageParams s = TableStage({5000, 3000, 1000},
+                             {Vec3(3.0, 0, 0), Vec3(2.6, 0, 0), Vec3(2.0, 0, 0)}, {J0, J1, J2});
   s.engine = Engine(1e5 * 3.0, 311.9);  // 300 kN: mdot = 98.08 kg/s
   return s;
 }
@@ -291,7 +297,8 @@ TEST(VariableMass, PureRollSpinConservesIxxTimesRollRate) {
     TruthParams p = FreeSpace();
     p.initial.omega_IB_B_rad_s = Vec3(2.0, 0, 0);
     p.vehicle.variable_mass_terms = terms;
-    p.vehicle.stages = {BurningTable(Diag(2000, 9000, 9000), Diag(1200, 6000, 6000), Diag(400, 2500, 2500))};
+    p.vehicle.stages = {
+        BurningTable(Diag(2000, 9000, 9000), Diag(1200, 6000, 6000), Diag(400, 2500, 2500))};
     Tighten100(&p);
     TruthSimulation sim(p);
     std::vector<SimEvent> events;
@@ -306,7 +313,8 @@ TEST(VariableMass, PureRollSpinConservesIxxTimesRollRate) {
     }
     const double ixx_end = o.mass.inertia_kg_m2(0, 0);
     std::printf("  roll spin (%s): Ixx %.1f -> %.1f, worst |Ixx p / (Ixx p)_0 - 1| %.2e\n",
-                terms == VehicleParams::RotationalTerms::Full ? "full" : "rigid", 2000.0, ixx_end, worst);
+                terms == VehicleParams::RotationalTerms::Full ? "full" : "rigid", 2000.0, ixx_end,
+                worst);
     EXPECT_LT(o.omega_IB_B.tail<2>().norm(), 1e-12);
     if (terms == VehicleParams::RotationalTerms::Full) {
       // Integrator error (rel_tol 1e-10) on a rate growing fourfold: bound 1e-8.
@@ -370,8 +378,9 @@ TEST(VariableMass, TumblingAngularMomentumBalanceWithJetDamping) {
   double jet_full = 0.0, jet_rigid = 0.0;
   const double full = TumblingBalanceError(VehicleParams::RotationalTerms::Full, &jet_full);
   const double rigid = TumblingBalanceError(VehicleParams::RotationalTerms::Rigid, &jet_rigid);
-  std::printf("  tumbling, 40 s burn: jet-damping impulse %.3f |H0|; balance error full %.2e, rigid %.2e\n",
-              jet_full, full, rigid);
+  std::printf(
+      "  tumbling, 40 s burn: jet-damping impulse %.3f |H0|; balance error full %.2e, rigid %.2e\n",
+      jet_full, full, rigid);
   // The jet damping is a large part of the balance (what is being checked).
   ASSERT_GT(jet_full, 0.1);
   // Integrator (rel_tol 1e-10) and quadrature errors: bound 1e-7 of |H0|.

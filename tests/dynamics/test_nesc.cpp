@@ -23,6 +23,8 @@
 //     pressure and density, test_atmosphere.cpp), so their drag, altitude and air data differ;
 //   - sims 01/02 |g| (rounded set-up constants), sim_06 true airspeed (its knot conversion).
 // Each bound is far below the effect it checks (noted per line), so wrong physics fails.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -32,8 +34,6 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "dynamics/truth_simulation.h"
 #include "nesc_csv.h"
 #include "scenarios/loader.h"
@@ -41,19 +41,19 @@
 namespace rocketsim::dynamics {
 namespace {
 
-constexpr double kFt = 0.3048;                       // m per ft
-constexpr double kSlugFt3 = 515.3788183931961;       // kg/m^3 per slug/ft^3
-constexpr double kPsf = 47.88025898033584;           // Pa per lbf/ft^2
-constexpr double kRankine = 5.0 / 9.0;               // K per degR
-constexpr double kKnot = 1852.0 / 3600.0;            // m/s per nmi/h
-constexpr double kDt = 0.01;                         // our output grid [s]
-constexpr int kSteps = 3000;                         // 30 s
+constexpr double kFt = 0.3048;                  // m per ft
+constexpr double kSlugFt3 = 515.3788183931961;  // kg/m^3 per slug/ft^3
+constexpr double kPsf = 47.88025898033584;      // Pa per lbf/ft^2
+constexpr double kRankine = 5.0 / 9.0;          // K per degR
+constexpr double kKnot = 1852.0 / 3600.0;       // m/s per nmi/h
+constexpr double kDt = 0.01;                    // our output grid [s]
+constexpr int kSteps = 3000;                    // 30 s
 
 enum class Wrap { None, Deg180 };
 
 struct Column {
-  std::string ref;   // reference column name (English units)
-  double factor;     // SI = English x factor
+  std::string ref;                                  // reference column name (English units)
+  double factor;                                    // SI = English x factor
   std::function<double(const ModelOutputs&)> ours;  // our SI value
   Wrap wrap = Wrap::None;
 };
@@ -63,10 +63,13 @@ Vec3 Deg(const Vec3& v) { return v * kRadToDeg; }
 std::vector<Column> AllColumns() {
   std::vector<Column> c;
   auto add = [&c](std::string ref, double f, std::function<double(const ModelOutputs&)> g,
-                  Wrap w = Wrap::None) { c.push_back({std::move(ref), f, std::move(g), w}); };
+                  Wrap w = Wrap::None) {
+    c.push_back({std::move(ref), f, std::move(g), w});
+  };
   add("altitudeMsl_ft", kFt, [](const ModelOutputs& o) { return o.geodetic.alt_m; });
   add("latitude_deg", 1.0, [](const ModelOutputs& o) { return o.geodetic.lat_rad * kRadToDeg; });
-  add("longitude_deg", 1.0, [](const ModelOutputs& o) { return o.geodetic.lon_rad * kRadToDeg; },
+  add(
+      "longitude_deg", 1.0, [](const ModelOutputs& o) { return o.geodetic.lon_rad * kRadToDeg; },
       Wrap::Deg180);
   const char* xyz[3] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
@@ -80,11 +83,13 @@ std::vector<Column> AllColumns() {
         [i](const ModelOutputs& o) { return o.v_IB_I[i]; });
   }
   add("localGravity_ft_s2", kFt, [](const ModelOutputs& o) { return o.gravity_I.norm(); });
-  add("eulerAngle_deg_Yaw", 1.0, [](const ModelOutputs& o) { return o.euler.yaw_rad * kRadToDeg; },
+  add(
+      "eulerAngle_deg_Yaw", 1.0, [](const ModelOutputs& o) { return o.euler.yaw_rad * kRadToDeg; },
       Wrap::Deg180);
   add("eulerAngle_deg_Pitch", 1.0,
       [](const ModelOutputs& o) { return o.euler.pitch_rad * kRadToDeg; });
-  add("eulerAngle_deg_Roll", 1.0,
+  add(
+      "eulerAngle_deg_Roll", 1.0,
       [](const ModelOutputs& o) { return o.euler.roll_rad * kRadToDeg; }, Wrap::Deg180);
   const char* pqr[3] = {"Roll", "Pitch", "Yaw"};
   for (int i = 0; i < 3; ++i) {
@@ -101,10 +106,14 @@ std::vector<Column> AirDataColumns() {
   auto add = [&c](std::string ref, double f, std::function<double(const ModelOutputs&)> g) {
     c.push_back({std::move(ref), f, std::move(g), Wrap::None});
   };
-  add("airDensity_slug_ft3", kSlugFt3, [](const ModelOutputs& o) { return o.atmosphere.density_kg_m3; });
-  add("speedOfSound_ft_s", kFt, [](const ModelOutputs& o) { return o.atmosphere.speed_of_sound_m_s; });
-  add("ambientPressure_lbf_ft2", kPsf, [](const ModelOutputs& o) { return o.atmosphere.pressure_Pa; });
-  add("ambientTemperature_dgR", kRankine, [](const ModelOutputs& o) { return o.atmosphere.temperature_K; });
+  add("airDensity_slug_ft3", kSlugFt3,
+      [](const ModelOutputs& o) { return o.atmosphere.density_kg_m3; });
+  add("speedOfSound_ft_s", kFt,
+      [](const ModelOutputs& o) { return o.atmosphere.speed_of_sound_m_s; });
+  add("ambientPressure_lbf_ft2", kPsf,
+      [](const ModelOutputs& o) { return o.atmosphere.pressure_Pa; });
+  add("ambientTemperature_dgR", kRankine,
+      [](const ModelOutputs& o) { return o.atmosphere.temperature_K; });
   add("mach", 1.0, [](const ModelOutputs& o) { return o.air.mach; });
   add("dynamicPressure_lbf_ft2", kPsf, [](const ModelOutputs& o) { return o.air.qbar_Pa; });
   add("trueAirspeed_nmi_h", kKnot, [](const ModelOutputs& o) { return o.air.airspeed_m_s; });
@@ -185,24 +194,35 @@ TolTable CaseTolerances(const std::string& c) {
       // NED velocity: north 0 in all sims (spread 1.4e-13 m/s): 1e-9. East: spread 2.1e-4 m/s
       // (sim_02; 9e-8 w/o), bound 6e-4 (3x), the Coriolis east velocity is ~0.6 m/s. Down:
       // spread 4.5e-5 m/s (sim_01 vs sim_02), bound 1.5e-4 (3x) of 292.7 m/s.
-      {"feVelocity_ft_s_X", 1e-9}, {"feVelocity_ft_s_Y", 6e-4}, {"feVelocity_ft_s_Z", 1.5e-4},
+      {"feVelocity_ft_s_X", 1e-9},
+      {"feVelocity_ft_s_Y", 6e-4},
+      {"feVelocity_ft_s_Z", 1.5e-4},
       // ECEF position (sims 01, 03, 05, 06): spread 4.6e-4 m in X (sim_01), 1.1e-3 m in Y
       // (sim_03 vs the rest); bound 3e-3 m (~3x the worst). Z is 0 (2.7e-13 m spread).
-      {"gePosition_ft_X", 3e-3}, {"gePosition_ft_Y", 3e-3}, {"gePosition_ft_Z", 1e-6},
+      {"gePosition_ft_X", 3e-3},
+      {"gePosition_ft_Y", 3e-3},
+      {"gePosition_ft_Z", 1e-6},
       // ECI position and velocity (sims 04-06 only): spread 1.6e-5 m and 3e-9 m/s, i.e. the
       // printed resolution (12 digits of 2.1e7 ft = 3e-5 m, of 1528 ft/s = 3e-9 m/s). Bounds
       // 1e-4 m and 1e-8 m/s (~3x); the Earth-rotation term of the ECI velocity (465.8 m/s)
       // and its change are many orders larger.
-      {"eiPosition_ft_X", 1e-4}, {"eiPosition_ft_Y", 1e-4}, {"eiPosition_ft_Z", 1e-6},
-      {"eiVelocity_ft_s_X", 1e-8}, {"eiVelocity_ft_s_Y", 1e-8}, {"eiVelocity_ft_s_Z", 1e-9},
+      {"eiPosition_ft_X", 1e-4},
+      {"eiPosition_ft_Y", 1e-4},
+      {"eiPosition_ft_Z", 1e-6},
+      {"eiVelocity_ft_s_X", 1e-8},
+      {"eiVelocity_ft_s_Y", 1e-8},
+      {"eiVelocity_ft_s_Z", 1e-9},
       // |g|: sims 03-06 agree with us to 7e-11 m/s^2; bound 1e-7 (a GM error of 1e-8 relative).
       // sims 01 and 02 (2.9e-6 and 8.7e-6 off, the rounding of their set-up) have their own.
       {"localGravity_ft_s2", 1e-7},
       // Euler angles (sphere, not rotating inertially): spread 8.9e-8 deg (sim_02 roll); bound
       // 3e-7 deg (3x). The roll drift -omega_E t it checks is -0.1254 deg at 30 s.
-      {"eulerAngle_deg_Yaw", 3e-7}, {"eulerAngle_deg_Pitch", 3e-7}, {"eulerAngle_deg_Roll", 3e-7},
+      {"eulerAngle_deg_Yaw", 3e-7},
+      {"eulerAngle_deg_Pitch", 3e-7},
+      {"eulerAngle_deg_Roll", 3e-7},
       // Body rates: 0 in every sim (spread 9e-19 deg/s): 1e-9 deg/s.
-      {"bodyAngularRateWrtEi_deg_s_Roll", 1e-9}, {"bodyAngularRateWrtEi_deg_s_Pitch", 1e-9},
+      {"bodyAngularRateWrtEi_deg_s_Roll", 1e-9},
+      {"bodyAngularRateWrtEi_deg_s_Pitch", 1e-9},
       {"bodyAngularRateWrtEi_deg_s_Yaw", 1e-9},
   };
   if (c == "02") {
@@ -254,45 +274,64 @@ TolTable CaseTolerances(const std::string& c) {
 const std::map<std::string, double> kSimTol = {
     // |g| of sims 01 and 02 (all cases): 2.9e-6 and 8.7e-6 m/s^2 from sims 03-06 (they print
     // 10-12 digits of ft/s^2 and round the set-up constants); still catch a missing J2 (1.4e-2).
-    {"01/1/localGravity_ft_s2", 1e-5}, {"01/2/localGravity_ft_s2", 3e-5},
-    {"02/1/localGravity_ft_s2", 1e-5}, {"02/2/localGravity_ft_s2", 3e-5},
-    {"06/1/localGravity_ft_s2", 1e-5}, {"06/2/localGravity_ft_s2", 3e-5},
+    {"01/1/localGravity_ft_s2", 1e-5},
+    {"01/2/localGravity_ft_s2", 3e-5},
+    {"02/1/localGravity_ft_s2", 1e-5},
+    {"02/2/localGravity_ft_s2", 3e-5},
+    {"06/1/localGravity_ft_s2", 1e-5},
+    {"06/2/localGravity_ft_s2", 3e-5},
     // Case 02, sim_02 Euler angles (README: the known outlier, up to 1.3 / 3.4 / 3.7 deg from
     // the rest while its body rates agree to 1.2e-3 deg/s - its attitude integration drifts).
     // Bound 5 deg: still catches a wrong Euler sequence or frame (tens of degrees).
-    {"02/2/eulerAngle_deg_Yaw", 5.0}, {"02/2/eulerAngle_deg_Pitch", 5.0},
+    {"02/2/eulerAngle_deg_Yaw", 5.0},
+    {"02/2/eulerAngle_deg_Pitch", 5.0},
     {"02/2/eulerAngle_deg_Roll", 5.0},
-    {"02/2/bodyAngularRateWrtEi_deg_s_Roll", 3e-3}, {"02/2/bodyAngularRateWrtEi_deg_s_Pitch", 4e-3},
+    {"02/2/bodyAngularRateWrtEi_deg_s_Roll", 3e-3},
+    {"02/2/bodyAngularRateWrtEi_deg_s_Pitch", 4e-3},
     {"02/2/bodyAngularRateWrtEi_deg_s_Yaw", 1.5e-3},
     // Case 02, sim_06: the widest of the others (README "w/o sim_02" spread = sim_06 vs rest):
     // Euler 2.1e-3 / 5.0e-3 / 1.04e-2 deg, rates 3.0e-3 / 4.7e-3 / 1.2e-3 deg/s.
-    {"02/6/eulerAngle_deg_Yaw", 6e-3}, {"02/6/eulerAngle_deg_Pitch", 0.015},
+    {"02/6/eulerAngle_deg_Yaw", 6e-3},
+    {"02/6/eulerAngle_deg_Pitch", 0.015},
     {"02/6/eulerAngle_deg_Roll", 0.03},
-    {"02/6/bodyAngularRateWrtEi_deg_s_Roll", 9e-3}, {"02/6/bodyAngularRateWrtEi_deg_s_Pitch", 0.015},
+    {"02/6/bodyAngularRateWrtEi_deg_s_Roll", 9e-3},
+    {"02/6/bodyAngularRateWrtEi_deg_s_Pitch", 0.015},
     {"02/6/bodyAngularRateWrtEi_deg_s_Yaw", 3.5e-3},
     // Case 06, sims 01 and 02 interpolate the atmosphere in a table (pressure and density up
     // to 2.2e-3 and 3.5e-4 relative high, test_atmosphere.cpp): more drag, so 0.085 m / 0.041 m
     // lower at 30 s and 0.013 / 0.005 m/s slower. Bounds ~3x.
-    {"06/1/altitudeMsl_ft", 0.25}, {"06/1/gePosition_ft_X", 0.25},
-    {"06/1/feVelocity_ft_s_Z", 0.04}, {"06/1/trueAirspeed_nmi_h", 0.04},
-    {"06/2/altitudeMsl_ft", 0.12}, {"06/2/feVelocity_ft_s_Z", 0.015},
+    {"06/1/altitudeMsl_ft", 0.25},
+    {"06/1/gePosition_ft_X", 0.25},
+    {"06/1/feVelocity_ft_s_Z", 0.04},
+    {"06/1/trueAirspeed_nmi_h", 0.04},
+    {"06/2/altitudeMsl_ft", 0.12},
+    {"06/2/feVelocity_ft_s_Z", 0.015},
     {"06/2/trueAirspeed_nmi_h", 0.015},
     // Their air data: observed 8.0e-4 kg/m^3, 8.4e-3 m/s, 93 Pa, 3.8e-4 K, 5.9e-5 Mach, 23 Pa
     // qbar (sim_01) and 2.0e-4, 6.7e-4, 15 Pa, 4.9e-4 K, 1.6e-5 (sim_02): their table
     // interpolation error (bounded at 2.5e-3 / 4e-4 relative in test_atmosphere.cpp).
-    {"06/1/airDensity_slug_ft3", 2e-3}, {"06/1/speedOfSound_ft_s", 0.025},
-    {"06/1/ambientPressure_lbf_ft2", 150.0}, {"06/1/ambientTemperature_dgR", 1.2e-3},
-    {"06/1/mach", 1.8e-4}, {"06/1/dynamicPressure_lbf_ft2", 65.0},
-    {"06/2/airDensity_slug_ft3", 6e-4}, {"06/2/speedOfSound_ft_s", 2e-3},
-    {"06/2/ambientPressure_lbf_ft2", 45.0}, {"06/2/ambientTemperature_dgR", 1.5e-3},
+    {"06/1/airDensity_slug_ft3", 2e-3},
+    {"06/1/speedOfSound_ft_s", 0.025},
+    {"06/1/ambientPressure_lbf_ft2", 150.0},
+    {"06/1/ambientTemperature_dgR", 1.2e-3},
+    {"06/1/mach", 1.8e-4},
+    {"06/1/dynamicPressure_lbf_ft2", 65.0},
+    {"06/2/airDensity_slug_ft3", 6e-4},
+    {"06/2/speedOfSound_ft_s", 2e-3},
+    {"06/2/ambientPressure_lbf_ft2", 45.0},
+    {"06/2/ambientTemperature_dgR", 1.5e-3},
     {"06/2/mach", 5e-5},
     // Case 06, sim_03: the known altitude outlier (README: 0.27 m from sim_01; 0.19 m from us
     // and sims 04-06 at 30 s, growing smoothly) and its down velocity (0.030 m/s). Bounds ~3x.
-    {"06/3/altitudeMsl_ft", 0.6}, {"06/3/gePosition_ft_X", 0.6}, {"06/3/feVelocity_ft_s_Z", 0.1},
+    {"06/3/altitudeMsl_ft", 0.6},
+    {"06/3/gePosition_ft_X", 0.6},
+    {"06/3/feVelocity_ft_s_Z", 0.1},
     // Its air data are US-1976 at its own (0.19 m different) altitude, dT/dh = 6.5e-3 K/m: up
     // to 1.2e-3 K, 7.7e-4 m/s, 0.9 Pa, 1.5e-5 kg/m^3 from ours; its |g| likewise 5.8e-7.
-    {"06/3/ambientTemperature_dgR", 4e-3}, {"06/3/speedOfSound_ft_s", 3e-3},
-    {"06/3/ambientPressure_lbf_ft2", 3.0}, {"06/3/airDensity_slug_ft3", 5e-5},
+    {"06/3/ambientTemperature_dgR", 4e-3},
+    {"06/3/speedOfSound_ft_s", 3e-3},
+    {"06/3/ambientPressure_lbf_ft2", 3.0},
+    {"06/3/airDensity_slug_ft3", 5e-5},
     {"06/3/localGravity_ft_s2", 2e-6},
     // sim_06's true airspeed is 3.5e-3 m/s off every other sim in every case although its
     // velocity agrees to 4e-4 m/s (its knot conversion); bound 0.01 m/s.

@@ -2,14 +2,14 @@
 // independent of the implementation: a trilinear polynomial (which trilinear interpolation
 // reproduces exactly on any grid), the average of a cell's eight corners at its centre, and
 // hand-written values at breakpoints and clamped ends.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "alloc_counter.h"
 #include "dynamics/table.h"
@@ -157,23 +157,44 @@ TEST(AeroTable3D, LookupIsAllocationFreeAndSafeFromManyThreads) {
 
 TEST(AeroTable3D, ValidationMessagesNameTheRuleAndTheIndex) {
   const std::vector<double> v8(8, 0.0);
-  ExpectInvalid([&] { Table3D({0, 1}, {0, 1}, {0, 1, 2}, v8); },
-                "Table3D: values must have one entry per grid point (x * y * z = 2 * 2 * 3 = 12): "
-                "values has 8 entries");
-  ExpectInvalid([&] { Table3D({}, {0, 1}, {0, 1}, {}); },
-                "Table3D: at least 1 breakpoint required: x is empty");
-  ExpectInvalid([&] { Table3D({0, 1}, {0, 1}, {}, {}); },
-                "Table3D: at least 1 breakpoint required: z is empty");
-  ExpectInvalid([&] { Table3D({0, 1}, {2, 1}, {0, 1}, v8); },
-                "Table3D: breakpoints must be strictly increasing: y[1] = 1 <= y[0] = 2");
-  ExpectInvalid([&] { Table3D({0, 1}, {0, 1}, {0.5, 0.5}, v8, "CY"); },
-                "CY: breakpoints must be strictly increasing: z[1] = 0.5 <= z[0] = 0.5");
-  ExpectInvalid([&] { Table3D({0, 1}, {0, 1}, {0, kInf}, v8); },
-                "Table3D: breakpoints must be finite: z[1] = inf");
+  ExpectInvalid(
+      [&] {
+        Table3D({0, 1}, {0, 1}, {0, 1, 2}, v8);
+      },
+      "Table3D: values must have one entry per grid point (x * y * z = 2 * 2 * 3 = 12): "
+      "values has 8 entries");
+  ExpectInvalid(
+      [&] {
+        Table3D({}, {0, 1}, {0, 1}, {});
+      },
+      "Table3D: at least 1 breakpoint required: x is empty");
+  ExpectInvalid(
+      [&] {
+        Table3D({0, 1}, {0, 1}, {}, {});
+      },
+      "Table3D: at least 1 breakpoint required: z is empty");
+  ExpectInvalid(
+      [&] {
+        Table3D({0, 1}, {2, 1}, {0, 1}, v8);
+      },
+      "Table3D: breakpoints must be strictly increasing: y[1] = 1 <= y[0] = 2");
+  ExpectInvalid(
+      [&] {
+        Table3D({0, 1}, {0, 1}, {0.5, 0.5}, v8, "CY");
+      },
+      "CY: breakpoints must be strictly increasing: z[1] = 0.5 <= z[0] = 0.5");
+  ExpectInvalid(
+      [&] {
+        Table3D({0, 1}, {0, 1}, {0, kInf}, v8);
+      },
+      "Table3D: breakpoints must be finite: z[1] = inf");
   std::vector<double> bad = v8;
   bad[5] = kNan;  // (i, j, k) = (1, 0, 1)
-  ExpectInvalid([&] { Table3D({0, 1}, {0, 1}, {0, 1}, bad, "Cm"); },
-                "Cm: values must be finite: v(1, 0, 1) = nan");
+  ExpectInvalid(
+      [&] {
+        Table3D({0, 1}, {0, 1}, {0, 1}, bad, "Cm");
+      },
+      "Cm: values must be finite: v(1, 0, 1) = nan");
 }
 
 }  // namespace

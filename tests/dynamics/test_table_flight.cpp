@@ -2,11 +2,11 @@
 // two stages given as two-row mass tables (their full and empty rows) fly through the same
 // states where the two descriptions coincide (ignition, burnout) and differ where they must
 // (mid-burn, the tank's inertia is not linear in the propellant used).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/truth_simulation.h"
@@ -74,7 +74,8 @@ TEST(TableFlight, TwoRowTablesMatchAtIgnitionAndBurnoutAndDifferMidBurn) {
   for (const std::size_t k : {std::size_t{0}, std::size_t{2}}) {
     EXPECT_NEAR(a[k].mp.mass_kg, b[k].mp.mass_kg, 1e-9 * a[k].mp.mass_kg) << a[k].t_s;
     EXPECT_NEAR((a[k].mp.cg_m - b[k].mp.cg_m).norm(), 0.0, 1e-9) << a[k].t_s;
-    EXPECT_LT((a[k].mp.inertia_kg_m2 - b[k].mp.inertia_kg_m2).norm(), 1e-9 * a[k].mp.inertia_kg_m2.norm())
+    EXPECT_LT((a[k].mp.inertia_kg_m2 - b[k].mp.inertia_kg_m2).norm(),
+              1e-9 * a[k].mp.inertia_kg_m2.norm())
         << a[k].t_s;
   }
   // Mid-burn (75 s, about half the stage-1 propellant used): the mass is linear in the

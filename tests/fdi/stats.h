@@ -15,10 +15,9 @@ inline std::pair<double, double> ClopperPearson(long k, long n, double confidenc
   const double lo =
       k == 0 ? 0.0
              : boost::math::quantile(boost::math::beta_distribution<double>(k, n - k + 1), a / 2);
-  const double hi =
-      k == n ? 1.0
-             : boost::math::quantile(boost::math::beta_distribution<double>(k + 1, n - k),
-                                     1 - a / 2);
+  const double hi = k == n ? 1.0
+                           : boost::math::quantile(
+                                 boost::math::beta_distribution<double>(k + 1, n - k), 1 - a / 2);
   return {lo, hi};
 }
 

@@ -15,7 +15,7 @@ namespace rocketsim::fdi::testing {
 using Rng = std::mt19937_64;
 
 inline constexpr double kG0 = 9.80665;
-inline constexpr double kArcsec = 4.84813681109536e-6;  // rad
+inline constexpr double kArcsec = 4.84813681109536e-6;      // rad
 inline constexpr double kDegPerHour = 4.84813681109536e-6;  // rad/s
 
 // Regular dodecahedron configuration, method.md Eq. 18 (exact form).
@@ -43,9 +43,9 @@ inline MatN3 RandomAxes(int n, Rng& rng) {
 }
 
 struct SensorErrors {
-  VecN bias;   // n, sensor units
-  VecN sf;     // n, dimensionless (diagonal of H_sf)
-  MatN3 ma;    // n x 3, row i = d1 u_i^T + d2 w_i^T, perpendicular to h_i
+  VecN bias;  // n, sensor units
+  VecN sf;    // n, dimensionless (diagonal of H_sf)
+  MatN3 ma;   // n x 3, row i = d1 u_i^T + d2 w_i^T, perpendicular to h_i
   MatN3 He(const MatN3& H) const { return ma + sf.asDiagonal() * H; }
 };
 
@@ -82,8 +82,8 @@ inline VecN Measure(const MatN3& H, const SensorErrors& e, const Eigen::Vector3d
 inline Eigen::Vector3d ManoeuvreForce(double t) {
   const double mag = kG0 * (3.0 + 2.0 * std::sin(0.7 * t));
   const double az = 0.9 * t, el = 1.3 * std::sin(0.37 * t);
-  return mag * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                               std::sin(el));
+  return mag *
+         Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
 }
 
 // Sinusoidal body rates on all axes, rad/s.

@@ -183,8 +183,9 @@ TEST(FdiChannel, BiasDetectionAndIsolationProbabilities) {
   const double pi = double(iso) / N;
   const double sd = std::sqrt(pi_formula * (1 - pi_formula) * (1.0 / N + 1.0 / NF));
   EXPECT_NEAR(pi, pi_formula, testing::ZTwoSided() * sd);
-  std::printf("lambda %.1f: P_D %.4f (analytic %.4f, CI [%.4f, %.4f]); P_DI %.4f (formula MC %.4f)\n",
-              lambda, double(det) / N, pd_analytic, dlo, dhi, pi, pi_formula);
+  std::printf(
+      "lambda %.1f: P_D %.4f (analytic %.4f, CI [%.4f, %.4f]); P_DI %.4f (formula MC %.4f)\n",
+      lambda, double(det) / N, pd_analytic, dlo, dhi, pi, pi_formula);
 }
 
 TEST(FdiChannel, PersistenceMofN) {
@@ -216,8 +217,7 @@ void SequentialFaults(bool reset) {
   cfg.reset_on_reconfiguration = reset;
   Channel ch(cfg);
   const MatN3 H = cfg.H;
-  const auto err =
-      testing::DrawErrors(H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
+  const auto err = testing::DrawErrors(H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
   const double f = 5e-4 * testing::kG0;  // 0.5 mg steps
   const int k1 = 2000, k2 = 3000, k3 = 4000;
   std::vector<int> isolated;
@@ -304,8 +304,7 @@ TEST(FdiChannel, TransformKeepsFilterConsistentAfterIsolation) {
   cfg.reset_on_reconfiguration = false;
   Channel ch(cfg);
   const MatN3 H = cfg.H;
-  const auto err =
-      testing::DrawErrors(H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
+  const auto err = testing::DrawErrors(H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
   const int kf = 10000;
   for (int k = 0; k <= kf; ++k) {
     const VecN fault = Step(6, 3, k == kf ? 1e-2 : 0.0);
@@ -383,8 +382,8 @@ TEST(FdiChannel, CompensatedFalseAlarmRateUnderManoeuvres) {
   long comp = 0, raw = 0;
   double sum = 0;
   for (int k = 0; k < k0 + N; ++k) {
-    const VecN z = testing::Measure(cfg.H, err, testing::ManoeuvreForce(1e-3 * k),
-                                    AccelErrors::noise, rng);
+    const VecN z =
+        testing::Measure(cfg.H, err, testing::ManoeuvreForce(1e-3 * k), AccelErrors::noise, rng);
     const auto& o = ch.Update(z);
     if (k < k0) continue;
     comp += o.alarm_comp;

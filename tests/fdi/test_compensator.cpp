@@ -76,11 +76,11 @@ TEST(FdiCompensator, InitialCovarianceMatchesMonteCarloOfTheErrorModel) {
     for (int j = 0; j < i; ++j)
       max_corr = std::max(max_corr, std::abs(P0(i, j)) / std::sqrt(P0(i, i) * P0(j, j)));
   EXPECT_GT(max_corr, 0.05);
-  EXPECT_LT((P0.bottomRightCorner(4, 4) - par.bias_sigma * par.bias_sigma *
-                                               Eigen::Matrix4d::Identity())
-                .cwiseAbs()
-                .maxCoeff(),
-            1e-20);
+  EXPECT_LT(
+      (P0.bottomRightCorner(4, 4) - par.bias_sigma * par.bias_sigma * Eigen::Matrix4d::Identity())
+          .cwiseAbs()
+          .maxCoeff(),
+      1e-20);
 }
 
 // The structured update equals the textbook dense Kalman filter (Joseph form), for every
@@ -162,8 +162,7 @@ void RunConvergence(bool ls_regressor, double* rel_a, double* rel_b, double* nee
   const MatN3 H = testing::Dodecahedron();
   const MatPN V = ParityMatrix(H);
   const Mat3N G = LeastSquaresMatrix(H);
-  const auto err =
-      testing::DrawErrors(H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
+  const auto err = testing::DrawErrors(H, AccelErrors::bias, AccelErrors::sf, AccelErrors::ma, rng);
   Compensator c;
   c.Reset(H, V, AccelParams());
   const int N = 20000;
@@ -189,8 +188,8 @@ void RunConvergence(bool ls_regressor, double* rel_a, double* rel_b, double* nee
 TEST(FdiCompensator, ConvergesToTrueParityErrorsTruthRegressor) {
   double ra, rb, nees;
   RunConvergence(false, &ra, &rb, &nees);
-  std::printf("truth regressor: |da|/|a| = %.3g, |db1|/|b1| = %.3g, NEES = %.2f (12 states)\n",
-              ra, rb, nees);
+  std::printf("truth regressor: |da|/|a| = %.3g, |db1|/|b1| = %.3g, NEES = %.2f (12 states)\n", ra,
+              rb, nees);
   EXPECT_LT(nees, Chi2Quantile(12, testing::kConfidence));  // 99.9 % consistency bound
   EXPECT_LT(ra, 0.01);
   EXPECT_LT(rb, 0.01);
@@ -199,8 +198,8 @@ TEST(FdiCompensator, ConvergesToTrueParityErrorsTruthRegressor) {
 TEST(FdiCompensator, ConvergesToTrueParityErrorsLsRegressor) {
   double ra, rb, nees;
   RunConvergence(true, &ra, &rb, &nees);
-  std::printf("ls regressor:    |da|/|a| = %.3g, |db1|/|b1| = %.3g, NEES = %.2f (12 states)\n",
-              ra, rb, nees);
+  std::printf("ls regressor:    |da|/|a| = %.3g, |db1|/|b1| = %.3g, NEES = %.2f (12 states)\n", ra,
+              rb, nees);
   EXPECT_LT(nees, Chi2Quantile(12, testing::kConfidence));
   EXPECT_LT(ra, 0.01);
   EXPECT_LT(rb, 0.01);

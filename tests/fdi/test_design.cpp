@@ -26,7 +26,8 @@ struct Rates {
 };
 
 // Per-sample detection and argmax-FI rates of the raw GLT with a step `b` on sensor j.
-Rates Simulate(const MatN3& H, const std::vector<int>& excluded, int j, double b, double pfa, long n, Rng& rng) {
+Rates Simulate(const MatN3& H, const std::vector<int>& excluded, int j, double b, double pfa,
+               long n, Rng& rng) {
   ChannelConfig c;
   c.H = H;
   c.noise_sigma = 1.0;
@@ -38,7 +39,8 @@ Rates Simulate(const MatN3& H, const std::vector<int>& excluded, int j, double b
   Channel ch(c);
   long det = 0, iso = 0;
   for (long k = 0; k < n; ++k) {
-    const Eigen::Vector3d w(testing::Normal(rng), testing::Normal(rng), testing::Normal(rng));  // any motion
+    const Eigen::Vector3d w(testing::Normal(rng), testing::Normal(rng),
+                            testing::Normal(rng));  // any motion
     VecN z = H * w;
     for (int i = 0; i < z.size(); ++i) z[i] += testing::Normal(rng);
     z[j] += b;
@@ -79,7 +81,8 @@ TEST(FdiDesign, DodecahedronTableMatchesTheRawGltOnNoise) {
     const SetDesign& s = table[set];
     std::vector<int> excluded;
     for (int i = 0; i < 6; ++i) {
-      if (std::find(s.sensors.begin(), s.sensors.end(), i + 1) == s.sensors.end()) excluded.push_back(i);
+      if (std::find(s.sensors.begin(), s.sensors.end(), i + 1) == s.sensors.end())
+        excluded.push_back(i);
     }
     const SensorDesign& r = s.rows.front();
     const Rates m = Simulate(in.H, excluded, r.sensor - 1, r.min_step, in.pfa, 40000, rng);

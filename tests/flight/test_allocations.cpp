@@ -15,8 +15,8 @@
 namespace {
 
 using rocketsim::flight::ClosedLoop;
-using rocketsim::scenarios::LoadScenarioFile;
 using rocketsim::flight::Scenario;
+using rocketsim::scenarios::LoadScenarioFile;
 using rocketsim::support::AllocationCount;
 using rocketsim::support::CountsAllocations;
 

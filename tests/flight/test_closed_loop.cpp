@@ -19,9 +19,9 @@ namespace {
 using rocketsim::dynamics::kDegToRad;
 using rocketsim::dynamics::kRadToDeg;
 using rocketsim::flight::ClosedLoop;
-using rocketsim::scenarios::LoadScenarioFile;
 using rocketsim::flight::NavError;
 using rocketsim::flight::Scenario;
+using rocketsim::scenarios::LoadScenarioFile;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
@@ -59,8 +59,8 @@ TEST(ClosedLoopNavigation, FollowsTruthWithIdealSensors) {
     loop.Step(&events);
     m.Track(loop.nav_error());
   }
-  std::printf("  ideal sensors, 300 s: max |dp| %.3e m, |dv| %.3e m/s, attitude %.3e rad\n", m.pos_m,
-              m.vel_m_s, m.att_rad);
+  std::printf("  ideal sensors, 300 s: max |dp| %.3e m, |dv| %.3e m/s, attitude %.3e rad\n",
+              m.pos_m, m.vel_m_s, m.att_rad);
   EXPECT_LT(m.pos_m, 0.5);
   EXPECT_LT(m.vel_m_s, 1e-2);
   EXPECT_LT(m.att_rad, 2e-6);
@@ -75,9 +75,9 @@ TEST(ClosedLoopNavigation, FollowsTruthWithIdealSensors) {
 //   e = H_e x + (1 + sf) b the sensors' error on the true interval average x.
 // Agreement to 3 % of the error (plus the ideal-sensor floor) at 100, 200 and 300 s.
 TEST(ClosedLoopNavigation, DriftFollowsTheDrawnSensorErrors) {
-  const Scenario s = LoadScenarioFile(
-      "ascent_nominal", {"duration_s=300", "imu.gyro.noise_1sigma_deg_h=0",
-                         "imu.accel.noise_1sigma_g=0", "navigation.feedback=truth"});
+  const Scenario s = LoadScenarioFile("ascent_nominal",
+                                      {"duration_s=300", "imu.gyro.noise_1sigma_deg_h=0",
+                                       "imu.accel.noise_1sigma_g=0", "navigation.feedback=truth"});
   ClosedLoop loop(s);
   const auto* imu = loop.imu();
   ASSERT_NE(imu, nullptr);
@@ -87,11 +87,14 @@ TEST(ClosedLoopNavigation, DriftFollowsTheDrawnSensorErrors) {
     return Eigen::Matrix<double, 3, Eigen::Dynamic>((H.transpose() * H).inverse() * H.transpose());
   };
   const auto Pg = P(SensorKind::Gyro), Pa = P(SensorKind::Accel);
-  const auto Eg = imu->error_matrix_body(SensorKind::Gyro), Ea = imu->error_matrix_body(SensorKind::Accel);
+  const auto Eg = imu->error_matrix_body(SensorKind::Gyro),
+             Ea = imu->error_matrix_body(SensorKind::Accel);
   const auto& drawn_g = imu->errors(SensorKind::Gyro);
   const auto& drawn_a = imu->errors(SensorKind::Accel);
-  const Eigen::VectorXd bg = (1.0 + drawn_g.scale_factor.array()).matrix().cwiseProduct(drawn_g.bias);
-  const Eigen::VectorXd ba = (1.0 + drawn_a.scale_factor.array()).matrix().cwiseProduct(drawn_a.bias);
+  const Eigen::VectorXd bg =
+      (1.0 + drawn_g.scale_factor.array()).matrix().cwiseProduct(drawn_g.bias);
+  const Eigen::VectorXd ba =
+      (1.0 + drawn_a.scale_factor.array()).matrix().cwiseProduct(drawn_a.bias);
   const rocketsim::dynamics::Gravity gravity(s.truth.environment.gravity);
   const auto& earth = loop.truth().model().earth();
   auto g_I = [&](const Vec3& p_I, double t) {
@@ -117,21 +120,25 @@ TEST(ClosedLoopNavigation, DriftFollowsTheDrawnSensorErrors) {
     dphi += 0.5 * dt * (R0 + R1) * dw_B;
     const Vec3 fI0 = R0 * f, fI1 = R1 * f;
     const Vec3 dv0 = dv;
-    dv += 0.5 * dt * ((R0 * df_B + dphi0.cross(fI0) + g_I(p0 + dp, t0) - g_I(p0, t0)) +
-                      (R1 * df_B + dphi.cross(fI1)));
+    dv += 0.5 * dt *
+          ((R0 * df_B + dphi0.cross(fI0) + g_I(p0 + dp, t0) - g_I(p0, t0)) +
+           (R1 * df_B + dphi.cross(fI1)));
     dp += 0.5 * dt * (dv0 + dv);
     const long k = loop.tick();
     if (k % 10000 == 0) {
       const NavError e = loop.nav_error();
       // Predicted errors in the navigation error's axes (NED at the true position; body).
       const auto& o = loop.outputs();
-      const Mat3 R_NI = rocketsim::dynamics::Earth::R_EN(o.geodetic.lat_rad, o.geodetic.lon_rad).transpose() *
-                        earth.R_IE(o.t_s).transpose();
+      const Mat3 R_NI =
+          rocketsim::dynamics::Earth::R_EN(o.geodetic.lat_rad, o.geodetic.lon_rad).transpose() *
+          earth.R_IE(o.t_s).transpose();
       const Vec3 p_pred = R_NI * dp, v_pred = R_NI * dv;
       const Vec3 a_pred = R1.transpose() * dphi;
-      std::printf("  t %5.0f s: |dp| nav %.4e pred %.4e m, |dv| nav %.4e pred %.4e m/s, att nav %.4e pred %.4e rad\n",
-                  o.t_s, e.position_ned_m.norm(), p_pred.norm(), e.velocity_ned_m_s.norm(), v_pred.norm(),
-                  e.attitude_rad.norm(), a_pred.norm());
+      std::printf(
+          "  t %5.0f s: |dp| nav %.4e pred %.4e m, |dv| nav %.4e pred %.4e m/s, att nav %.4e pred "
+          "%.4e rad\n",
+          o.t_s, e.position_ned_m.norm(), p_pred.norm(), e.velocity_ned_m_s.norm(), v_pred.norm(),
+          e.attitude_rad.norm(), a_pred.norm());
       EXPECT_LT((e.position_ned_m - p_pred).norm(), 0.03 * p_pred.norm() + 0.5);
       EXPECT_LT((e.velocity_ned_m_s - v_pred).norm(), 0.03 * v_pred.norm() + 5e-3);
       EXPECT_LT((e.attitude_rad - a_pred).norm(), 0.03 * a_pred.norm() + 2e-6);
@@ -168,8 +175,9 @@ TEST(ClosedLoopFlight, OnEstimatesReachesTheTruthFedEndState) {
   Fly(&nav);
   Fly(&truth);
   const EndState a = End(nav), b = End(truth);
-  std::printf("  on navigation: alt %.1f m, speed %.3f m/s, gamma %.5f deg; on truth: %.1f, %.3f, %.5f\n",
-              a.alt_m, a.speed_m_s, a.gamma_deg, b.alt_m, b.speed_m_s, b.gamma_deg);
+  std::printf(
+      "  on navigation: alt %.1f m, speed %.3f m/s, gamma %.5f deg; on truth: %.1f, %.3f, %.5f\n",
+      a.alt_m, a.speed_m_s, a.gamma_deg, b.alt_m, b.speed_m_s, b.gamma_deg);
   EXPECT_NEAR(a.alt_m, b.alt_m, 1000.0);
   EXPECT_NEAR(a.speed_m_s, b.speed_m_s, 3.0);
   EXPECT_NEAR(a.gamma_deg, b.gamma_deg, 0.05);
@@ -181,7 +189,8 @@ TEST(ClosedLoopFlight, OnEstimatesReachesTheTruthFedEndState) {
 // the fault is isolated on its first tick and the end state stays within the bounds of
 // the fault-free flight on the same sensors (100 m, 1 m/s, 0.05 deg).
 TEST(ClosedLoopFlight, LargeGyroFaultCorruptsTheFlightOnlyWithoutFdi) {
-  const std::string fault = "imu.faults=[{channel: gyro, sensor: 2, type: step, onset_s: 20, bias_deg_s: 2}]";
+  const std::string fault =
+      "imu.faults=[{channel: gyro, sensor: 2, type: step, onset_s: 20, bias_deg_s: 2}]";
   const Scenario nominal = LoadScenarioFile("paper_no_fault");
   const Scenario fdi_on = LoadScenarioFile("paper_no_fault", {fault});
   const Scenario fdi_off = LoadScenarioFile("paper_no_fault", {fault, "fdi.enabled=false"});
@@ -192,9 +201,10 @@ TEST(ClosedLoopFlight, LargeGyroFaultCorruptsTheFlightOnlyWithoutFdi) {
   const EndState ea = End(a), eb = End(b), ec = End(c);
   const double att_b = b.nav_error().attitude_rad.norm() * kRadToDeg;
   const double att_c = c.nav_error().attitude_rad.norm() * kRadToDeg;
-  std::printf("  fault-free: alt %.0f m v %.1f m/s; FDI on: %.0f m %.1f m/s (att err %.4f deg); "
-              "FDI off: %.0f m %.1f m/s (att err %.2f deg)\n",
-              ea.alt_m, ea.speed_m_s, eb.alt_m, eb.speed_m_s, att_b, ec.alt_m, ec.speed_m_s, att_c);
+  std::printf(
+      "  fault-free: alt %.0f m v %.1f m/s; FDI on: %.0f m %.1f m/s (att err %.4f deg); "
+      "FDI off: %.0f m %.1f m/s (att err %.2f deg)\n",
+      ea.alt_m, ea.speed_m_s, eb.alt_m, eb.speed_m_s, att_b, ec.alt_m, ec.speed_m_s, att_c);
   EXPECT_NEAR(eb.alt_m, ea.alt_m, 100.0);
   EXPECT_NEAR(eb.speed_m_s, ea.speed_m_s, 1.0);
   EXPECT_NEAR(eb.gamma_deg, ea.gamma_deg, 0.05);
@@ -221,7 +231,8 @@ ModelErrors ModelVsTruth(const Scenario& s) {
   while (!loop.finished()) {
     loop.Step(&events);
     for (const auto& e : events) {
-      if (e.type == "burnout" || e.type == "separation" || e.type == "ignition") last_event_s = e.t_s;
+      if (e.type == "burnout" || e.type == "separation" || e.type == "ignition")
+        last_event_s = e.t_s;
     }
     events.clear();
     const double t = loop.outputs().t_s;
@@ -246,13 +257,15 @@ ModelErrors ModelVsTruth(const Scenario& s) {
 // and 5e-3 m/s^2 (0.5 mg). Measured: 4.5e-5 rad/s, and 2.3e-3 m/s^2 just before the
 // first-stage burnout, where the specific force grows fastest.
 TEST(OnboardModel, MatchesTruthWithoutDispersions) {
-  const Scenario s = LoadScenarioFile(
-      "paper_no_fault", {"environment.wind.north_m_s=[0, 0, 0, 0, 0, 0]",
-                         "environment.wind.east_m_s=[0, 0, 0, 0, 0, 0]"});
+  const Scenario s =
+      LoadScenarioFile("paper_no_fault", {"environment.wind.north_m_s=[0, 0, 0, 0, 0, 0]",
+                                          "environment.wind.east_m_s=[0, 0, 0, 0, 0, 0]"});
   ASSERT_FALSE(s.dispersions.any());
   const ModelErrors m = ModelVsTruth(s);
-  std::printf("  no dispersions: |w_model - w| max %.3e (t %.2f s) rms %.3e rad/s; |f_model - f| max %.3e (t %.2f s) rms %.3e m/s^2\n",
-              m.w_max, m.t_w_max, m.w_rms, m.f_max, m.t_f_max, m.f_rms);
+  std::printf(
+      "  no dispersions: |w_model - w| max %.3e (t %.2f s) rms %.3e rad/s; |f_model - f| max %.3e "
+      "(t %.2f s) rms %.3e m/s^2\n",
+      m.w_max, m.t_w_max, m.w_rms, m.f_max, m.t_f_max, m.f_rms);
   EXPECT_LT(m.w_max, 1e-4);
   EXPECT_LT(m.f_max, 5e-3);
 }
@@ -266,8 +279,10 @@ TEST(OnboardModel, DispersedTruthStaysInsideTheDocumentedBound) {
   const Scenario s = LoadScenarioFile("analysis_base");
   ASSERT_TRUE(s.dispersions.any());
   const ModelErrors m = ModelVsTruth(s);
-  std::printf("  dispersed: |w_model - w| max %.3e (t %.2f s) rms %.3e rad/s; |f_model - f| max %.3e (t %.2f s) rms %.3e m/s^2\n",
-              m.w_max, m.t_w_max, m.w_rms, m.f_max, m.t_f_max, m.f_rms);
+  std::printf(
+      "  dispersed: |w_model - w| max %.3e (t %.2f s) rms %.3e rad/s; |f_model - f| max %.3e (t "
+      "%.2f s) rms %.3e m/s^2\n",
+      m.w_max, m.t_w_max, m.w_rms, m.f_max, m.t_f_max, m.f_rms);
   EXPECT_LT(m.w_max, 0.02);
   EXPECT_LT(m.f_max, 0.3);
   EXPECT_LT(m.w_rms, 5e-3);
@@ -292,7 +307,8 @@ struct Detection {
   double delay_s = -1;
   int isolated = 0;
 };
-Detection FlyRamp(const std::string& scenario, const std::string& channel, const std::string& regressor) {
+Detection FlyRamp(const std::string& scenario, const std::string& channel,
+                  const std::string& regressor) {
   const Scenario s = LoadScenarioFile(scenario, {"fdi." + channel + ".regressor=" + regressor});
   ClosedLoop loop(s);
   Fly(&loop);
@@ -310,13 +326,14 @@ TEST(RegressorComparison, LsModelTruthOnRampFaults) {
     std::string scenario, channel;
     double model_minus_ls_s;
   };
-  for (const Case& c : {Case{"analysis_accel_ramp", "accel", 0.74}, Case{"analysis_gyro_ramp", "gyro", -0.08}}) {
+  for (const Case& c :
+       {Case{"analysis_accel_ramp", "accel", 0.74}, Case{"analysis_gyro_ramp", "gyro", -0.08}}) {
     SCOPED_TRACE(c.scenario);
     const Detection ls = FlyRamp(c.scenario, c.channel, "ls");
     const Detection model = FlyRamp(c.scenario, c.channel, "model");
     const Detection truth = FlyRamp(c.scenario, c.channel, "truth");
-    std::printf("  %s: delay ls %.2f s, model %.2f s, truth %.2f s\n", c.scenario.c_str(), ls.delay_s,
-                model.delay_s, truth.delay_s);
+    std::printf("  %s: delay ls %.2f s, model %.2f s, truth %.2f s\n", c.scenario.c_str(),
+                ls.delay_s, model.delay_s, truth.delay_s);
     ASSERT_GE(ls.delay_s, 0.0);
     ASSERT_GE(model.delay_s, 0.0);
     EXPECT_NEAR(ls.delay_s, truth.delay_s, 0.011);

@@ -103,7 +103,8 @@ TEST(FdiColumns, ExcludeRules) {
   };
   EXPECT_NE(err("fdi.accel.exclude=[7]").find("must be in [1, 6]"), std::string::npos);
   EXPECT_NE(err("fdi.accel.exclude=[2, 2]").find("lists sensor 2 twice"), std::string::npos);
-  EXPECT_NE(err("fdi.accel.exclude=[1, 2, 3, 4]").find("must leave at least 3 of the 6 sensors"), std::string::npos);
+  EXPECT_NE(err("fdi.accel.exclude=[1, 2, 3, 4]").find("must leave at least 3 of the 6 sensors"),
+            std::string::npos);
   EXPECT_NE(err("fdi.accel.exclude=[1.5]").find("integers"), std::string::npos);
   EXPECT_EQ(err("fdi.gyro.exclude=[1, 2, 3]"), "accepted");
 }

@@ -16,7 +16,8 @@ using rocketsim::flight::ClosedLoop;
 using rocketsim::scenarios::LoadFault;
 using rocketsim::scenarios::LoadScenarioFile;
 
-nlohmann::json FlyAndScore(ClosedLoop& loop, double inject_at_s, const rocketsim::sensors::FaultSpec* inject) {
+nlohmann::json FlyAndScore(ClosedLoop& loop, double inject_at_s,
+                           const rocketsim::sensors::FaultSpec* inject) {
   std::vector<rocketsim::dynamics::SimEvent> events;
   std::vector<std::string> fault_events;
   while (!loop.finished()) {
@@ -27,15 +28,19 @@ nlohmann::json FlyAndScore(ClosedLoop& loop, double inject_at_s, const rocketsim
     loop.Step(&events);
   }
   for (const auto& e : events) {
-    if (e.type.rfind("fault_", 0) == 0) fault_events.push_back(std::to_string(e.t_s) + " " + e.type + " " + e.detail);
+    if (e.type.rfind("fault_", 0) == 0)
+      fault_events.push_back(std::to_string(e.t_s) + " " + e.type + " " + e.detail);
   }
-  return {{"faults", loop.fdi_accel()->FaultResults()}, {"events", fault_events},
+  return {{"faults", loop.fdi_accel()->FaultResults()},
+          {"events", fault_events},
           {"end_alt_m", loop.outputs().geodetic.alt_m}};
 }
 
 TEST(InjectFault, EqualsTheSameFaultInTheScenario) {
-  const std::string fault = "{channel: accel, sensor: 2, type: step, onset_s: 30, end_s: 36, bias_mg: 0.5}";
-  const auto with = LoadScenarioFile("paper_accel_step", {"duration_s=40", "imu.faults=[" + fault + "]"});
+  const std::string fault =
+      "{channel: accel, sensor: 2, type: step, onset_s: 30, end_s: 36, bias_mg: 0.5}";
+  const auto with =
+      LoadScenarioFile("paper_accel_step", {"duration_s=40", "imu.faults=[" + fault + "]"});
   const auto without = LoadScenarioFile("paper_accel_step", {"duration_s=40", "imu.faults=[]"});
   ClosedLoop a(with);
   const auto ref = FlyAndScore(a, 0.0, nullptr);

@@ -20,9 +20,9 @@ using rocketsim::dynamics::kRadToDeg;
 using rocketsim::dynamics::SimEvent;
 using rocketsim::flight::ClosedLoop;
 using rocketsim::flight::Insertion;
-using rocketsim::scenarios::LoadScenarioFile;
 using rocketsim::flight::OrbitReport;
 using rocketsim::flight::Scenario;
+using rocketsim::scenarios::LoadScenarioFile;
 
 struct Flight {
   Insertion ins;
@@ -114,14 +114,15 @@ TEST(OrbitInsertion, OnNavigationReachesTheTargetOrbit) {
 // guidance steers the measured thrust, not the body axis (with the body axis steered it
 // costs about 2 km in perigee and apogee: docs/verification/orbit_insertion.md).
 TEST(OrbitInsertion, DispersedVehiclesStillReachTheOrbit) {
-  const std::vector<std::string> base = {"duration_s=420",
-                                         "dispersions.cg_offset_m=[0.05,0.01,-0.01]",
-                                         "dispersions.aero_axial_scale=0.05",
-                                         "dispersions.aero_normal_scale=-0.08",
-                                         "dispersions.aero_moment_scale=0.10"};
+  const std::vector<std::string> base = {
+      "duration_s=420", "dispersions.cg_offset_m=[0.05,0.01,-0.01]",
+      "dispersions.aero_axial_scale=0.05", "dispersions.aero_normal_scale=-0.08",
+      "dispersions.aero_moment_scale=0.10"};
   for (const auto& perf : std::vector<std::vector<std::string>>{
-           {"dispersions.thrust_scale=0.015", "dispersions.isp_scale=-0.005", "dispersions.dry_mass_scale=0.02"},
-           {"dispersions.thrust_scale=-0.015", "dispersions.isp_scale=-0.005", "dispersions.dry_mass_scale=0.02"}}) {
+           {"dispersions.thrust_scale=0.015", "dispersions.isp_scale=-0.005",
+            "dispersions.dry_mass_scale=0.02"},
+           {"dispersions.thrust_scale=-0.015", "dispersions.isp_scale=-0.005",
+            "dispersions.dry_mass_scale=0.02"}}) {
     std::vector<std::string> sets = base;
     sets.insert(sets.end(), perf.begin(), perf.end());
     const Flight f = Fly(sets);
@@ -143,8 +144,9 @@ namespace {
 // above the equatorial radius; mixing both forms, or a perigee below 80 km, is refused with
 // the key.
 TEST(OrbitInsertion, TargetAsSemiMajorAxisAndEccentricity) {
-  const std::vector<std::string> ae = {"guidance.orbit.perigee_alt_km=null", "guidance.orbit.apogee_alt_km=null",
-                                       "guidance.orbit.semi_major_axis_km=6728.137", "guidance.orbit.eccentricity=0.01"};
+  const std::vector<std::string> ae = {
+      "guidance.orbit.perigee_alt_km=null", "guidance.orbit.apogee_alt_km=null",
+      "guidance.orbit.semi_major_axis_km=6728.137", "guidance.orbit.eccentricity=0.01"};
   const Scenario s = LoadScenarioFile("orbit_insertion", ae);
   const double a = 6728137.0, re = 6378137.0;
   EXPECT_NEAR(s.guidance.orbit->target.perigee_alt_m, a * 0.99 - re, 1e-6);
@@ -154,9 +156,13 @@ TEST(OrbitInsertion, TargetAsSemiMajorAxisAndEccentricity) {
     std::string key, rule;
   };
   const std::vector<Case> cases = {
-      {{"guidance.orbit.apogee_alt_km=null", "guidance.orbit.semi_major_axis_km=6728.137", "guidance.orbit.eccentricity=0.01"},
-       "guidance.orbit.perigee_alt_km", "give either"},
-      {{ae[0], ae[1], ae[2], "guidance.orbit.eccentricity=0.05"}, "guidance.orbit.eccentricity", "at least 80 km"},
+      {{"guidance.orbit.apogee_alt_km=null", "guidance.orbit.semi_major_axis_km=6728.137",
+        "guidance.orbit.eccentricity=0.01"},
+       "guidance.orbit.perigee_alt_km",
+       "give either"},
+      {{ae[0], ae[1], ae[2], "guidance.orbit.eccentricity=0.05"},
+       "guidance.orbit.eccentricity",
+       "at least 80 km"},
       {{ae[0], ae[1], ae[2]}, "guidance.orbit.eccentricity", ""},
   };
   for (const auto& c : cases) {

@@ -7,9 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "../dynamics/nesc_csv.h"
 #include "flight/closed_loop.h"
@@ -20,8 +19,8 @@ namespace {
 
 using rocketsim::dynamics::ModelOutputs;
 using rocketsim::dynamics::OutputDetail;
-using rocketsim::scenarios::LoadScenarioFile;
 using rocketsim::flight::Scenario;
+using rocketsim::scenarios::LoadScenarioFile;
 
 struct RunFiles {
   rocketsim::test::CsvColumns traj;

@@ -4,19 +4,19 @@
 // the measured error is printed.
 //
 // Rotations: R_AB maps B components to A components; q_IB / R_IB map body to inertial.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <vector>
 
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
-
+#include "alloc_counter.h"  // tests/support: Update must not allocate
 #include "dynamics/rocket_model.h"
 #include "dynamics/truth_simulation.h"
 #include "gnc/navigation.h"
-#include "alloc_counter.h"  // tests/support: Update must not allocate
 
 namespace rocketsim::gnc {
 namespace {
@@ -30,7 +30,9 @@ using dynamics::Skew;
 
 constexpr double kDt = 0.01;  // 100 Hz
 
-Quat AxisAngle(double angle, const Vec3& axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
+Quat AxisAngle(double angle, const Vec3& axis) {
+  return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
+}
 
 // Rotation vector of q (|result| <= pi).
 Vec3 RotVec(const Quat& q_in) {
@@ -94,18 +96,18 @@ TEST(Navigation, PureRotationAtConstantRateIsExact) {
   EXPECT_LT((nav.state().p_IB_I - (x0.p_IB_I + x0.v_IB_I * t)).norm(), 1e-5);
 }
 
-// --- 2. Classical coning --------------------------------------------------------------------------
-// q_IB(t) = [cos(a/2), sin(a/2) (0, cos Wt, sin Wt)] (the body axis cones at half-angle a, rate
-// W). Then omega_IB_B = (-2 W sin^2(a/2), -W sin a sin Wt, W sin a cos Wt), integrated in closed
-// form. The attitude drifts about x. Uncorrected (phi = dtheta): drift rate
-// 2 W sin^2(a/2) (1 - sin(W dt)/(W dt)) ~ W a^2 (W dt)^2 / 12 (Savage). Corrected: residual
-// drift W a^2 (W dt)^4 / 60 (Ignagni's two-sample W a^2 (W h)^4 / 960 with h = 2 dt; the W^5
-// scaling was checked at 0.5, 1 and 2 Hz), plus a one-off error of one uncorrected interval
-// at the first interval, where the contract sets the coning term to 0. For a = 0.1 rad,
-// W = 2 pi rad/s, dt = 0.01 s: 2.07e-5 rad/s, 1.63e-8 rad/s, 2.07e-7 rad. Checked over 10 s:
-// uncorrected error within 10% of theory; corrected drift rate (from the errors at 1 s and
-// 10 s) within 10% of theory; corrected final error < 1.2 x (one-off + drift); drift ratio
-// > 1000 (theory 5 / (W dt)^2 = 1267), final-error ratio > 300.
+// --- 2. Classical coning
+// -------------------------------------------------------------------------- q_IB(t) = [cos(a/2),
+// sin(a/2) (0, cos Wt, sin Wt)] (the body axis cones at half-angle a, rate W). Then omega_IB_B =
+// (-2 W sin^2(a/2), -W sin a sin Wt, W sin a cos Wt), integrated in closed form. The attitude
+// drifts about x. Uncorrected (phi = dtheta): drift rate 2 W sin^2(a/2) (1 - sin(W dt)/(W dt)) ~ W
+// a^2 (W dt)^2 / 12 (Savage). Corrected: residual drift W a^2 (W dt)^4 / 60 (Ignagni's two-sample W
+// a^2 (W h)^4 / 960 with h = 2 dt; the W^5 scaling was checked at 0.5, 1 and 2 Hz), plus a one-off
+// error of one uncorrected interval at the first interval, where the contract sets the coning term
+// to 0. For a = 0.1 rad, W = 2 pi rad/s, dt = 0.01 s: 2.07e-5 rad/s, 1.63e-8 rad/s, 2.07e-7 rad.
+// Checked over 10 s: uncorrected error within 10% of theory; corrected drift rate (from the errors
+// at 1 s and 10 s) within 10% of theory; corrected final error < 1.2 x (one-off + drift); drift
+// ratio > 1000 (theory 5 / (W dt)^2 = 1267), final-error ratio > 300.
 TEST(Navigation, ConingCorrectionRemovesConingDrift) {
   const Earth earth;
   const Gravity gravity = NoGravity();
@@ -146,13 +148,15 @@ TEST(Navigation, ConingCorrectionRemovesConingDrift) {
     err[c] = AttError(q_true(n * kDt), nav.state().q_IB).norm();
   }
   const double x = W * kDt;
-  const double rate_uncorrected = 2.0 * W * std::pow(std::sin(0.5 * a), 2) * (1.0 - std::sin(x) / x);
+  const double rate_uncorrected =
+      2.0 * W * std::pow(std::sin(0.5 * a), 2) * (1.0 - std::sin(x) / x);
   const double rate_corrected = W * a * a * std::pow(x, 4) / 60.0;
   const double drift_corrected = (err[0] - err1[0]) / (T - n1 * kDt);
   const double bound_corrected = rate_uncorrected * kDt + rate_corrected * T;
-  std::printf("  coning 10 s: with correction %.3e rad (bound %.3e), drift %.3e rad/s (theory %.3e); "
-              "without %.3e rad (theory %.3e)\n",
-              err[0], 1.2 * bound_corrected, drift_corrected, rate_corrected, err[1], rate_uncorrected * T);
+  std::printf(
+      "  coning 10 s: with correction %.3e rad (bound %.3e), drift %.3e rad/s (theory %.3e); "
+      "without %.3e rad (theory %.3e)\n",
+      err[0], 1.2 * bound_corrected, drift_corrected, rate_corrected, err[1], rate_uncorrected * T);
   EXPECT_NEAR(err[1], rate_uncorrected * T, 0.1 * rate_uncorrected * T);
   EXPECT_NEAR(drift_corrected, rate_corrected, 0.1 * rate_corrected);
   EXPECT_LT(err[0], 1.2 * bound_corrected);
@@ -172,7 +176,7 @@ TEST(Navigation, ConingCorrectionRemovesConingDrift) {
 TEST(Navigation, ConstantInertialForceOnSpinningBody) {
   const Earth earth;
   const Gravity gravity = NoGravity();
-  const Vec3 w(0.4, -0.3, 0.5);  // rad/s, body axes
+  const Vec3 w(0.4, -0.3, 0.5);   // rad/s, body axes
   const Vec3 a(2.0, -3.0, 20.0);  // m/s^2, inertial
   const Vec3 p0(1e3, 2e3, -5e2), v0(100.0, 50.0, -20.0);
   const double T = 10.0;
@@ -182,16 +186,17 @@ TEST(Navigation, ConstantInertialForceOnSpinningBody) {
   const Mat3 R0 = kQ0.toRotationMatrix();
   const Vec3 a_B0 = R0.transpose() * a;
   auto dv = [&](double t0, double t1) {  // integral of exp(-t Wx) R0^T a
-    const Mat3 M = (t1 - t0) * Mat3::Identity() -
-                   (std::cos(wn * t0) - std::cos(wn * t1)) / (wn * wn) * Wx +
-                   ((t1 - t0) / (wn * wn) - (std::sin(wn * t1) - std::sin(wn * t0)) / (wn * wn * wn)) *
-                       Wx * Wx;
+    const Mat3 M =
+        (t1 - t0) * Mat3::Identity() - (std::cos(wn * t0) - std::cos(wn * t1)) / (wn * wn) * Wx +
+        ((t1 - t0) / (wn * wn) - (std::sin(wn * t1) - std::sin(wn * t0)) / (wn * wn * wn)) * Wx *
+            Wx;
     return Vec3(M * a_B0);
   };
-  ASSERT_LT((dv(3.21, 3.21 + kDt) -
-             Integrate([&](double t) { return Vec3(AxisAngle(-wn * t, w) * a_B0); }, 3.21, 3.21 + kDt))
-                .norm(),
-            1e-14);
+  ASSERT_LT(
+      (dv(3.21, 3.21 + kDt) -
+       Integrate([&](double t) { return Vec3(AxisAngle(-wn * t, w) * a_B0); }, 3.21, 3.21 + kDt))
+          .norm(),
+      1e-14);
   NavState x0;
   x0.p_IB_I = p0;
   x0.v_IB_I = v0;
@@ -204,10 +209,11 @@ TEST(Navigation, ConstantInertialForceOnSpinningBody) {
   const Vec3 dp_pred = 0.5 * dv_pred * T;
   const Vec3 dv_err = nav.state().v_IB_I - (v0 + a * T);
   const Vec3 dp_err = nav.state().p_IB_I - (p0 + v0 * T + 0.5 * a * T * T);
-  std::printf("  constant force, spinning: |v err| %.3e m/s (predicted %.3e, misfit %.1e), |p err| %.3e m "
-              "(predicted %.3e, misfit %.1e)\n",
-              dv_err.norm(), dv_pred.norm(), (dv_err - dv_pred).norm(), dp_err.norm(), dp_pred.norm(),
-              (dp_err - dp_pred).norm());
+  std::printf(
+      "  constant force, spinning: |v err| %.3e m/s (predicted %.3e, misfit %.1e), |p err| %.3e m "
+      "(predicted %.3e, misfit %.1e)\n",
+      dv_err.norm(), dv_pred.norm(), (dv_err - dv_pred).norm(), dp_err.norm(), dp_pred.norm(),
+      (dp_err - dp_pred).norm());
   EXPECT_LT((dv_err - dv_pred).norm(), 0.02 * dv_pred.norm() + 1e-9);
   EXPECT_LT((dp_err - dp_pred).norm(), 0.02 * dp_pred.norm() + 1e-7);
   EXPECT_LT(dv_err.norm(), 1e-5 * (v0 + a * T).norm());
@@ -295,7 +301,8 @@ TEST(Navigation, LeverArmRemoval) {
     const double t0 = k * kDt, t1 = t0 + kDt;
     dth[k] = (angle(t1) - angle(t0)) * u;
     dvs[k] = Integrate(f_imu, t0, t1);
-    e += 0.5 * kDt * Integrate([&](double t) { return Vec3(R_IB(t) * (rate_ddot(t) * uxr)); }, t0, t1);
+    e += 0.5 * kDt *
+         Integrate([&](double t) { return Vec3(R_IB(t) * (rate_ddot(t) * uxr)); }, t0, t1);
     e_pred[k] = e;
   }
   double max_pred = 0.0;
@@ -316,9 +323,10 @@ TEST(Navigation, LeverArmRemoval) {
       if (c == 0) max_misfit = std::max(max_misfit, (err - e_pred[k]).norm());
     }
   }
-  std::printf("  lever arm: max CG velocity error %.3e m/s (lag prediction max %.3e, misfit %.2e); "
-              "without removal %.3f m/s\n",
-              max_err[0], max_pred, max_misfit, max_err[1]);
+  std::printf(
+      "  lever arm: max CG velocity error %.3e m/s (lag prediction max %.3e, misfit %.2e); "
+      "without removal %.3f m/s\n",
+      max_err[0], max_pred, max_misfit, max_err[1]);
   EXPECT_LT(max_misfit, 0.1 * max_pred);
   EXPECT_LT(max_err[0], 1.1 * max_pred);
   EXPECT_GT(max_err[1], 50.0 * max_err[0]);
@@ -343,11 +351,13 @@ TEST(Navigation, PerturbInitialStateAppliesTheGivenErrors) {
   err.velocity_ned_m_s = Vec3(0.1, -0.2, 0.05);
   const NavState x = PerturbInitialState(truth, earth, err);
 
-  const dynamics::Geodetic geo = earth.EcefToGeodetic(earth.PositionInertialToEcef(truth.p_IB_I, t));
+  const dynamics::Geodetic geo =
+      earth.EcefToGeodetic(earth.PositionInertialToEcef(truth.p_IB_I, t));
   const Mat3 R_IN = earth.R_IE(t) * Earth::R_EN(geo.lat_rad, geo.lon_rad);
   const Vec3 wI = earth.omega_IE_I();
   const Vec3 dp_ned = R_IN.transpose() * (x.p_IB_I - truth.p_IB_I);
-  const Vec3 dv_ned = R_IN.transpose() * ((x.v_IB_I - wI.cross(x.p_IB_I)) - (truth.v_IB_I - wI.cross(truth.p_IB_I)));
+  const Vec3 dv_ned = R_IN.transpose() *
+                      ((x.v_IB_I - wI.cross(x.p_IB_I)) - (truth.v_IB_I - wI.cross(truth.p_IB_I)));
   const Vec3 datt = AttError(truth.q_IB, x.q_IB);
   std::printf("  alignment errors: misfit p %.1e m, v %.1e m/s, att %.1e rad\n",
               (dp_ned - err.position_ned_m).norm(), (dv_ned - err.velocity_ned_m_s).norm(),
@@ -358,7 +368,8 @@ TEST(Navigation, PerturbInitialStateAppliesTheGivenErrors) {
   EXPECT_EQ(x.t_s, t);
   EXPECT_NEAR(x.q_IB.norm(), 1.0, 1e-15);
   // The body-axis (right) convention: R_IB_nav = R_IB_true exp([att x]).
-  const Mat3 R_expect = kQ0.toRotationMatrix() * AxisAngle(err.attitude_rad.norm(), err.attitude_rad).toRotationMatrix();
+  const Mat3 R_expect = kQ0.toRotationMatrix() *
+                        AxisAngle(err.attitude_rad.norm(), err.attitude_rad).toRotationMatrix();
   EXPECT_LT((x.q_IB.toRotationMatrix() - R_expect).norm(), 1e-15);
   // Zero errors: the truth itself.
   const NavState same = PerturbInitialState(truth, earth, AlignmentErrors{});
@@ -367,11 +378,12 @@ TEST(Navigation, PerturbInitialStateAppliesTheGivenErrors) {
   EXPECT_LT(AttError(truth.q_IB, same.q_IB).norm(), 1e-15);
 }
 
-// --- 7. ToFlightState = the truth model's FlightState ---------------------------------------------
-// A state at t = 123.4 s given to dynamics::RocketModel::Outputs and to the navigator: the
-// FlightState fields (as scenarios/closed_loop.cpp fills them from ModelOutputs) agree to
-// round-off. Also against independently built values (geodetic point, NED velocity, Euler
-// angles): 1e-9 m/s, 1e-6 m (GeographicLib inverse), 1e-12 rad.
+// --- 7. ToFlightState = the truth model's FlightState
+// --------------------------------------------- A state at t = 123.4 s given to
+// dynamics::RocketModel::Outputs and to the navigator: the FlightState fields (as
+// scenarios/closed_loop.cpp fills them from ModelOutputs) agree to round-off. Also against
+// independently built values (geodetic point, NED velocity, Euler angles): 1e-9 m/s, 1e-6 m
+// (GeographicLib inverse), 1e-12 rad.
 TEST(Navigation, ToFlightStateMatchesTruthModelOutputs) {
   dynamics::EnvironmentParams env;
   env.atmosphere = false;
@@ -486,7 +498,8 @@ TruthFlightErrors FlyTruth(double dt, bool lever_arm) {
   Vec3 dth, dv;
   sim.TakeIncrements(&dth, &dv);
   TruthFlightErrors m;
-  Vec3 e_pred = Vec3::Zero(), wd_prev = o.omega_dot_B, r_prev = p.vehicle.imu_position_m - o.mass.cg_m;
+  Vec3 e_pred = Vec3::Zero(), wd_prev = o.omega_dot_B,
+       r_prev = p.vehicle.imu_position_m - o.mass.cg_m;
   Quat q_prev = o.q_IB;
   const int n = static_cast<int>(std::lround(30.0 / dt));
   for (int k = 1; k <= n; ++k) {
@@ -500,7 +513,8 @@ TruthFlightErrors FlyTruth(double dt, bool lever_arm) {
     const Vec3 r = p.vehicle.imu_position_m - o.mass.cg_m;
     nav.Update(dth, dv, dt, lever_arm ? r : Vec3::Zero());
 
-    const Vec3 wd_err = k == 1 ? Vec3(0.5 * (wd_prev + o.omega_dot_B)) : Vec3(0.5 * (o.omega_dot_B - wd_prev));
+    const Vec3 wd_err =
+        k == 1 ? Vec3(0.5 * (wd_prev + o.omega_dot_B)) : Vec3(0.5 * (o.omega_dot_B - wd_prev));
     e_pred += q_prev.slerp(0.5, o.q_IB) * wd_err.cross(0.5 * (r + r_prev)) * dt;
     wd_prev = o.omega_dot_B;
     r_prev = r;
@@ -522,10 +536,12 @@ TruthFlightErrors FlyTruth(double dt, bool lever_arm) {
 }
 
 TEST(Navigation, PerfectIncrementsOfTruthFlight) {
-  const TruthFlightErrors a = FlyTruth(0.01, true), b = FlyTruth(0.005, true), c = FlyTruth(0.01, false);
-  std::printf("  truth flight 30 s, 100 Hz: max |dv| %.2e m/s, lag prediction %.2e, misfit %.2e "
-              "(v_ned %.2e); |dp| %.2e m, |dh| %.2e m, att %.2e rad\n",
-              a.v, a.v_pred, a.v_misfit, a.vned_misfit, a.p, a.h, a.att);
+  const TruthFlightErrors a = FlyTruth(0.01, true), b = FlyTruth(0.005, true),
+                          c = FlyTruth(0.01, false);
+  std::printf(
+      "  truth flight 30 s, 100 Hz: max |dv| %.2e m/s, lag prediction %.2e, misfit %.2e "
+      "(v_ned %.2e); |dp| %.2e m, |dh| %.2e m, att %.2e rad\n",
+      a.v, a.v_pred, a.v_misfit, a.vned_misfit, a.p, a.h, a.att);
   std::printf("  200 Hz: misfit %.2e m/s, att %.2e rad; 100 Hz without lever arm: |dv| %.2e m/s\n",
               b.v_misfit, b.att, c.v);
   EXPECT_LT(a.v_misfit, 0.15 * a.v_pred);

@@ -41,8 +41,10 @@ struct Flight {
 void InitialState(double alt_m, double speed_m_s, double gamma_rad, double incl_rad, double u_rad,
                   Vec3* r, Vec3* v) {
   const double rr = kRe + alt_m;
-  const Vec3 rhat(std::cos(u_rad), std::sin(u_rad) * std::cos(incl_rad), std::sin(u_rad) * std::sin(incl_rad));
-  const Vec3 that(-std::sin(u_rad), std::cos(u_rad) * std::cos(incl_rad), std::cos(u_rad) * std::sin(incl_rad));
+  const Vec3 rhat(std::cos(u_rad), std::sin(u_rad) * std::cos(incl_rad),
+                  std::sin(u_rad) * std::sin(incl_rad));
+  const Vec3 that(-std::sin(u_rad), std::cos(u_rad) * std::cos(incl_rad),
+                  std::cos(u_rad) * std::sin(incl_rad));
   *r = rr * rhat;
   *v = speed_m_s * (std::sin(gamma_rad) * rhat + std::cos(gamma_rad) * that);
 }
@@ -63,7 +65,7 @@ Flight Fly(const OrbitTarget& target, Vehicle veh, Vec3 r, Vec3 v, double dt_gui
   const bool off_axis = veh.thrust_B != Vec3::UnitX();
   g.Arm(0.0);
   const double mdot = veh.thrust_N / veh.ve_m_s;
-  Vec3 u = v.normalized();  // thrust along the velocity before the first command
+  Vec3 u = v.normalized();       // thrust along the velocity before the first command
   Mat3 R_NB = Mat3::Identity();  // the body's attitude: the last command (perfect tracking)
   double t = 0.0, cutoff = -1.0;
   Flight f;
@@ -81,7 +83,8 @@ Flight Fly(const OrbitTarget& target, Vehicle veh, Vec3 r, Vec3 v, double dt_gui
     s.v_IB_I = v;
     s.R_NB = R_NB;
     const double accel = factor(t) * veh.thrust_N / veh.mass_kg;
-    const OrbitGuidanceCommand c = g.Update(s, accel, veh.prop_kg / mdot, dt_guid, accel * veh.thrust_B);
+    const OrbitGuidanceCommand c =
+        g.Update(s, accel, veh.prop_kg / mdot, dt_guid, accel * veh.thrust_B);
     u = c.thrust_dir_I;
     R_NB = dynamics::RotationFromEuler321(c.attitude);
     if (off_axis) {
@@ -94,7 +97,8 @@ Flight Fly(const OrbitTarget& target, Vehicle veh, Vec3 r, Vec3 v, double dt_gui
     const double h = dt_guid / sub;
     for (int i = 0; i < sub; ++i) {
       // RK4 on (r, v, m) with the thrust factor evaluated at each stage's time.
-      auto deriv = [&](double tt, const Vec3& rr, const Vec3& vv, double m, Vec3* dr, Vec3* dv, double* dm) {
+      auto deriv = [&](double tt, const Vec3& rr, const Vec3& vv, double m, Vec3* dr, Vec3* dv,
+                       double* dm) {
         const double fk = veh.prop_kg > 0.0 ? factor(tt) : 0.0;
         *dr = vv;
         *dv = -kMu * rr / std::pow(rr.norm(), 3) + fk * veh.thrust_N / m * u;
@@ -183,8 +187,10 @@ TEST(OrbitGuidance, OffAxisThrustIsSteeredNotTheBodyAxis) {
   EXPECT_NEAR(f.status.thrust_trim_rad, 0.3 * kDeg, 0.001 * kDeg);
   veh.trim_time_constant_s = 0.0;
   const Flight body = Fly(t, veh, r, v);
-  const double err = std::max(std::fabs(body.insertion.perigee_alt_m - 200e3), std::fabs(body.insertion.apogee_alt_m - 200e3));
-  const double err_trim = std::max(std::fabs(f.insertion.perigee_alt_m - 200e3), std::fabs(f.insertion.apogee_alt_m - 200e3));
+  const double err = std::max(std::fabs(body.insertion.perigee_alt_m - 200e3),
+                              std::fabs(body.insertion.apogee_alt_m - 200e3));
+  const double err_trim = std::max(std::fabs(f.insertion.perigee_alt_m - 200e3),
+                                   std::fabs(f.insertion.apogee_alt_m - 200e3));
   EXPECT_GT(err, 3.0 * err_trim) << "body axis " << err << " m, thrust " << err_trim << " m";
 }
 

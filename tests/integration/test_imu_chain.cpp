@@ -15,8 +15,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-using rocketsim::scenarios::LoadScenarioFile;
 using rocketsim::flight::RunScenario;
+using rocketsim::scenarios::LoadScenarioFile;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -25,7 +25,8 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-std::vector<std::vector<double>> ReadCsv(const std::string& path, std::vector<std::string>* header) {
+std::vector<std::vector<double>> ReadCsv(const std::string& path,
+                                         std::vector<std::string>* header) {
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line) && line.rfind('#', 0) == 0) {  // the run id comment line
@@ -76,7 +77,8 @@ TEST(ImuChain, IdealSensorsReproduceHTimesTruth) {
   // With every error off the outputs are H w exactly; the CSV keeps 12 significant digits,
   // so the identity holds to ~1e-11 relative of |w| and |f|.
   const std::string dir = RunFlight({"duration_s=30", "imu.csv=true", "output.kml=false",
-                               "imu.gyro.model=ideal", "imu.accel.model=ideal"}, "ideal");
+                                     "imu.gyro.model=ideal", "imu.accel.model=ideal"},
+                                    "ideal");
   std::vector<std::string> h;
   const auto rows = ReadCsv(dir + "/imu.csv", &h);
   ASSERT_EQ(h[7], "gyro_1_rad_s");
@@ -96,9 +98,11 @@ TEST(ImuChain, IdealSensorsReproduceHTimesTruth) {
 }
 
 TEST(ImuChain, FaultEventsAndFlagsOnTheOnsetTick) {
-  const std::string dir = RunFlight({"duration_s=12", "imu.csv=true", "output.kml=false",
-                               "imu.faults=[{channel: accel, sensor: 2, type: step, onset_s: 5.005, "
-                               "end_s: 8, bias_mg: 0.5}]"}, "fault");
+  const std::string dir =
+      RunFlight({"duration_s=12", "imu.csv=true", "output.kml=false",
+                 "imu.faults=[{channel: accel, sensor: 2, type: step, onset_s: 5.005, "
+                 "end_s: 8, bias_mg: 0.5}]"},
+                "fault");
   const std::string ev = ReadFile(dir + "/events.csv");
   // Onset 5.005 s at 100 Hz: the first tick at or after it is t = 5.01 s.
   EXPECT_NE(ev.find("5.01,fault_start,accel 2 step"), std::string::npos) << ev;

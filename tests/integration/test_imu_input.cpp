@@ -42,7 +42,8 @@ TEST(ImuInput, NoiseGivenTwice) {
 }
 
 TEST(ImuInput, FaultSensorOutOfRange) {
-  const auto e = Reject({"imu.faults=[{channel: accel, sensor: 7, type: step, onset_s: 1, bias_mg: 1}]"});
+  const auto e =
+      Reject({"imu.faults=[{channel: accel, sensor: 7, type: step, onset_s: 1, bias_mg: 1}]"});
   EXPECT_EQ(e.key(), "imu.faults[0].sensor");
   EXPECT_NE(e.rule().find("[1, 6]"), std::string::npos) << e.rule();
 }
@@ -54,7 +55,8 @@ TEST(ImuInput, FaultWithoutMagnitude) {
 }
 
 TEST(ImuInput, FaultEndsBeforeOnset) {
-  const auto e = Reject({"imu.faults=[{channel: gyro, sensor: 2, type: zero, onset_s: 5, end_s: 4}]"});
+  const auto e =
+      Reject({"imu.faults=[{channel: gyro, sensor: 2, type: zero, onset_s: 5, end_s: 4}]"});
   EXPECT_EQ(e.key(), "imu.faults[0].end_s");
 }
 

@@ -1,9 +1,9 @@
 // The staging sequence is checked before flight: an upper stage timed to ignite while the
 // stage below still burns is an input error (exit 2 in the CLI), not a runtime failure.
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "dynamics/vehicle.h"
 #include "scenarios/loader.h"
@@ -29,7 +29,8 @@ TEST(StagingInput, OverlappingIgnitionIsRejectedWithTheBurnoutTime) {
 }
 
 TEST(StagingInput, IgnitionAfterBurnoutIsAccepted) {
-  EXPECT_NO_THROW(LoadScenarioFile("ascent_nominal", {"vehicle.stages[1].engine.ignition={time_s: 148}"}));
+  EXPECT_NO_THROW(
+      LoadScenarioFile("ascent_nominal", {"vehicle.stages[1].engine.ignition={time_s: 148}"}));
   // The shipped sequence (ignition 1 s after a separation 1 s after burnout) is valid too.
   EXPECT_NO_THROW(LoadScenarioFile("ascent_nominal"));
 }
@@ -57,7 +58,8 @@ TEST(StagingInput, BoostersBurnInParallelWithTheCore) {
   ASSERT_TRUE(s.truth.vehicle.stages[0].boosters.has_value());
   EXPECT_EQ(s.truth.vehicle.stages[0].boosters->count(), 2);
   // Boosters lit after the core (air start at 10 s) are accepted too.
-  EXPECT_NO_THROW(LoadScenarioFile("ascent_boosters", {"vehicle.stages[0].engine.ignition={time_s: 10}"}));
+  EXPECT_NO_THROW(
+      LoadScenarioFile("ascent_boosters", {"vehicle.stages[0].engine.ignition={time_s: 10}"}));
 }
 
 TEST(StagingInput, OnlyBoosterGroupsBurnInParallel) {
@@ -65,8 +67,8 @@ TEST(StagingInput, OnlyBoosterGroupsBurnInParallel) {
   ExpectRejected({"vehicle.stages[2].engine.ignition={time_s: 100}"}, "vehicle.stages[2].engine",
                  "only booster groups burn in parallel", true);
   // Boosters lit when the upper stage burns: there is a core (not a group) between them.
-  ExpectRejected({"vehicle.stages[0].engine.ignition={time_s: 200}"}, "vehicle.stages[1].separation",
-                 "stages separate from the bottom up", true);
+  ExpectRejected({"vehicle.stages[0].engine.ignition={time_s: 200}"},
+                 "vehicle.stages[1].separation", "stages separate from the bottom up", true);
   ExpectRejected({"vehicle.stages[0].separation={time_s: 200}"}, "vehicle.stages[1].separation",
                  "below it stays attached until 200", true);
 }
@@ -78,14 +80,16 @@ TEST(StagingInput, BoosterGroupRules) {
                  "vehicle.stages[0].boosters.roll_positions_deg[0]", "must be 0");
   ExpectRejected({"vehicle.stages[0].boosters.roll_positions_deg=[0, 90, 90]"},
                  "vehicle.stages[0].boosters.roll_positions_deg[2]", "strictly increasing");
-  ExpectRejected({"vehicle.stages[0].boosters={count: 7}"}, "vehicle.stages[0].boosters.count", "[2, 6]");
+  ExpectRejected({"vehicle.stages[0].boosters={count: 7}"}, "vehicle.stages[0].boosters.count",
+                 "[2, 6]");
   ExpectRejected({"vehicle.stages[0].boosters={count: 2.5}"}, "vehicle.stages[0].boosters.count",
                  "whole number");
   ExpectRejected({"vehicle.stages[0].aero={reference_area_m2: 1}"}, "vehicle.stages[0].aero",
                  "no configuration of its own");
   ExpectRejected({"vehicle.stages[1].aero_increment={reference_area_m2: 1}"},
                  "vehicle.stages[1].aero_increment", "only a booster group");
-  ExpectRejected({"vehicle.stages[0].boosters.cant_deg=45"}, "vehicle.stages[0].boosters.cant_deg", "30");
+  ExpectRejected({"vehicle.stages[0].boosters.cant_deg=45"}, "vehicle.stages[0].boosters.cant_deg",
+                 "30");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Monte Carlo campaigns: validation, per-run reproducibility, independence of the
 // job count, resume after a kill, and the statistics on a file with known answers.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,35 +12,35 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "montecarlo/executor.h"
-#include "montecarlo/stats.h"
+#include "flight/fdi_monitor.h"
 #include "montecarlo/campaign.h"
-#include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_draw.h"
+#include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
-#include "flight/fdi_monitor.h"
-#include "sensors/geometry.h"
+#include "montecarlo/executor.h"
+#include "montecarlo/stats.h"
 #include "scenarios/yaml_reader.h"
+#include "sensors/geometry.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rocketsim::montecarlo::Campaign;
-using rocketsim::scenarios::InputError;
 using rocketsim::montecarlo::LoadCampaign;
+using rocketsim::scenarios::InputError;
 
 const std::string kSmall = std::string(ROCKETSIM_SOURCE_DIR) + "/tests/montecarlo/data/small.yaml";
 
 std::string Tmp(const std::string& tag) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("rocketsim_campaign_" + std::to_string(::getpid()) + "_" + tag);
+  const fs::path p = fs::path(::testing::TempDir()) /
+                     ("rocketsim_campaign_" + std::to_string(::getpid()) + "_" + tag);
   fs::remove_all(p);
   return p.string();
 }
@@ -60,7 +60,8 @@ std::string Sorted(const std::string& csv) {
   std::getline(in, header);
   std::vector<std::pair<long, std::string>> rows;
   while (std::getline(in, line)) rows.emplace_back(std::stol(line.substr(0, line.find(','))), line);
-  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::string out = header + "\n";
   for (const auto& r : rows) out += r.second + "\n";
   return out;
@@ -88,7 +89,8 @@ TEST(CampaignLoad, ShippedAndSmallCampaignsLoad) {
   const Campaign c = LoadCampaign(kSmall);
   ASSERT_EQ(c.configs.size(), 3u);
   EXPECT_EQ(c.configs[static_cast<std::size_t>(c.fly)].name, "ls");
-  EXPECT_EQ(c.configs[0].scenarios[0].fdi_gyro.config.decide, rocketsim::fdi::ChannelConfig::Decide::Raw);
+  EXPECT_EQ(c.configs[0].scenarios[0].fdi_gyro.config.decide,
+            rocketsim::fdi::ChannelConfig::Decide::Raw);
   EXPECT_EQ(c.configs[2].scenarios[0].fdi_accel.config.regressor,
             rocketsim::fdi::ChannelConfig::RegressorSource::Truth);
   EXPECT_DOUBLE_EQ(c.configs[1].scenarios[0].duration_s, 40.0);
@@ -103,12 +105,15 @@ TEST(CampaignLoad, BadInputNamesFileLineKeyRule) {
       {"runs: 8", "runs: 0", "runs", "must be in [1, "},
       {"fly: ls", "fly: model", "fly", "must name one of the configurations"},
       {"sensors: [1, 6]", "sensors: [1, 7]", "faults.sensors", "the IMU has only 6"},
-      {"onset_s: [8, 30]", "onset_s: [8, 50]", "faults.onset_s", "onsets must fall inside the flight"},
-      {"types: [step, ramp]", "types: [step, wobble]", "faults.types[1]", "must be one of step, ramp"},
+      {"onset_s: [8, 30]", "onset_s: [8, 50]", "faults.onset_s",
+       "onsets must fall inside the flight"},
+      {"types: [step, ramp]", "types: [step, wobble]", "faults.types[1]",
+       "must be one of step, ramp"},
       {"seed: 3", "seed: 3\nrunz: 4", "runz", "unknown key"},
       {"{name: truth, regressor: truth}", "{name: truth, regressor: oracle}", "configurations[2]",
        "fdi.gyro.regressor"},
-      {"{name: truth, regressor: truth}", "{name: ls, regressor: truth}", "configurations[2].name", "unique"},
+      {"{name: truth, regressor: truth}", "{name: ls, regressor: truth}", "configurations[2].name",
+       "unique"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.to);
@@ -137,11 +142,14 @@ TEST(CampaignRuns, IndependentOfJobCountAndReproducibleAlone) {
   const Campaign c = LoadCampaign(kSmall);
   std::vector<long> idx;
   for (long i = 0; i < c.runs; ++i) idx.push_back(i);
-  std::vector<std::string> by1(static_cast<std::size_t>(c.runs)), by2(static_cast<std::size_t>(c.runs));
-  rocketsim::montecarlo::RunIndices(idx, 1, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
-                                    [&](long i, const std::string& r) { by1[static_cast<std::size_t>(i)] = r; });
-  rocketsim::montecarlo::RunIndices(idx, 2, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
-                                    [&](long i, const std::string& r) { by2[static_cast<std::size_t>(i)] = r; });
+  std::vector<std::string> by1(static_cast<std::size_t>(c.runs)),
+      by2(static_cast<std::size_t>(c.runs));
+  rocketsim::montecarlo::RunIndices(
+      idx, 1, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
+      [&](long i, const std::string& r) { by1[static_cast<std::size_t>(i)] = r; });
+  rocketsim::montecarlo::RunIndices(
+      idx, 2, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
+      [&](long i, const std::string& r) { by2[static_cast<std::size_t>(i)] = r; });
   EXPECT_EQ(by1, by2);
   // The draws differ between runs (seeds, faults) and the campaign has faults and fault-free runs.
   int faulty = 0;
@@ -168,7 +176,9 @@ TEST(CampaignRuns, IndependentOfJobCountAndReproducibleAlone) {
   }
   ASSERT_GE(i_fault, 0);
   const std::string single = Tmp("single");
-  ASSERT_EQ(RunCli("run --campaign " + kSmall + " --index " + std::to_string(i_fault) + " --out " + single), 0);
+  ASSERT_EQ(RunCli("run --campaign " + kSmall + " --index " + std::to_string(i_fault) + " --out " +
+                   single),
+            0);
   std::ifstream sj(single + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(sj);
   const std::string rows = by1[static_cast<std::size_t>(i_fault)];
@@ -178,7 +188,8 @@ TEST(CampaignRuns, IndependentOfJobCountAndReproducibleAlone) {
   }
   ASSERT_FALSE(ls_row.empty());
   std::string seed_cell(",");
-  seed_cell.append(std::to_string(s["seed"].get<long>())).append(",");  // (not "," + ...: GCC 12 -Wrestrict false positive)
+  seed_cell.append(std::to_string(s["seed"].get<long>()))
+      .append(",");  // (not "," + ...: GCC 12 -Wrestrict false positive)
   EXPECT_NE(ls_row.find(seed_cell), std::string::npos) << ls_row;
   ASSERT_EQ(s["faults"].size(), 1u);
   const auto& det = s["faults"][0]["compensated"]["detected_s"];
@@ -186,7 +197,8 @@ TEST(CampaignRuns, IndependentOfJobCountAndReproducibleAlone) {
     EXPECT_NE(ls_row.find(",0,,,"), std::string::npos) << ls_row;  // detected 0, no time, no delay
   } else {
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, det.get<double>());  // shortest, as runs.csv
+    const auto r =
+        std::to_chars(buf, buf + sizeof buf, det.get<double>());  // shortest, as runs.csv
     const std::string t(buf, r.ptr);
     std::string cell(",1,");
     cell.append(t).append(",");
@@ -204,8 +216,8 @@ TEST(CampaignRuns, ResumeAfterKillGivesTheUninterruptedResult) {
     const int devnull = ::open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(ROCKETSIM_BINARY, ROCKETSIM_BINARY, "montecarlo", kSmall.c_str(), "--jobs", "2", "--runs", "12", "--out",
-          cut.c_str(), static_cast<char*>(nullptr));
+    execl(ROCKETSIM_BINARY, ROCKETSIM_BINARY, "montecarlo", kSmall.c_str(), "--jobs", "2", "--runs",
+          "12", "--out", cut.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -241,8 +253,10 @@ TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
   // fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset
   for (const char* cfg : {"raw", "ls", "truth"}) {
     const std::string k(cfg);
-    f << "0," << k << ",,1,0,1,gyro,1,step,0.5,deg_h,10,1,11,1,1,1,0,100,0,0.5,20,1,ok,0,50,0,50,0\n";
-    f << "1," << k << ",,2,0,1,accel,2,ramp,0.01,mg_per_s,10,1,13,3,2,1,2,100,1,1.5,8,1,ok,1,50,1,50,0\n";
+    f << "0," << k
+      << ",,1,0,1,gyro,1,step,0.5,deg_h,10,1,11,1,1,1,0,100,0,0.5,20,1,ok,0,50,0,50,0\n";
+    f << "1," << k
+      << ",,2,0,1,accel,2,ramp,0.01,mg_per_s,10,1,13,3,2,1,2,100,1,1.5,8,1,ok,1,50,1,50,0\n";
     f << "2," << k << ",,3,0,1,gyro,3,step,0.1,deg_h,10,0,,,4,0,0,100,0,0.7,0.9,1,ok,0,50,0,50,0\n";
     f << "3," << k << ",,4,0,0,,0,,0,,,0,,,0,0,0,100,0,0.8,,1,ok,0,50,0,50,0\n";
     f << "4," << k << ",,5,0,1,gyro,5,step,0.3,deg_h,10,0,,,0,0,0,100,0,0.6,0.4,1,ok,0,50,0,50,1\n";
@@ -331,13 +345,16 @@ namespace {
 // counted in the table and the command exits 3, with every run kept in runs.csv.
 TEST(CampaignRuns, FailedFlightsAreReportedAndTheExitStatusSaysSo) {
   std::string text = Read(kSmall);
-  text.replace(text.find("\"fdi.accel.settle_s=2\""), std::string("\"fdi.accel.settle_s=2\"").size(),
-               "\"fdi.accel.settle_s=2\", \"imu.gyro.noise_1sigma_deg_h=1e-6\", \"imu.gyro.bias_1sigma_deg_h=1e4\"");
+  text.replace(text.find("\"fdi.accel.settle_s=2\""),
+               std::string("\"fdi.accel.settle_s=2\"").size(),
+               "\"fdi.accel.settle_s=2\", \"imu.gyro.noise_1sigma_deg_h=1e-6\", "
+               "\"imu.gyro.bias_1sigma_deg_h=1e4\"");
   text.replace(text.find("runs: 8"), 7, "runs: 3");
   const std::string file = WriteFile("all_fail", text);
   const std::string out = Tmp("all_fail_out");
   const std::string log = Tmp("all_fail_log");
-  const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + file + " --out " + out + " > " + log + " 2>&1";
+  const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + file + " --out " + out +
+                          " > " + log + " 2>&1";
   const int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 3);
@@ -347,7 +364,8 @@ TEST(CampaignRuns, FailedFlightsAreReportedAndTheExitStatusSaysSo) {
   const nlohmann::json s = nlohmann::json::parse(Read(out + "/summary.json"));
   for (const auto& c : s["configurations"]) EXPECT_EQ(c["failed_runs"].get<long>(), 3) << c["name"];
   const std::string runs = Read(out + "/runs.csv");
-  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 3 * 3);  // header + 3 runs x 3 configurations
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'),
+            1 + 3 * 3);  // header + 3 runs x 3 configurations
 }
 
 }  // namespace
@@ -373,15 +391,17 @@ TEST(CampaignResume, RefusesAnotherCampaignOrChangedSettings) {
   const std::vector<Case> cases = {
       {variant("seed: 3", "seed: 4", "seed"), "campaign.seed: 3 -> 4"},
       {variant("\"duration_s=40\"", "\"duration_s=41\"", "set"), "scenario.duration_s: 40 -> 41"},
-      {variant("  - {name: truth, regressor: truth}", "  - {name: truth, regressor: truth}\n  - {name: model, regressor: model}",
+      {variant("  - {name: truth, regressor: truth}",
+               "  - {name: truth, regressor: truth}\n  - {name: model, regressor: model}",
                "more_configs"),
        "campaign.configurations"},
-      {variant("onset_s: [8, 30]", "onset_s: [8, 31]", "onsets"), "campaign.faults.onset_s[1]: 30 -> 31"},
+      {variant("onset_s: [8, 30]", "onset_s: [8, 31]", "onsets"),
+       "campaign.faults.onset_s[1]: 30 -> 31"},
   };
   for (const auto& c : cases) {
     const std::string log = Tmp("identity_log");
-    const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + c.file + " --runs 4 --resume --out " +
-                            out + " > " + log + " 2>&1";
+    const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + c.file +
+                            " --runs 4 --resume --out " + out + " > " + log + " 2>&1";
     const int st = std::system(cmd.c_str());
     EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 2) << c.differs_at;
     const std::string msg = Read(log);

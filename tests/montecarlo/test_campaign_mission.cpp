@@ -9,27 +9,26 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "flight/orbit_report.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_mission.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
-#include "montecarlo/campaign_mission.h"
-#include "flight/orbit_report.h"
 #include "scenarios/yaml_reader.h"
 
 namespace {
 
+using rocketsim::flight::Insertion;
 using rocketsim::montecarlo::Campaign;
 using rocketsim::montecarlo::CampaignMission;
-using rocketsim::scenarios::InputError;
-using rocketsim::flight::Insertion;
 using rocketsim::montecarlo::ParseCampaign;
+using rocketsim::scenarios::InputError;
 
 // A stuck accelerometer 3 at 250 s (in the upper-stage burn, which ends near 360 s) in every
 // run; the compensated GLT and no FDI fly their own vehicles.
@@ -81,12 +80,17 @@ TEST(CampaignMission, BadInputNamesKeyAndRule) {
   };
   const std::vector<Case> cases = {
       {"perigee_alt_km: 5", "perigee_alt_km: 0", "mission.perigee_alt_km", "must be in (0, "},
-      {"inclination_deg: 0.05", "inclination_deg: 0.05, argp_deg: 1", "mission.argp_deg", "unknown key"},
-      {"  - {name: off, enabled: false}\nfly: each", "fly: raw", "fly", "must name one of the configurations or be 'each'"},
-      {"fly: each", "fly: off", "configurations[1]", "only `fly: each` lets a configuration fly without FDI"},
+      {"inclination_deg: 0.05", "inclination_deg: 0.05, argp_deg: 1", "mission.argp_deg",
+       "unknown key"},
+      {"  - {name: off, enabled: false}\nfly: each", "fly: raw", "fly",
+       "must name one of the configurations or be 'each'"},
+      {"fly: each", "fly: off", "configurations[1]",
+       "only `fly: each` lets a configuration fly without FDI"},
       {"name: off,", "name: each,", "fly", "'each' is ambiguous"},
-      {"scenario: orbit_insertion", "scenario: paper_no_fault", "mission", "no closed-loop orbit guidance"},
-      {"types: [stuck]", "types: [stuck, wobble]", "faults.types[1]", "must be one of step, ramp, stuck"},
+      {"scenario: orbit_insertion", "scenario: paper_no_fault", "mission",
+       "no closed-loop orbit guidance"},
+      {"types: [stuck]", "types: [stuck, wobble]", "faults.types[1]",
+       "must be one of step, ramp, stuck"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.to);
@@ -103,13 +107,17 @@ TEST(CampaignMission, BadInputNamesKeyAndRule) {
   const Campaign c = ParseCampaign(kCampaign, "mission_test.yaml");
   EXPECT_TRUE(c.fly_each);
   EXPECT_TRUE(c.Flies(0) && c.Flies(1));
-  EXPECT_FALSE(c.configs[1].scenarios[0].fdi_gyro.enabled || c.configs[1].scenarios[0].fdi_accel.enabled);
+  EXPECT_FALSE(c.configs[1].scenarios[0].fdi_gyro.enabled ||
+               c.configs[1].scenarios[0].fdi_accel.enabled);
   EXPECT_DOUBLE_EQ(c.mission.perigee_alt_m, 5000.0);
   EXPECT_NEAR(c.mission.inclination_rad, 0.05 * M_PI / 180.0, 1e-15);
   // A campaign without `mission` has no mission columns.
-  const Campaign plain = ParseCampaign(Replace(kCampaign, "mission: {perigee_alt_km: 5, apogee_alt_km: 5, inclination_deg: 0.05}\n", ""),
-                                       "mission_test.yaml");
-  EXPECT_EQ(rocketsim::montecarlo::CampaignRunsHeader(plain).find("mission_success"), std::string::npos);
+  const Campaign plain = ParseCampaign(
+      Replace(kCampaign, "mission: {perigee_alt_km: 5, apogee_alt_km: 5, inclination_deg: 0.05}\n",
+              ""),
+      "mission_test.yaml");
+  EXPECT_EQ(rocketsim::montecarlo::CampaignRunsHeader(plain).find("mission_success"),
+            std::string::npos);
 }
 
 TEST(CampaignMission, SuccessIsEveryErrorWithinItsToleranceAfterTheThrustEnded) {
@@ -140,7 +148,8 @@ TEST(CampaignMission, SuccessIsEveryErrorWithinItsToleranceAfterTheThrustEnded) 
 
 TEST(CampaignMission, FaultFreeConfigurationsFlyTheSameOrbit) {
   // No fault: neither configuration decides anything, so both fly the same flight.
-  const Campaign c = ParseCampaign(Replace(kCampaign, "probability: 1.0", "probability: 0.0"), "mission_test.yaml");
+  const Campaign c = ParseCampaign(Replace(kCampaign, "probability: 1.0", "probability: 0.0"),
+                                   "mission_test.yaml");
   const auto rows = Rows(c, rocketsim::montecarlo::FlyCampaignRun(c, 0));
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& r : rows) {
@@ -152,7 +161,8 @@ TEST(CampaignMission, FaultFreeConfigurationsFlyTheSameOrbit) {
     EXPECT_EQ(r.at("mission_success"), "1");
     EXPECT_EQ(r.at("fa_samples"), "0");
   }
-  for (const char* k : {"perigee_err_m", "apogee_err_m", "inclination_err_deg", "margin_dv_m_s", "nav_error_end_m"}) {
+  for (const char* k : {"perigee_err_m", "apogee_err_m", "inclination_err_deg", "margin_dv_m_s",
+                        "nav_error_end_m"}) {
     EXPECT_EQ(rows[0].at(k), rows[1].at(k)) << k;
   }
   EXPECT_EQ(rows[1].at("samples"), "0");  // FDI off: no decision samples
@@ -181,7 +191,8 @@ TEST(CampaignMission, StuckAccelerometerEndsTheMissionWithoutFdiNotWithIt) {
 // fly: NAME with mission: the flown row carries the insertion, a monitor's row empty cells;
 // the summary's mission figures are the flown configuration's, counted from runs.csv.
 TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
-  const std::string text = Replace(Replace(kCampaign, "  - {name: off, enabled: false}\nfly: each", "  - {name: raw, decide: raw}\nfly: ls"),
+  const std::string text = Replace(Replace(kCampaign, "  - {name: off, enabled: false}\nfly: each",
+                                           "  - {name: raw, decide: raw}\nfly: ls"),
                                    "probability: 1.0", "probability: 0.0");
   const Campaign c = ParseCampaign(text, "mission_test.yaml", 1);
   const std::string rows = rocketsim::montecarlo::FlyCampaignRun(c, 0);
@@ -190,8 +201,10 @@ TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
   EXPECT_EQ(r[0].at("flown"), "1");
   EXPECT_EQ(r[0].at("mission_success"), "1");
   EXPECT_EQ(r[1].at("flown"), "0");
-  for (const char* k : {"inserted", "insertion_by", "perigee_err_m", "mission_success"}) EXPECT_EQ(r[1].at(k), "") << k;
-  const std::string path = (std::filesystem::path(::testing::TempDir()) / "mission_runs.csv").string();
+  for (const char* k : {"inserted", "insertion_by", "perigee_err_m", "mission_success"})
+    EXPECT_EQ(r[1].at(k), "") << k;
+  const std::string path =
+      (std::filesystem::path(::testing::TempDir()) / "mission_runs.csv").string();
   std::ofstream(path) << rocketsim::montecarlo::CampaignRunsHeader(c) << "\n" << rows;
   const nlohmann::json sum = rocketsim::montecarlo::SummarizeCampaign(c, path);
   EXPECT_EQ(sum["fly"], "ls");

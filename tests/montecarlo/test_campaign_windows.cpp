@@ -11,31 +11,30 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "montecarlo/stats.h"
+#include "flight/fdi_monitor.h"
 #include "montecarlo/campaign.h"
-#include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_draw.h"
+#include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/campaign_windows.h"
-#include "flight/fdi_monitor.h"
+#include "montecarlo/stats.h"
 #include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using rocketsim::montecarlo::Campaign;
 using rocketsim::flight::FdiMonitor;
-using rocketsim::scenarios::InputError;
+using rocketsim::montecarlo::Campaign;
 using rocketsim::montecarlo::LoadCampaign;
+using rocketsim::scenarios::InputError;
 
 const std::string kSmall = std::string(ROCKETSIM_SOURCE_DIR) + "/tests/montecarlo/data/small.yaml";
 const std::string kWindows =
@@ -45,7 +44,8 @@ const std::string kWindows =
     "  - {name: from_2s_to_10s, from_onset_s: 2, to_onset_s: 10}\n";
 
 std::string Tmp(const std::string& tag) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("rocketsim_windows_" + std::to_string(::getpid()) + "_" + tag);
+  const fs::path p = fs::path(::testing::TempDir()) /
+                     ("rocketsim_windows_" + std::to_string(::getpid()) + "_" + tag);
   fs::remove_all(p);
   return p.string();
 }
@@ -69,7 +69,9 @@ int RunCli(const std::string& args, const std::string& log = "/dev/null") {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-std::vector<std::string> Split(const std::string& line) { return rocketsim::montecarlo::SplitCsvLine(line); }
+std::vector<std::string> Split(const std::string& line) {
+  return rocketsim::montecarlo::SplitCsvLine(line);
+}
 
 // A CSV (comment lines skipped) as rows of column name -> text.
 std::vector<std::map<std::string, std::string>> ReadCsv(const std::string& text) {
@@ -95,11 +97,13 @@ TEST(CampaignWindowsLoad, ParsedAndWithoutThemTheHeaderIsUnchanged) {
   const Campaign plain = LoadCampaign(kSmall);
   EXPECT_TRUE(plain.sample_windows.empty());
   // The runs.csv header of a campaign without windows, as it has always been.
-  EXPECT_EQ(rocketsim::montecarlo::CampaignRunsHeader(plain),
-            "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,fault_unit,"
-            "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
-            "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
-            "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset");
+  EXPECT_EQ(
+      rocketsim::montecarlo::CampaignRunsHeader(plain),
+      "run,config,sweep_value,seed,flown,fault,fault_channel,fault_sensor,fault_type,fault_size,"
+      "fault_unit,"
+      "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
+      "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
+      "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset");
   const Campaign c = LoadCampaign(WriteFile("ok", Read(kSmall) + kWindows));
   ASSERT_EQ(c.sample_windows.size(), 3u);
   EXPECT_EQ(c.sample_windows[0].name, "before_onset");
@@ -108,10 +112,13 @@ TEST(CampaignWindowsLoad, ParsedAndWithoutThemTheHeaderIsUnchanged) {
   EXPECT_TRUE(c.sample_windows[1].after_onset());
   EXPECT_DOUBLE_EQ(c.sample_windows[2].to_onset_s, 10.0);
   const std::string h = rocketsim::montecarlo::CampaignRunsHeader(c);
-  EXPECT_EQ(h, rocketsim::montecarlo::CampaignRunsHeader(plain) +
-                   ",w_before_onset_n_raw,w_before_onset_k_raw,w_before_onset_n_comp,w_before_onset_k_comp"
-                   ",w_first_2s_n_raw,w_first_2s_k_raw,w_first_2s_n_comp,w_first_2s_k_comp"
-                   ",w_from_2s_to_10s_n_raw,w_from_2s_to_10s_k_raw,w_from_2s_to_10s_n_comp,w_from_2s_to_10s_k_comp");
+  EXPECT_EQ(
+      h,
+      rocketsim::montecarlo::CampaignRunsHeader(plain) +
+          ",w_before_onset_n_raw,w_before_onset_k_raw,w_before_onset_n_comp,w_before_onset_k_comp"
+          ",w_first_2s_n_raw,w_first_2s_k_raw,w_first_2s_n_comp,w_first_2s_k_comp"
+          ",w_from_2s_to_10s_n_raw,w_from_2s_to_10s_k_raw,w_from_2s_to_10s_n_comp,w_from_2s_to_10s_"
+          "k_comp");
   // The windows sit on the drawn onset, in fault-free runs too.
   for (long i = 0; i < c.runs; ++i) {
     const auto d = rocketsim::montecarlo::DrawRun(c, i);
@@ -128,27 +135,30 @@ TEST(CampaignWindowsLoad, BadWindowsNameFileLineKeyRule) {
     std::string windows, key, rule;
   };
   std::string nine = "per_sample_windows:\n";
-  for (int i = 0; i < 9; ++i) nine += "  - {name: w" + std::to_string(i) + ", from_onset_s: 0, to_onset_s: 1}\n";
+  for (int i = 0; i < 9; ++i)
+    nine += "  - {name: w" + std::to_string(i) + ", from_onset_s: 0, to_onset_s: 1}\n";
   const std::vector<Case> cases = {
       {"per_sample_windows: []\n", "per_sample_windows", "non-empty list"},
       {"per_sample_windows: {name: a}\n", "per_sample_windows", "non-empty list"},
       {nine, "per_sample_windows", "at most 8 windows"},
       {"per_sample_windows:\n  - [0, 1]\n", "per_sample_windows[0]", "must be a map"},
-      {"per_sample_windows:\n  - {name: First-2s, from_onset_s: 0, to_onset_s: 2}\n", "per_sample_windows[0].name",
-       "a-z, 0-9 and _"},
-      {"per_sample_windows:\n  - {name: a, from_onset_s: 0, to_onset_s: 2}\n  - {name: a, from_onset_s: 2, to_onset_s: 3}\n",
+      {"per_sample_windows:\n  - {name: First-2s, from_onset_s: 0, to_onset_s: 2}\n",
+       "per_sample_windows[0].name", "a-z, 0-9 and _"},
+      {"per_sample_windows:\n  - {name: a, from_onset_s: 0, to_onset_s: 2}\n  - {name: a, "
+       "from_onset_s: 2, to_onset_s: 3}\n",
        "per_sample_windows[1].name", "unique"},
-      {"per_sample_windows:\n  - {name: a, from_onset_s: 2, to_onset_s: 2}\n", "per_sample_windows[0].to_onset_s",
-       "greater than from_onset_s"},
-      {"per_sample_windows:\n  - {name: a, from_onset_s: -1, to_onset_s: 1}\n", "per_sample_windows[0]",
-       "wholly before the onset"},
-      {"per_sample_windows:\n  - {name: a, from_onset_s: .inf, to_onset_s: 1}\n", "per_sample_windows[0].from_onset_s",
+      {"per_sample_windows:\n  - {name: a, from_onset_s: 2, to_onset_s: 2}\n",
+       "per_sample_windows[0].to_onset_s", "greater than from_onset_s"},
+      {"per_sample_windows:\n  - {name: a, from_onset_s: -1, to_onset_s: 1}\n",
+       "per_sample_windows[0]", "wholly before the onset"},
+      {"per_sample_windows:\n  - {name: a, from_onset_s: .inf, to_onset_s: 1}\n",
+       "per_sample_windows[0].from_onset_s", ""},
+      {"per_sample_windows:\n  - {name: a, from_onset_s: 0, to_onset_s: .nan}\n",
+       "per_sample_windows[0].to_onset_s", ""},
+      {"per_sample_windows:\n  - {name: a, to_onset_s: 1}\n", "per_sample_windows[0].from_onset_s",
        ""},
-      {"per_sample_windows:\n  - {name: a, from_onset_s: 0, to_onset_s: .nan}\n", "per_sample_windows[0].to_onset_s",
-       ""},
-      {"per_sample_windows:\n  - {name: a, to_onset_s: 1}\n", "per_sample_windows[0].from_onset_s", ""},
-      {"per_sample_windows:\n  - {name: a, from_s: 0, from_onset_s: 0, to_onset_s: 1}\n", "per_sample_windows[0].from_s",
-       "unknown key"},
+      {"per_sample_windows:\n  - {name: a, from_s: 0, from_onset_s: 0, to_onset_s: 1}\n",
+       "per_sample_windows[0].from_s", "unknown key"},
   };
   for (const auto& k : cases) {
     SCOPED_TRACE(k.windows);
@@ -165,7 +175,9 @@ TEST(CampaignWindowsLoad, BadWindowsNameFileLineKeyRule) {
   }
   // The command line: exit 2, nothing written.
   const std::string out = Tmp("bad_out");
-  EXPECT_EQ(RunCli("montecarlo " + WriteFile("bad", Read(kSmall) + cases[7].windows) + " --out " + out), 2);
+  EXPECT_EQ(
+      RunCli("montecarlo " + WriteFile("bad", Read(kSmall) + cases[7].windows) + " --out " + out),
+      2);
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -250,7 +262,9 @@ TEST(CampaignWindowsRuns, ColumnsEqualTheCountsOfTheRunsFdiFiles) {
     }
     ASSERT_EQ(row["status"], "ok");
     const std::string out = Tmp("single");
-    ASSERT_EQ(RunCli("run --campaign " + file + " --index " + std::to_string(i) + " --set fdi.csv=true --out " + out), 0);
+    ASSERT_EQ(RunCli("run --campaign " + file + " --index " + std::to_string(i) +
+                     " --set fdi.csv=true --out " + out),
+              0);
     const auto gyro = ReadCsv(Read(out + "/fdi_gyro.csv"));
     const auto accel = ReadCsv(Read(out + "/fdi_accel.csv"));
     ASSERT_GT(gyro.size(), 1000u);
@@ -313,10 +327,12 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   for (const char* cfg : {"raw", "ls", "truth"}) {
     const std::string k(cfg);
     // windows: before_onset (n_raw,k_raw,n_comp,k_comp), first_2s, from_2s_to_10s
-    f << "0," << k << base_faulty << "ok,0,50,0,50,0,2000,3,1800,1,200,190,200,150,800,700,800,400\n";
+    f << "0," << k << base_faulty
+      << "ok,0,50,0,50,0,2000,3,1800,1,200,190,200,150,800,700,800,400\n";
     f << "1," << k << base_faulty << "ok,0,50,0,50,0,2000,1,1800,0,1,1,1,1,0,0,0,0\n";
     f << "2," << k << base_free << "ok,0,50,0,50,0,2000,4,1800,2,400,1,400,0,1600,5,1600,1\n";
-    f << "3," << k << base_free << "failed,0,50,0,50,0,2000,2000,1800,1800,400,400,400,400,1600,1600,1600,1600\n";
+    f << "3," << k << base_free
+      << "failed,0,50,0,50,0,2000,2000,1800,1800,400,400,400,400,1600,1600,1600,1600\n";
   }
   f.close();
   const nlohmann::json s = rocketsim::montecarlo::SummarizeCampaign(c, path);
@@ -353,7 +369,8 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   EXPECT_NE(s["notes"].get<std::string>().find("per_sample_windows"), std::string::npos);
   const std::string table = rocketsim::montecarlo::CampaignTable(s);
   EXPECT_NE(table.find("from_2s_to_10s"), std::string::npos) << table;
-  EXPECT_NE(table.find("0.875"), std::string::npos) << table;  // ls faulty raw rate in from_2s_to_10s
+  EXPECT_NE(table.find("0.875"), std::string::npos)
+      << table;  // ls faulty raw rate in from_2s_to_10s
 
   // A count that is not one is refused, naming the file.
   std::ofstream bad(path);
@@ -370,7 +387,8 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   const nlohmann::json sp = rocketsim::montecarlo::SummarizeCampaign(plain, path);
   EXPECT_FALSE(sp["configurations"][1].contains("per_sample_windows"));
   EXPECT_EQ(sp["notes"].get<std::string>().find("per_sample_windows"), std::string::npos);
-  EXPECT_EQ(rocketsim::montecarlo::CampaignTable(sp).find("per-sample rates in the windows"), std::string::npos);
+  EXPECT_EQ(rocketsim::montecarlo::CampaignTable(sp).find("per-sample rates in the windows"),
+            std::string::npos);
 }
 
 // On ideal sensors (white noise only: no bias, scale-factor or misalignment error) the raw
@@ -383,8 +401,10 @@ TEST(CampaignWindowsRuns, RawFalseAlarmRateMatchesPfaAndLargeStepsAreDetected) {
   const std::string text =
       "name: windows_pfa\n"
       "scenario: paper_no_fault\n"
-      "set: [\"duration_s=30\", \"navigation.csv=false\", \"fdi.csv=false\", \"imu.gyro.model=ideal\",\n"
-      "      \"imu.gyro.noise_1sigma_deg_h=0.01\", \"imu.accel.model=ideal\", \"imu.accel.noise_1sigma_g=5e-6\",\n"
+      "set: [\"duration_s=30\", \"navigation.csv=false\", \"fdi.csv=false\", "
+      "\"imu.gyro.model=ideal\",\n"
+      "      \"imu.gyro.noise_1sigma_deg_h=0.01\", \"imu.accel.model=ideal\", "
+      "\"imu.accel.noise_1sigma_g=5e-6\",\n"
       "      \"fdi.gyro.settle_s=2\", \"fdi.accel.settle_s=2\"]\n"
       "runs: 6\n"
       "seed: 11\n"
@@ -405,7 +425,8 @@ TEST(CampaignWindowsRuns, RawFalseAlarmRateMatchesPfaAndLargeStepsAreDetected) {
   ASSERT_EQ(RunCli("montecarlo " + file + " --jobs 2 --out " + out), 0);
   const nlohmann::json s = nlohmann::json::parse(Read(out + "/summary.json"));
   long faulty_runs = 0;
-  for (const auto& r : ReadCsv(Read(out + "/runs.csv"))) faulty_runs += r.at("config") == "ls" && r.at("fault") == "1";
+  for (const auto& r : ReadCsv(Read(out + "/runs.csv")))
+    faulty_runs += r.at("config") == "ls" && r.at("fault") == "1";
   ASSERT_GT(faulty_runs, 0);
   ASSERT_LT(faulty_runs, 6);
   const double pfa = 0.05;
@@ -422,7 +443,8 @@ TEST(CampaignWindowsRuns, RawFalseAlarmRateMatchesPfaAndLargeStepsAreDetected) {
         // 200 and more sigma: every raw sample detects, on every faulty run (none excluded:
         // no isolation).
         const auto& d = w["faulty_runs"]["raw"];
-        EXPECT_GE(d["n"].get<long>(), faulty_runs * 100 * (w["name"] == "first_2s" ? 2 : 8) - faulty_runs);
+        EXPECT_GE(d["n"].get<long>(),
+                  faulty_runs * 100 * (w["name"] == "first_2s" ? 2 : 8) - faulty_runs);
         EXPECT_EQ(d["k"], d["n"]);
       }
     }
@@ -430,7 +452,8 @@ TEST(CampaignWindowsRuns, RawFalseAlarmRateMatchesPfaAndLargeStepsAreDetected) {
     // Binomial deviation within 4 sigma (two-sided, a 6e-5 chance of failing by bad luck; the
     // draws are fixed by the seeds, so the outcome is the same on every run of the test).
     const double sigma = std::sqrt(pfa * (1.0 - pfa) / static_cast<double>(n));
-    EXPECT_NEAR(static_cast<double>(k) / static_cast<double>(n), pfa, 4.0 * sigma) << k << " of " << n;
+    EXPECT_NEAR(static_cast<double>(k) / static_cast<double>(n), pfa, 4.0 * sigma)
+        << k << " of " << n;
   }
 }
 
@@ -441,12 +464,18 @@ TEST(CampaignWindowsRuns, ResumeWithOtherWindowsIsRefused) {
   const std::string out = Tmp("resume_out");
   ASSERT_EQ(RunCli("montecarlo " + file + " --runs 2 --out " + out), 0);
   const std::string before = Read(out + "/runs.csv");
-  EXPECT_EQ(before.substr(0, before.find('\n')), rocketsim::montecarlo::CampaignRunsHeader(LoadCampaign(file)));
+  EXPECT_EQ(before.substr(0, before.find('\n')),
+            rocketsim::montecarlo::CampaignRunsHeader(LoadCampaign(file)));
   std::string other = Read(kSmall) + kWindows;
   other.replace(other.find("to_onset_s: 10"), 14, "to_onset_s: 20");
   const std::string log = Tmp("resume_log");
-  EXPECT_EQ(RunCli("montecarlo " + WriteFile("resume_other", other) + " --runs 3 --resume --out " + out, log), 2);
-  EXPECT_NE(Read(log).find("campaign.per_sample_windows[2].to_onset_s: 10 -> 20"), std::string::npos) << Read(log);
+  EXPECT_EQ(
+      RunCli("montecarlo " + WriteFile("resume_other", other) + " --runs 3 --resume --out " + out,
+             log),
+      2);
+  EXPECT_NE(Read(log).find("campaign.per_sample_windows[2].to_onset_s: 10 -> 20"),
+            std::string::npos)
+      << Read(log);
   EXPECT_EQ(Read(out + "/runs.csv"), before);
   // Without the windows: refused as well.
   EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 3 --resume --out " + out), 2);

@@ -65,13 +65,18 @@ TEST(Executor, SameResultsForAnyJobsEachIndexOnce) {
 
 TEST(Executor, EmptyAndMoreJobsThanIndices) {
   int calls = 0;
-  EXPECT_EQ(mc::RunIndices({}, 4, [&](long) { ++calls; return std::string(); },
-                           [](long, const std::string&) {}),
+  EXPECT_EQ(mc::RunIndices(
+                {}, 4,
+                [&](long) {
+                  ++calls;
+                  return std::string();
+                },
+                [](long, const std::string&) {}),
             0);
   EXPECT_EQ(calls, 0);
   std::vector<long> seen;
-  EXPECT_EQ(mc::RunIndices({7, 3}, 16, Rows, [&](long i, const std::string&) { seen.push_back(i); }),
-            2);
+  EXPECT_EQ(
+      mc::RunIndices({7, 3}, 16, Rows, [&](long i, const std::string&) { seen.push_back(i); }), 2);
   std::ranges::sort(seen);
   EXPECT_EQ(seen, (std::vector<long>{3, 7}));
 }
@@ -168,8 +173,13 @@ TEST(Executor, CancelStopsBetweenIndices) {
 
   // Already cancelled: nothing starts.
   std::atomic<int> calls{0};
-  EXPECT_EQ(mc::RunIndices(Indices(10), 4, [&](long i) { ++calls; return Rows(i); },
-                           [](long, const std::string&) {}, &cancel),
+  EXPECT_EQ(mc::RunIndices(
+                Indices(10), 4,
+                [&](long i) {
+                  ++calls;
+                  return Rows(i);
+                },
+                [](long, const std::string&) {}, &cancel),
             0);
   EXPECT_EQ(calls.load(), 0);
 }

@@ -1,7 +1,7 @@
 // SIGINT and SIGTERM end runs and campaigns cleanly: every file on whole rows, KML closed,
 // summary.json "interrupted", exit status 128 + signal, and a campaign resumable.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -11,12 +11,11 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -54,7 +53,8 @@ void ExpectWholeRows(const std::string& path) {
 
 // Starts the binary with args, waits until `file` has at least `lines` lines, sends `sig`
 // and returns the exit status (-1: did not exit normally).
-int InterruptWhen(const std::vector<std::string>& args, const std::string& file, long lines, int sig) {
+int InterruptWhen(const std::vector<std::string>& args, const std::string& file, long lines,
+                  int sig) {
   const pid_t pid = fork();
   if (pid == 0) {
     const int devnull = ::open("/dev/null", O_WRONLY);
@@ -99,7 +99,8 @@ int RunWithFileSizeLimit(const std::vector<std::string>& args) {
 }
 
 std::string Tmp(const std::string& tag) {
-  const fs::path p = fs::temp_directory_path() / ("rocketsim_interrupt_" + std::to_string(::getpid()) + "_" + tag);
+  const fs::path p =
+      fs::temp_directory_path() / ("rocketsim_interrupt_" + std::to_string(::getpid()) + "_" + tag);
   fs::remove_all(p);
   return p.string();
 }
@@ -107,8 +108,9 @@ std::string Tmp(const std::string& tag) {
 // A 5,000 s flight (about 5 s of wall time) interrupted once its FDI file has 2,000 rows.
 TEST(Interrupt, RunEndsOnWholeRowsWithAnInterruptedSummary) {
   const std::string out = Tmp("run");
-  const int code = InterruptWhen({"run", "paper_no_fault", "--set", "duration_s=5000", "--out", out},
-                                 out + "/fdi_gyro.csv", 2000, SIGINT);
+  const int code =
+      InterruptWhen({"run", "paper_no_fault", "--set", "duration_s=5000", "--out", out},
+                    out + "/fdi_gyro.csv", 2000, SIGINT);
   EXPECT_EQ(code, 130);
   const nlohmann::json s = nlohmann::json::parse(Read(out + "/summary.json"));
   EXPECT_EQ(s["status"], "interrupted");
@@ -134,8 +136,8 @@ TEST(Interrupt, CampaignStopsBetweenFlightsAndResumes) {
   const long done = Lines(out + "/runs.csv") - 1;
   EXPECT_EQ(done % 3, 0);  // whole runs: 3 configurations each
   EXPECT_LT(done, 3 * 40);
-  const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + small + " --runs 40 --jobs 2 --resume --out " +
-                          out + " > /dev/null 2>&1";
+  const std::string cmd = std::string(ROCKETSIM_BINARY) + " montecarlo " + small +
+                          " --runs 40 --jobs 2 --resume --out " + out + " > /dev/null 2>&1";
   const int st = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 0);
@@ -148,14 +150,16 @@ TEST(Interrupt, CampaignStopsBetweenFlightsAndResumes) {
 // the space reserved at the start, says why.
 TEST(WriteFailure, FlightStopsAndSummarySaysWhy) {
   const std::string out = Tmp("fsize");
-  EXPECT_EQ(RunWithFileSizeLimit({"run", "paper_no_fault", "--set", "duration_s=300", "--out", out}), 3);
+  EXPECT_EQ(
+      RunWithFileSizeLimit({"run", "paper_no_fault", "--set", "duration_s=300", "--out", out}), 3);
   const nlohmann::json s = nlohmann::json::parse(Read(out + "/summary.json"));
   EXPECT_EQ(s["status"], "failed");
   const std::string reason = s["failure"]["reason"].get<std::string>();
   EXPECT_NE(reason.find("fdi_"), std::string::npos) << reason;
   EXPECT_NE(reason.find("failed"), std::string::npos) << reason;
   EXPECT_LT(s["failure"]["t_s"].get<double>(), 60.0);  // stopped at the failure, not at 300 s
-  for (const char* f : {"trajectory.csv", "fdi_gyro.csv", "fdi_accel.csv", "navigation.csv", "events.csv"}) {
+  for (const char* f :
+       {"trajectory.csv", "fdi_gyro.csv", "fdi_accel.csv", "navigation.csv", "events.csv"}) {
     ExpectWholeRows(out + "/" + f);
     EXPECT_LE(fs::file_size(out + "/" + f), 1u << 20) << f;
   }

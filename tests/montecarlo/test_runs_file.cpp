@@ -1,6 +1,7 @@
 // runs.csv resume support on synthetic files: complete runs, a truncated last line (as after
 // a kill), partial runs, header checks, and an interrupted-then-resumed executor run.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -10,7 +11,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 #include "montecarlo/executor.h"
 #include "montecarlo/runs_file.h"
@@ -27,9 +27,9 @@ class RunsFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("rocketsim_mc_" + std::string(::testing::UnitTest::GetInstance()
-                                              ->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
+           ("rocketsim_mc_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     path_ = dir_ / "runs.csv";
@@ -142,8 +142,8 @@ TEST_F(RunsFile, MalformedContentThrows) {
 // rows appear exactly once.
 TEST_F(RunsFile, ResumeWithExecutorNeverDuplicates) {
   auto work = [](long i) {
-    return std::to_string(i) + ",0," + std::to_string(2 * i) + "\n" + std::to_string(i) +
-           ",1," + std::to_string(3 * i) + "\n";
+    return std::to_string(i) + ",0," + std::to_string(2 * i) + "\n" + std::to_string(i) + ",1," +
+           std::to_string(3 * i) + "\n";
   };
   std::vector<long> all;
   for (long i = 0; i < 20; ++i) all.push_back(i);
@@ -154,10 +154,13 @@ TEST_F(RunsFile, ResumeWithExecutorNeverDuplicates) {
   {
     std::ofstream out(path_, std::ios::app | std::ios::binary);
     long sunk = 0;
-    mc::RunIndices(all, 3, work, [&](long, const std::string& rows) {
-      out << rows << std::flush;
-      if (++sunk == 8) cancel = true;
-    }, &cancel);
+    mc::RunIndices(
+        all, 3, work,
+        [&](long, const std::string& rows) {
+          out << rows << std::flush;
+          if (++sunk == 8) cancel = true;
+        },
+        &cancel);
     out << "19,0,38\n19,1,5";  // killed while writing run 19
   }
   done = mc::PrepareRunsFile(path_, kHeader, kRows);
@@ -169,7 +172,8 @@ TEST_F(RunsFile, ResumeWithExecutorNeverDuplicates) {
     if (!done.contains(i)) todo.push_back(i);
   {
     std::ofstream out(path_, std::ios::app | std::ios::binary);
-    mc::RunIndices(todo, 4, work, [&](long, const std::string& rows) { out << rows << std::flush; });
+    mc::RunIndices(todo, 4, work,
+                   [&](long, const std::string& rows) { out << rows << std::flush; });
   }
   EXPECT_EQ(mc::ReadCompletedRuns(path_, kHeader, kRows), std::set<long>(all.begin(), all.end()));
   std::map<std::string, int> lines;

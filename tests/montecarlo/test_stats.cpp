@@ -45,7 +45,10 @@ TEST(Wilson, MatchesQuadraticRoots) {
 // WilsonRoots: 81/263 -> 0.255289, 0.366210; 15/148 -> 0.062386, 0.160487;
 // 0/20 -> 0, 0.161130; 1/29 -> 0.006113, 0.171755.
 TEST(Wilson, NewcombeExamples) {
-  struct Case { long k, n; double lo, hi; };
+  struct Case {
+    long k, n;
+    double lo, hi;
+  };
   for (const Case& c : {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605},
                         Case{0, 20, 0.0, 0.1611}, Case{1, 29, 0.0061, 0.1718}}) {
     const mc::RateInterval w = mc::WilsonInterval(c.k, c.n);
@@ -91,10 +94,10 @@ TEST(Percentile, OddSampleByHand) {
 }
 
 TEST(Percentile, EvenSampleByHand) {
-  const std::vector<double> x{40, 10, 30, 20};  // sorted 10 20 30 40, n - 1 = 3
-  EXPECT_DOUBLE_EQ(mc::Median(x), 25);            // h = 1.5
-  EXPECT_DOUBLE_EQ(mc::Percentile(x, 95), 38.5);  // h = 2.85: 30 + 0.85 * 10
-  EXPECT_DOUBLE_EQ(mc::Percentile(x, 5), 11.5);   // h = 0.15: 10 + 0.15 * 10
+  const std::vector<double> x{40, 10, 30, 20};           // sorted 10 20 30 40, n - 1 = 3
+  EXPECT_DOUBLE_EQ(mc::Median(x), 25);                   // h = 1.5
+  EXPECT_DOUBLE_EQ(mc::Percentile(x, 95), 38.5);         // h = 2.85: 30 + 0.85 * 10
+  EXPECT_DOUBLE_EQ(mc::Percentile(x, 5), 11.5);          // h = 0.15: 10 + 0.15 * 10
   EXPECT_NEAR(mc::Percentile(x, 100.0 / 3), 20, 1e-12);  // h = 1
 }
 
@@ -108,8 +111,7 @@ TEST(Percentile, EdgeCases) {
   const std::vector<double> x{1, 2};
   EXPECT_THROW(mc::Percentile(x, -1), std::invalid_argument);
   EXPECT_THROW(mc::Percentile(x, 100.5), std::invalid_argument);
-  EXPECT_THROW(mc::Percentile(x, std::numeric_limits<double>::quiet_NaN()),
-               std::invalid_argument);
+  EXPECT_THROW(mc::Percentile(x, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
   const std::vector<double> with_nan{1, std::numeric_limits<double>::quiet_NaN()};
   EXPECT_THROW(mc::Percentile(with_nan, 50), std::invalid_argument);
   // Infinite values are ordinary order statistics.
@@ -120,9 +122,9 @@ TEST(Percentile, EdgeCases) {
 TEST(Summary, ByHand) {
   const mc::Summary s = mc::Summarize(std::vector<double>{100, 2, 4, 1, 3});
   EXPECT_EQ(s.n, 5);
-  EXPECT_DOUBLE_EQ(s.mean, 22);    // 110 / 5
+  EXPECT_DOUBLE_EQ(s.mean, 22);  // 110 / 5
   EXPECT_DOUBLE_EQ(s.median, 3);
-  EXPECT_DOUBLE_EQ(s.p95, 80.8);   // h = 3.8: 4 + 0.8 (100 - 4)
+  EXPECT_DOUBLE_EQ(s.p95, 80.8);  // h = 3.8: 4 + 0.8 (100 - 4)
   EXPECT_EQ(s.min, 1);
   EXPECT_EQ(s.max, 100);
   const mc::Summary e = mc::Summarize(std::vector<double>{});
@@ -141,12 +143,10 @@ TEST(Histogram, BinsAndOutside) {
   const mc::Histogram empty = mc::MakeHistogram(std::vector<double>{}, edges);
   EXPECT_EQ(empty.counts, (std::vector<long>{0, 0, 0}));
   const double inf = std::numeric_limits<double>::infinity();
-  for (const std::vector<double>& bad :
-       {std::vector<double>{1}, std::vector<double>{0, 0}, std::vector<double>{1, 0},
-        std::vector<double>{0, inf}})
+  for (const std::vector<double>& bad : {std::vector<double>{1}, std::vector<double>{0, 0},
+                                         std::vector<double>{1, 0}, std::vector<double>{0, inf}})
     EXPECT_THROW(mc::MakeHistogram(std::vector<double>{0.5}, bad), std::invalid_argument);
-  EXPECT_THROW(mc::MakeHistogram(std::vector<double>{std::nan("")}, edges),
-               std::invalid_argument);
+  EXPECT_THROW(mc::MakeHistogram(std::vector<double>{std::nan("")}, edges), std::invalid_argument);
 }
 
 TEST(Roc, StrictThresholdByHand) {
@@ -155,7 +155,10 @@ TEST(Roc, StrictThresholdByHand) {
       mc::Roc(fault_free, faulty, std::vector<double>{1.0, 0.3, 0.0, 0.6});
   ASSERT_EQ(roc.size(), 4u);
   // Thresholds in input order; alarm iff statistic > threshold (0.3 itself does not alarm).
-  struct Expect { double t; long fa, det; };
+  struct Expect {
+    double t;
+    long fa, det;
+  };
   const Expect expect[] = {{1.0, 0, 0}, {0.3, 1, 2}, {0.0, 4, 3}, {0.6, 0, 1}};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(roc[i].threshold, expect[i].t);
@@ -173,6 +176,5 @@ TEST(Roc, EmptySetsGiveNaN) {
   EXPECT_DOUBLE_EQ(roc[0].false_alarm_rate, 0.5);
   EXPECT_EQ(roc[0].detections, 0);
   EXPECT_TRUE(std::isnan(roc[0].detection_rate));
-  EXPECT_TRUE(mc::Roc(std::vector<double>{}, std::vector<double>{}, std::vector<double>{})
-                  .empty());
+  EXPECT_TRUE(mc::Roc(std::vector<double>{}, std::vector<double>{}, std::vector<double>{}).empty());
 }

@@ -51,9 +51,20 @@ std::vector<double> TestValues(std::size_t n) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> e(-310, 308);
-  const double special[] = {0.0, -0.0, 1.0, -1.0, 100000.0, 1e15, 9007199254740991.0,
-                            9007199254740992.0, 9007199254740993.0 * 2, 0.1, 1.0 / 3.0,
-                            4.9e-324, -2.2250738585072014e-308, 1.7976931348623157e308,
+  const double special[] = {0.0,
+                            -0.0,
+                            1.0,
+                            -1.0,
+                            100000.0,
+                            1e15,
+                            9007199254740991.0,
+                            9007199254740992.0,
+                            9007199254740993.0 * 2,
+                            0.1,
+                            1.0 / 3.0,
+                            4.9e-324,
+                            -2.2250738585072014e-308,
+                            1.7976931348623157e308,
                             std::numeric_limits<double>::infinity(),
                             -std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::quiet_NaN()};

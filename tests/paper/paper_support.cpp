@@ -50,8 +50,10 @@ Csv ReadCsv(const std::string& path) {
       char* end = nullptr;
       r.push_back(std::strtod(p, &end));  // "nan" parses as NaN
       p = end;
-      if (*p == ',') ++p;
-      else break;
+      if (*p == ',')
+        ++p;
+      else
+        break;
     }
     c.rows.push_back(std::move(r));
   }

@@ -1,17 +1,16 @@
-// Support for the paper-reproduction tests (docs/verification/paper_reproduction.md): running a shipped
-// scenario through the runner and reading its outputs back, simple statistics, and a
+// Support for the paper-reproduction tests (docs/verification/paper_reproduction.md): running a
+// shipped scenario through the runner and reading its outputs back, simple statistics, and a
 // white-box flight that mirrors scenarios/runner.cpp's closed-loop tick but keeps the truth
 // (drawn sensor errors, true rate / specific force) next to any number of FDI channels.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "fdi/channel.h"
 #include "scenarios/loader.h"
@@ -74,9 +73,9 @@ struct ProbeImu {
 };
 
 // Flies scenario `s` as RunScenario does (same truth, guidance, autopilot, IMU seed
-// DeriveSeed(s.seed, 0x1AB5)) but on truth feedback, sampling every probe IMU on the same truth every tick and
-// feeding its channels (truth-regressor channels get the true interval average, as the
-// runner's monitors do). Returns the number of IMU ticks.
+// DeriveSeed(s.seed, 0x1AB5)) but on truth feedback, sampling every probe IMU on the same truth
+// every tick and feeding its channels (truth-regressor channels get the true interval average, as
+// the runner's monitors do). Returns the number of IMU ticks.
 long FlyWhiteBox(const flight::Scenario& s, std::vector<ProbeImu>* probes);
 
 // The channel configuration of scenario spec `spec` for `kind`, filled from `imu` the way

@@ -15,9 +15,9 @@
 namespace rocketsim::paper {
 namespace {
 
-constexpr double kOnset = 30.0;         // paper_accel_step: 0.5 mg on accelerometer 1 at 30 s
-constexpr double kSettle = 5.0;         // paper_no_fault settle_s
-constexpr double kThreshold3 = 30.6636; // chi^2(3) quantile for pfa = 1e-6 (n = 6 sensors)
+constexpr double kOnset = 30.0;          // paper_accel_step: 0.5 mg on accelerometer 1 at 30 s
+constexpr double kSettle = 5.0;          // paper_no_fault settle_s
+constexpr double kThreshold3 = 30.6636;  // chi^2(3) quantile for pfa = 1e-6 (n = 6 sensors)
 const std::vector<int> kSeeds = {1, 2, 3};
 
 std::string SeedSet(int seed) { return "seed=" + std::to_string(seed); }
@@ -38,13 +38,15 @@ double Pearson(const std::vector<double>& a, const std::vector<double>& b) {
 TEST(PaperAccel, NoFaultCompensatedFlatAndFarBelowRaw) {
   long comp_alarms = 0, comp_samples = 0;
   for (int seed : kSeeds) {
-    const Flight f = RunFlight("paper_no_fault", {SeedSet(seed)}, "nofault_" + std::to_string(seed));
+    const Flight f =
+        RunFlight("paper_no_fault", {SeedSet(seed)}, "nofault_" + std::to_string(seed));
     const auto t = f.accel.Col("t_s");
     const auto fd_all = f.accel.Col("fd");
     const auto fds_all = f.accel.Col("fd_star");
     const auto fx = f.accel.Col("w_ls_x"), fy = f.accel.Col("w_ls_y"), fz = f.accel.Col("w_ls_z");
     std::vector<double> f2_all(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i) f2_all[i] = fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i];
+    for (std::size_t i = 0; i < t.size(); ++i)
+      f2_all[i] = fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i];
     const double t_end = t.back() + 1.0;
     const auto fd = Window(t, fd_all, kSettle, t_end);
     const auto fds = Window(t, fds_all, kSettle, t_end);
@@ -93,7 +95,8 @@ TEST(PaperAccel, NoFaultCompensatedFlatAndFarBelowRaw) {
         "FD* alarms=%ld/%ld  FD alarms (summary)=%ld/%ld\n",
         seed, n, mean_fds, Median(fds), bmin_s, bmax_s, Mean(fd), Median(fd), bmin_r, bmax_r,
         bmax_r / bmin_r, ratio, raw_alarms / n, r_raw, r_comp, fa["compensated"].get<long>(),
-        fa["samples_compensated"].get<long>(), fa["raw"].get<long>(), fa["samples_raw"].get<long>());
+        fa["samples_compensated"].get<long>(), fa["raw"].get<long>(),
+        fa["samples_raw"].get<long>());
   }
   // (e) FD* per-sample false alarms consistent with pfa = 1e-6: expected
   // lambda = 1e-6 * samples ~ 0.11 over the three flights; P(X >= 4 | Poisson 0.11) ~ 6e-6.
@@ -138,9 +141,10 @@ TEST(PaperAccel, StepDetectedAndIsolatedAsSensor1WithCompensation) {
         "%.4f, raw 'detection' at %s s pointing at sensor %s\n",
         seed, r["compensated"]["detected_s"].get<double>(), delay,
         r["compensated"]["isolated_sensor"].get<int>(), r["isolation"]["sensor"].get<int>(),
-        r["isolation"]["t_s"].get<double>(), f.summary["fdi"]["accel"]["state"].get<std::string>().c_str(),
-        f.summary["fdi"]["accel"]["n_trusted"].get<int>(), raw_rate, r["raw"]["detected_s"].dump().c_str(),
-        r["raw"]["isolated_sensor"].dump().c_str());
+        r["isolation"]["t_s"].get<double>(),
+        f.summary["fdi"]["accel"]["state"].get<std::string>().c_str(),
+        f.summary["fdi"]["accel"]["n_trusted"].get<int>(), raw_rate,
+        r["raw"]["detected_s"].dump().c_str(), r["raw"]["isolated_sensor"].dump().c_str());
   }
 }
 
@@ -257,8 +261,8 @@ TEST(PaperAccel, StepSizeAbsorptionAndBestRawThreshold) {
         if (std::isnan(raw_det)) raw_det = t[i] - kOnset;
       }
     }
-    const double raw_jump = Mean(Window(t, fd, kOnset, kOnset + 0.1)) /
-                            Mean(Window(t, fd, kOnset - 0.1, kOnset));
+    const double raw_jump =
+        Mean(Window(t, fd, kOnset, kOnset + 0.1)) / Mean(Window(t, fd, kOnset - 0.1, kOnset));
     std::printf(
         "[paper] accel step (isolation off) seed %d: FD* level %.3f, peak (first 0.1 s) %.1f, "
         "ratio %.0f (%.2f decades); 1 s-mean FD* halves after %.1f s, under threshold %.1f after "

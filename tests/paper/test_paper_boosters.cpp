@@ -30,8 +30,10 @@ TEST(PaperBoosters, SeparationAloneRaisesNoCompensatedAlarm) {
     const auto t = f.accel.Col("t_s");
     const double peak = MaxIn(t, f.accel.Col("fd_star"), kSeparation - 0.5, kSeparation + 3.0);
     const long alarms = f.summary["false_alarms"]["accel"]["compensated"].get<long>();
-    std::printf("[paper] boosters seed %d: FD* peak at separation %.1f (threshold %.2f), "
-                "compensated accel alarms %ld\n", seed, peak, kThreshold3, alarms);
+    std::printf(
+        "[paper] boosters seed %d: FD* peak at separation %.1f (threshold %.2f), "
+        "compensated accel alarms %ld\n",
+        seed, peak, kThreshold3, alarms);
     // Criterion: the separation is a manoeuvre, not a fault: the compensated statistic stays
     // under the pfa = 1e-6 threshold through it and no compensated alarm is raised in the flight
     // (37,500 samples at pfa 1e-6: P(any alarm) ~ 4 %, so 0 alarms is the expected outcome,
@@ -50,8 +52,10 @@ TEST(PaperBoosters, StepAtSeparationIsDetectedAndIsolatedAtOnce) {
     const int isolated = fault["isolation"]["sensor"].get<int>();
     const auto t = f.accel.Col("t_s");
     const double peak = MaxIn(t, f.accel.Col("fd_star"), kOnset, kOnset + 1.0);
-    std::printf("[paper] boosters step seed %d: detected %.2f s (onset %.2f), isolated %d, "
-                "FD* peak %.0f\n", seed, detected, kOnset, isolated, peak);
+    std::printf(
+        "[paper] boosters step seed %d: detected %.2f s (onset %.2f), isolated %d, "
+        "FD* peak %.0f\n",
+        seed, detected, kOnset, isolated, peak);
     // Criterion: as in paper_accel_step, the 0.5 mg step (5,000x the per-sample noise
     // variance on the parity vector) is seen on the onset tick and isolated as sensor 1,
     // although the specific force changes at the same tick.

@@ -75,8 +75,8 @@ TEST(PaperEhat, ConvergesToTrueErrorTerms) {
           seed, c.label.c_str(), relA, rel_col[0], rel_col[1], rel_col[2], relb, A.norm(),
           b1.norm(), nees);
       EXPECT_LT(nees, 45.0) << c.label << " seed " << seed;
-      // Accuracy reached (measured over seeds 1-3, see docs/verification/paper_reproduction.md), asserted
-      // with a margin of about 3x:
+      // Accuracy reached (measured over seeds 1-3, see docs/verification/paper_reproduction.md),
+      // asserted with a margin of about 3x:
       //  gyros: |A_hat - A|/|A| 1.3e-3..3.0e-3, |b1_hat - b1|/|b1| 0.5e-3..1.3e-3;
       //  accelerometers: b1 1.0e-3..3.2e-3; A's x column (the thrust axis, specific force
       //  1.2-5 g) 0.4e-3..1.8e-3, but its y and z columns only 3 %..42 %: the lateral
@@ -92,7 +92,6 @@ TEST(PaperEhat, ConvergesToTrueErrorTerms) {
       }
       // ls and truth regressors reach the same accuracy (the LS regressor's error G(H_e w +
       // b + eps) is ~1e-5 relative and uncorrelated with p since V G^T = 0).
-
     }
   }
 }

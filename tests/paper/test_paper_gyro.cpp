@@ -83,7 +83,8 @@ TEST(PaperGyro, GainOfCompensationOnShippedFlights) {
     std::printf(
         "[paper] %s seed 1: compensated detection %s s (delay %s s, FI* -> %s), isolation %s; raw "
         "pre-fault FD alarm rate %.4f\n",
-        name, r["compensated"]["detected_s"].dump().c_str(), r["compensated"]["delay_s"].dump().c_str(),
+        name, r["compensated"]["detected_s"].dump().c_str(),
+        r["compensated"]["delay_s"].dump().c_str(),
         r["compensated"]["isolated_sensor"].dump().c_str(), r["isolation"].dump().c_str(),
         f.summary["false_alarms"]["gyro"]["rate_raw"].get<double>());
     // Criterion: non-centrality 50^2 * 0.5 = 1250 (Table 1) against 30.7: detection on the
@@ -100,7 +101,8 @@ TEST(PaperGyro, GainOfCompensationOnShippedFlights) {
 // on streams independent of the noise sigma), three seeds.
 TEST(PaperGyro, NoiseToMotionRatioAndGain) {
   const double s1 = sensors::PaperTable1Gyro().noise_sigma;  // 0.01 deg/h in rad/s
-  const double s_arw = sensors::NoiseSigmaFromDensity(sensors::ArwDegPerSqrtHourToRadPerSqrtS(0.01), 100.0);
+  const double s_arw =
+      sensors::NoiseSigmaFromDensity(sensors::ArwDegPerSqrtHourToRadPerSqrtS(0.01), 100.0);
   struct Level {
     std::string label;
     double sigma;

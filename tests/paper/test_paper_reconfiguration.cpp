@@ -53,7 +53,8 @@ TEST(PaperReconfiguration, TwoIsolatedThirdDetectedAtFourSensors) {
     EXPECT_TRUE(r[2]["isolation"].is_null()) << "seed " << seed;
     EXPECT_EQ(f.summary["fdi"]["accel"]["state"], "detect_only") << "seed " << seed;
     EXPECT_EQ(f.summary["fdi"]["accel"]["n_trusted"], 4) << "seed " << seed;
-    EXPECT_EQ(f.summary["fdi"]["accel"]["excluded_sensors"], nlohmann::json({1, 4})) << "seed " << seed;
+    EXPECT_EQ(f.summary["fdi"]["accel"]["excluded_sensors"], nlohmann::json({1, 4}))
+        << "seed " << seed;
 
     // From the CSV: trusted-set sizes over time, and the third alarm at 4 sensors.
     const auto t = f.accel.Col("t_s");
@@ -88,8 +89,7 @@ TEST(PaperReconfiguration, TwoIsolatedThirdDetectedAtFourSensors) {
         r[1]["isolation"]["sensor"].dump().c_str(), r[1]["isolation"]["t_s"].get<double>(), t5, t4,
         r[2]["compensated"]["detected_s"].dump().c_str(), alarm3_on, alarm3_off, alarm3_samples,
         fds_peak3, f.accel.Col("threshold").back(), static_cast<int>(state.back()),
-        r[2]["isolation"].dump().c_str(), alarms_between,
-        f.summary["fdi"]["accel"].dump().c_str());
+        r[2]["isolation"].dump().c_str(), alarms_between, f.summary["fdi"]["accel"].dump().c_str());
     EXPECT_NEAR(t5, 30.0, 0.0101);
     EXPECT_NEAR(t4, 80.0, 0.0101);
     EXPECT_GT(alarm3_samples, 0);

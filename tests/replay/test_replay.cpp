@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "fdi/design.h"
-#include "replay/replay.h"
 #include "flight/runner.h"
+#include "replay/replay.h"
 #include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 #include "tests/scenarios/cli_support.h"
@@ -48,7 +48,8 @@ std::string FdiEvents(const fs::path& p) {
 class Replay : public test::Cli {};
 
 // Flies `scenario` (shortened, imu.csv on) and replays its imu.csv with the same scenario.
-void FlyAndReplay(const fs::path& dir, const std::string& scenario, const std::vector<std::string>& sets) {
+void FlyAndReplay(const fs::path& dir, const std::string& scenario,
+                  const std::vector<std::string>& sets) {
   std::vector<std::string> all = {"duration_s=45", "imu.csv=true", "fdi.csv=true"};
   all.insert(all.end(), sets.begin(), sets.end());
   const flight::Scenario s = scenarios::LoadScenarioFile(scenario, all);
@@ -63,7 +64,8 @@ void FlyAndReplay(const fs::path& dir, const std::string& scenario, const std::v
 }
 
 void ExpectSameFdi(const fs::path& dir, bool gyro, bool accel) {
-  for (const auto& [name, on] : {std::pair{"fdi_gyro.csv", gyro}, std::pair{"fdi_accel.csv", accel}}) {
+  for (const auto& [name, on] :
+       {std::pair{"fdi_gyro.csv", gyro}, std::pair{"fdi_accel.csv", accel}}) {
     ASSERT_EQ(fs::exists(dir / "flight" / name), on) << name;
     ASSERT_EQ(fs::exists(dir / "replay" / name), on) << name;
     if (!on) continue;
@@ -79,8 +81,10 @@ void ExpectSameFdi(const fs::path& dir, bool gyro, bool accel) {
   ASSERT_FALSE(faults.empty());
   for (auto& f : faults) {
     const auto& nav = f["navigation_error_at_detection"];
-    EXPECT_FALSE(nav["raw"].is_null() && nav["compensated"].is_null()) << "the flight detected the fault";
-    f["navigation_error_at_detection"] = {{"raw", nullptr}, {"compensated", nullptr}};  // no navigation in a replay
+    EXPECT_FALSE(nav["raw"].is_null() && nav["compensated"].is_null())
+        << "the flight detected the fault";
+    f["navigation_error_at_detection"] = {{"raw", nullptr},
+                                          {"compensated", nullptr}};  // no navigation in a replay
   }
   EXPECT_EQ(replay["faults"], faults);
   EXPECT_EQ(replay["false_alarms"], flight["false_alarms"]);
@@ -101,8 +105,9 @@ TEST_F(Replay, FlightImuCsvGivesTheFlightsFdiExactly) {
 TEST_F(Replay, FlightWithRawDecisionPersistenceAndExclusionReplaysExactly) {
   // Other decision paths: the gyro step, raw GLT with 3-of-5 persistence, a sensor
   // excluded from the start on the accelerometers.
-  FlyAndReplay(dir_, "paper_gyro_step",
-               {"fdi.gyro.decide=raw", "fdi.gyro.persistence={m: 3, n: 5}", "fdi.accel.exclude=[4]"});
+  FlyAndReplay(
+      dir_, "paper_gyro_step",
+      {"fdi.gyro.decide=raw", "fdi.gyro.persistence={m: 3, n: 5}", "fdi.accel.exclude=[4]"});
   ExpectSameFdi(dir_, true, true);
   const auto replay = nlohmann::json::parse(ReadFile(dir_ / "replay" / "summary.json"));
   EXPECT_EQ(replay["fdi"]["accel"]["excluded_sensors"], nlohmann::json::array({4}));
@@ -121,7 +126,8 @@ std::string ConfigText(double pfa, const std::string& samples = "rate") {
 
 // Accelerometer samples: a constant specific force, white noise of sigma, and a step of
 // `step` on sensor `faulty` (1-based) from sample `onset` on.
-std::string SyntheticData(long rows, double sigma, int faulty, long onset, double step, double scale = 1.0) {
+std::string SyntheticData(long rows, double sigma, int faulty, long onset, double step,
+                          double scale = 1.0) {
   const sensors::MatN3 H = sensors::DodecahedronAxes();
   const Eigen::Vector3d f(1.0, -0.5, 9.0);
   std::mt19937_64 rng(42);
@@ -167,7 +173,8 @@ TEST_F(Replay, LargeStepIsIsolatedOnItsFirstSampleFromIncrementsToo) {
   for (const std::string form : {"rate", "increment"}) {
     const fs::path cfg = Write("replay_" + form + ".yaml", ConfigText(1e-6, form));
     const double scale = form == "rate" ? 1.0 : 0.01;  // increments: z * dt [m/s]
-    const fs::path data = Write("data_" + form + ".csv", SyntheticData(1000, sigma, 3, 500, 40.0 * sigma, scale));
+    const fs::path data =
+        Write("data_" + form + ".csv", SyntheticData(1000, sigma, 3, 500, 40.0 * sigma, scale));
     const ReplayConfig c = LoadReplayConfig(cfg.string());
     const ReplayResult r = RunReplay(c, ReadReplayData(data.string(), c), {false, ""});
     ASSERT_TRUE(r.ok) << r.reason;
@@ -212,7 +219,8 @@ TEST_F(Replay, DesignTablesSmallestStepIsDetectedAndIsolatedAsPredicted) {
   std::string line;
   std::getline(csv, line);
   const std::vector<std::string> header = test::Split(line, ',');
-  const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), "argmax_fi") - header.begin());
+  const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), "argmax_fi") -
+                                            header.begin());
   ASSERT_LT(col, header.size());
   long rows = 0, on_4 = 0;
   while (std::getline(csv, line)) {
@@ -220,7 +228,8 @@ TEST_F(Replay, DesignTablesSmallestStepIsDetectedAndIsolatedAsPredicted) {
     on_4 += test::Split(line, ',')[col] == "4";
   }
   ASSERT_EQ(rows, n);
-  EXPECT_NEAR(static_cast<double>(on_4) / n, row.p_isolate, tol) << "table P(isolate) " << row.p_isolate;
+  EXPECT_NEAR(static_cast<double>(on_4) / n, row.p_isolate, tol)
+      << "table P(isolate) " << row.p_isolate;
   EXPECT_TRUE(r.summary["channels"]["accel"]["isolations"].empty());
 }
 
@@ -250,29 +259,48 @@ TEST_F(Replay, BadDataIsRefusedWithLineColumnAndRule) {
     std::string name, text, expect;
   };
   const std::vector<Case> cases = {
-      {"nonmonotone", with_row(3, "0.01,1,2,3,4,5,6"), "data.csv:4: column 't_s': time must increase"},
+      {"nonmonotone", with_row(3, "0.01,1,2,3,4,5,6"),
+       "data.csv:4: column 't_s': time must increase"},
       {"gap", with_row(3, "0.05,1,2,3,4,5,6"), "data.csv:4: column 't_s': time step 0.03 s"},
-      {"nan", with_row(2, "0.02,1,2,nan,4,5,6"), "data.csv:3: column 'accel_3_m_s2': non-finite sample 'nan'"},
-      {"empty", with_row(2, "0.02,1,2,,4,5,6"), "data.csv:3: column 'accel_3_m_s2': missing sample (empty field)"},
-      {"text", with_row(2, "0.02,1,2,x,4,5,6"), "data.csv:3: column 'accel_3_m_s2': 'x' is not a number"},
-      {"fields", with_row(2, "0.02,1,2,3,4,5"), "data.csv:3: document: the row has 6 fields, the header (line 1) 7"},
-      {"missing", "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2\n0.01,1,2,3,4,5\n",
-       "data.csv:1: column 'accel_6_m_s2': missing: the configuration has 6 accel axes (imu.accel_axes), the data 5"},
-      {"extra", "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_7_m_s2\n",
+      {"nan", with_row(2, "0.02,1,2,nan,4,5,6"),
+       "data.csv:3: column 'accel_3_m_s2': non-finite sample 'nan'"},
+      {"empty", with_row(2, "0.02,1,2,,4,5,6"),
+       "data.csv:3: column 'accel_3_m_s2': missing sample (empty field)"},
+      {"text", with_row(2, "0.02,1,2,x,4,5,6"),
+       "data.csv:3: column 'accel_3_m_s2': 'x' is not a number"},
+      {"fields", with_row(2, "0.02,1,2,3,4,5"),
+       "data.csv:3: document: the row has 6 fields, the header (line 1) 7"},
+      {"missing",
+       "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2\n0.01,1,2,3,4,5\n",
+       "data.csv:1: column 'accel_6_m_s2': missing: the configuration has 6 accel axes "
+       "(imu.accel_axes), the data 5"},
+      {"extra",
+       "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_7_"
+       "m_s2\n",
        "data.csv:1: column 'accel_7_m_s2': the configuration has 6 accel axes"},
-      {"form", "t_s,accel_1_m_s,accel_2_m_s\n", "column 'accel_1_m_s': the data gives increments but the configuration "
-                                                  "says samples: rate"},
+      {"form", "t_s,accel_1_m_s,accel_2_m_s\n",
+       "column 'accel_1_m_s': the data gives increments but the configuration "
+       "says samples: rate"},
       {"no_time", "accel_1_m_s2\n", "data.csv:1: column 't_s': missing"},
       {"huge_index",
-       "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_99999999999999_m_s2\n",
+       "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_"
+       "99999999999999_m_s2\n",
        "data.csv:1: column 'accel_99999999999999_m_s2': the configuration has 6 accel axes"},
-      {"binary", std::string("t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2\n") +
-                     "0.01,1,2,\x01\xff,4,5,6\n",
+      {"binary",
+       std::string(
+           "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2\n") +
+           "0.01,1,2,\x01\xff,4,5,6\n",
        "data.csv:2: column 'accel_3_m_s2': '\\x01\\xff' is not a number"},
-      {"flag", "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_1_fault,"
-               "accel_2_fault,accel_3_fault,accel_4_fault,accel_5_fault,accel_6_fault\n0.01,1,2,3,4,5,6,0,0,2,0,0,0\n",
+      {"flag",
+       "t_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2,accel_1_"
+       "fault,"
+       "accel_2_fault,accel_3_fault,accel_4_fault,accel_5_fault,accel_6_fault\n0.01,1,2,3,4,5,6,0,"
+       "0,2,0,0,0\n",
        "data.csv:2: column 'accel_3_fault': must be 0 or 1, not '2'"},
-      {"no_rows", "# a comment\nt_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_s2\n",
+      {"no_rows",
+       "# a "
+       "comment\nt_s,accel_1_m_s2,accel_2_m_s2,accel_3_m_s2,accel_4_m_s2,accel_5_m_s2,accel_6_m_"
+       "s2\n",
        "data.csv:2: document: no samples after the header"},
   };
   for (const Case& c : cases) {
@@ -288,26 +316,32 @@ TEST_F(Replay, RegressorsThatNeedAFlightAreRefused) {
     (void)LoadReplayConfig(cfg.string(), {"fdi.accel.regressor=model"});
     ADD_FAILURE() << "model accepted";
   } catch (const scenarios::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'fdi.accel.regressor': 'model' needs a flight"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("key 'fdi.accel.regressor': 'model' needs a flight"),
+              std::string::npos)
         << e.what();
   }
   // In a file the line is named.
-  const fs::path cfg2 = Write("truth.yaml", "name: t\nimu: {rate_hz: 100}\nfdi:\n  accel:\n    regressor: truth\n");
+  const fs::path cfg2 =
+      Write("truth.yaml", "name: t\nimu: {rate_hz: 100}\nfdi:\n  accel:\n    regressor: truth\n");
   try {
     (void)LoadReplayConfig(cfg2.string());
     ADD_FAILURE() << "truth accepted";
   } catch (const scenarios::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("truth.yaml:5: key 'fdi.accel.regressor': 'truth' needs a flight"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "truth.yaml:5: key 'fdi.accel.regressor': 'truth' needs a flight"),
               std::string::npos)
         << e.what();
   }
   // A scenario's keys are not a replay configuration's: an unknown key names the valid ones.
-  const fs::path cfg3 = Write("bad.yaml", "name: t\nimu: {rate_hz: 100, position_m: [0, 0, 0]}\nfdi: {accel: {}}\n");
+  const fs::path cfg3 =
+      Write("bad.yaml", "name: t\nimu: {rate_hz: 100, position_m: [0, 0, 0]}\nfdi: {accel: {}}\n");
   try {
     (void)LoadReplayConfig(cfg3.string());
     ADD_FAILURE() << "position_m accepted";
   } catch (const scenarios::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml:2: key 'imu.position_m': unknown key"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2: key 'imu.position_m': unknown key"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -316,11 +350,13 @@ TEST_F(Replay, CommandLineWritesNothingOnBadInputAndReplaysGoodInput) {
   Write("bad.csv", "t_s,accel_1_m_s2\n0.01,1\n");
   const test::Result bad = Run("fdi replay bad.csv --config replay.yaml --out out");
   EXPECT_EQ(bad.status, 2) << test::Describe(bad);
-  EXPECT_NE(bad.err.find("rocketsim: error: bad.csv:1: column 'accel_2_m_s2': missing"), std::string::npos)
+  EXPECT_NE(bad.err.find("rocketsim: error: bad.csv:1: column 'accel_2_m_s2': missing"),
+            std::string::npos)
       << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   Write("data.csv", SyntheticData(300, 5.0e-6 * sensors::kG0, 2, 100, 1e-2));
-  const test::Result ok = Run("fdi replay data.csv --config replay.yaml --out out --set fdi.accel.pfa=1e-4");
+  const test::Result ok =
+      Run("fdi replay data.csv --config replay.yaml --out out --set fdi.accel.pfa=1e-4");
   ASSERT_EQ(ok.status, 0) << test::Describe(ok);
   EXPECT_NE(ok.out.find("replayed 300 samples"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("1 isolations"), std::string::npos) << ok.out;

@@ -46,8 +46,9 @@ class Cli : public ::testing::Test {
   // Runs the binary with `args` (already shell-quoted where needed), in the scratch dir.
   Result Run(const std::string& args) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(ROCKETSIM_BINARY) + "' " +
-                            args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(ROCKETSIM_BINARY) +
+                            "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                            "' </dev/null";
     const int raw = std::system(cmd.c_str());
     Result r;
     r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/loader.h"
 #include "reject_support.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -26,27 +26,27 @@ constexpr int kFirstAeroLine = 22;  // line of aero_lines[0] in Doc()
 // under it) on line 22 + i.
 std::string Doc(const std::vector<std::string>& aero_lines) {
   std::string t =
-      "name: aero\n"                                        // 1
-      "duration_s: 10\n"                                    // 2
-      "initial:\n"                                          // 3
-      "  lat_deg: 10\n"                                     // 4
-      "  lon_deg: 20\n"                                     // 5
-      "  alt_m: 100\n"                                      // 6
-      "  euler_deg: {yaw: 0, pitch: 90, roll: 0}\n"         // 7
-      "vehicle:\n"                                          // 8
-      "  stages:\n"                                         // 9
-      "    - name: s1\n"                                    // 10
-      "      dry:\n"                                        // 11
-      "        mass_kg: 100\n"                              // 12
-      "        cg_m: [1, 0, 0]\n"                           // 13
-      "        inertia_kg_m2: {xx: 10, yy: 100, zz: 100}\n"  // 14
+      "name: aero\n"                                             // 1
+      "duration_s: 10\n"                                         // 2
+      "initial:\n"                                               // 3
+      "  lat_deg: 10\n"                                          // 4
+      "  lon_deg: 20\n"                                          // 5
+      "  alt_m: 100\n"                                           // 6
+      "  euler_deg: {yaw: 0, pitch: 90, roll: 0}\n"              // 7
+      "vehicle:\n"                                               // 8
+      "  stages:\n"                                              // 9
+      "    - name: s1\n"                                         // 10
+      "      dry:\n"                                             // 11
+      "        mass_kg: 100\n"                                   // 12
+      "        cg_m: [1, 0, 0]\n"                                // 13
+      "        inertia_kg_m2: {xx: 10, yy: 100, zz: 100}\n"      // 14
       "      propellant: {mass_kg: 50, cg_full_m: [1, 0, 0]}\n"  // 15
-      "      engine:\n"                                     // 16
-      "        thrust_vac_N: 5000\n"                        // 17
-      "        isp_vac_s: 250\n"                            // 18
-      "        gimbal_point_m: [0, 0, 0]\n"                 // 19
-      "        ignition: {time_s: 0}\n"                     // 20
-      "      aero:\n";                                      // 21
+      "      engine:\n"                                          // 16
+      "        thrust_vac_N: 5000\n"                             // 17
+      "        isp_vac_s: 250\n"                                 // 18
+      "        gimbal_point_m: [0, 0, 0]\n"                      // 19
+      "        ignition: {time_s: 0}\n"                          // 20
+      "      aero:\n";                                           // 21
   for (const auto& l : aero_lines) t += "        " + l + "\n";
   return t;
 }
@@ -70,7 +70,8 @@ void ExpectError(const InputError& e, int line, const std::string& key,
   EXPECT_EQ(e.line(), file_line) << e.what();
   EXPECT_EQ(e.key(), full_key) << e.what();
   for (const auto& p : rule_parts) {
-    EXPECT_NE(e.rule().find(p), std::string::npos) << "rule '" << e.rule() << "' lacks '" << p << "'";
+    EXPECT_NE(e.rule().find(p), std::string::npos)
+        << "rule '" << e.rule() << "' lacks '" << p << "'";
   }
   const std::string what = e.what();
   EXPECT_NE(what.find(e.rule()), std::string::npos) << what;
@@ -81,9 +82,9 @@ void ExpectError(const InputError& e, int line, const std::string& key,
 }
 
 // Mach [0, 2] x alpha [-10, 0, 10] deg x beta [-5, 5] deg.
-const std::vector<std::string> kGrid = {
-    "angle_mode: alpha_beta", "reference_area_m2: 0.5", "mach: [0, 2]",
-    "angle_deg: [-10, 0, 10]", "beta_deg: [-5, 5]"};
+const std::vector<std::string> kGrid = {"angle_mode: alpha_beta", "reference_area_m2: 0.5",
+                                        "mach: [0, 2]", "angle_deg: [-10, 0, 10]",
+                                        "beta_deg: [-5, 5]"};
 
 std::vector<std::string> With(std::vector<std::string> base, const std::vector<std::string>& more) {
   base.insert(base.end(), more.begin(), more.end());
@@ -93,10 +94,9 @@ std::vector<std::string> With(std::vector<std::string> base, const std::vector<s
 // --- good input -------------------------------------------------------------------------
 
 TEST(AeroLoader, ThreeLevelTableIsMachAlphaBetaInOrder) {
-  const AeroParams a = Load(With(kGrid, {
-      "CY: [[[1, 2], [3, 4], [5, 6]],",
-      "     [[7, 8], [9, 10], [11, 12]]]",
-      "CN: [[0, 0.1, 0.2], [0, 0.2, 0.4]]"}));
+  const AeroParams a =
+      Load(With(kGrid, {"CY: [[[1, 2], [3, 4], [5, 6]],", "     [[7, 8], [9, 10], [11, 12]]]",
+                        "CN: [[0, 0.1, 0.2], [0, 0.2, 0.4]]"}));
   ASSERT_TRUE(a.tables_3d.CY.has_value());
   EXPECT_FALSE(a.CY.has_value());
   const dynamics::Table3D& t = *a.tables_3d.CY;
@@ -115,10 +115,10 @@ TEST(AeroLoader, ThreeLevelTableIsMachAlphaBetaInOrder) {
 }
 
 TEST(AeroLoader, WindAxisCoefficientsReferenceLengthsAndDampingRates) {
-  AeroParams a = Load({"angle_mode: alpha_beta", "reference_area_m2: 0.5",
-                       "reference_length_m: 2", "reference_span_m: 3", "reference_chord_m: 0.4",
-                       "mach: [0, 2]", "CL: [0.3, 0.4]", "CC: 0.05", "CD: 0.2",
-                       "damping: {Cmq_per_rad: -5, rates: inertial}"});
+  AeroParams a =
+      Load({"angle_mode: alpha_beta", "reference_area_m2: 0.5", "reference_length_m: 2",
+            "reference_span_m: 3", "reference_chord_m: 0.4", "mach: [0, 2]", "CL: [0.3, 0.4]",
+            "CC: 0.05", "CD: 0.2", "damping: {Cmq_per_rad: -5, rates: inertial}"});
   ASSERT_TRUE(a.CL && a.CC && a.CD);
   EXPECT_EQ((*a.CL)(2.0, 0.0), 0.4);
   EXPECT_EQ((*a.CC)(1.0, 0.0), 0.05);
@@ -127,8 +127,8 @@ TEST(AeroLoader, WindAxisCoefficientsReferenceLengthsAndDampingRates) {
   EXPECT_EQ(a.reference_chord_m, 0.4);
   EXPECT_EQ(a.damping_rates, AeroParams::DampingRates::Inertial);
   // Defaults: span and chord are reference_length_m; damping acts on air-relative rates.
-  a = Load({"reference_area_m2: 0.5", "reference_length_m: 2", "CL: 0.3",
-            "damping: {Cmq_per_rad: -5}"});
+  a = Load(
+      {"reference_area_m2: 0.5", "reference_length_m: 2", "CL: 0.3", "damping: {Cmq_per_rad: -5}"});
   EXPECT_EQ(a.reference_span_m, 2.0);
   EXPECT_EQ(a.reference_chord_m, 2.0);
   EXPECT_EQ(a.damping_rates, AeroParams::DampingRates::Air);
@@ -136,9 +136,9 @@ TEST(AeroLoader, WindAxisCoefficientsReferenceLengthsAndDampingRates) {
 }
 
 TEST(AeroLoader, TotalModeThirdAxisIsRollAngle) {
-  const AeroParams a = Load({"reference_area_m2: 0.5", "angle_deg: [0, 10]",
-                             "roll_angle_deg: [0, 45]", "CN: [[[0, 0], [0.5, 0.7]]]",
-                             "CL: [[0, 0.4]]"});
+  const AeroParams a =
+      Load({"reference_area_m2: 0.5", "angle_deg: [0, 10]", "roll_angle_deg: [0, 45]",
+            "CN: [[[0, 0], [0.5, 0.7]]]", "CL: [[0, 0.4]]"});
   ASSERT_TRUE(a.tables_3d.CN.has_value());
   EXPECT_EQ((*a.tables_3d.CN)(0.0, 10.0 * kDegToRad, 45.0 * kDegToRad), 0.7);
   ASSERT_TRUE(a.CL.has_value());
@@ -148,15 +148,16 @@ TEST(AeroLoader, TotalModeThirdAxisIsRollAngle) {
 
 TEST(AeroLoader, RejectsThreeLevelTablesOfTheWrongSize) {
   // Innermost list too short (beta_deg has 2 breakpoints).
-  ExpectError(Reject(With(kGrid, {"CY: [[[1, 2], [3, 4], [5, 6]],",
-                                  "     [[7, 8], [9], [11, 12]]]"})),
-              6, "CY[1][1]", {"3-level", "one entry per beta_deg breakpoint (2)"});
+  ExpectError(
+      Reject(With(kGrid, {"CY: [[[1, 2], [3, 4], [5, 6]],", "     [[7, 8], [9], [11, 12]]]"})), 6,
+      "CY[1][1]", {"3-level", "one entry per beta_deg breakpoint (2)"});
   // A row with the wrong number of angle entries.
-  ExpectError(Reject(With(kGrid, {"CY: [[[1, 2], [3, 4], [5, 6]],", "     [[7, 8], [9, 10]]]"})),
-              6, "CY[1]", {"3-level", "one entry per angle_deg breakpoint (3)"});
+  ExpectError(Reject(With(kGrid, {"CY: [[[1, 2], [3, 4], [5, 6]],", "     [[7, 8], [9, 10]]]"})), 6,
+              "CY[1]", {"3-level", "one entry per angle_deg breakpoint (3)"});
   // Mixed depth: a number where a 3-level table needs a list.
-  ExpectError(Reject(With(kGrid, {"Cm: [[[1, 2], 3, [5, 6]],", "     [[7, 8], [9, 10], [11, 12]]]"})),
-              5, "Cm[0][1]", {"one entry per beta_deg breakpoint (2)"});
+  ExpectError(
+      Reject(With(kGrid, {"Cm: [[[1, 2], 3, [5, 6]],", "     [[7, 8], [9, 10], [11, 12]]]"})), 5,
+      "Cm[0][1]", {"one entry per beta_deg breakpoint (2)"});
   // Wrong number of Mach entries.
   ExpectError(Reject(With(kGrid, {"CN: [[[1, 2], [3, 4], [5, 6]]]"})), 5, "CN",
               {"one entry per mach breakpoint (2)"});
@@ -167,11 +168,10 @@ TEST(AeroLoader, RejectsThreeLevelTablesOfTheWrongSize) {
 }
 
 TEST(AeroLoader, RejectsNonIncreasingOrOutOfRangeThirdAxis) {
-  ExpectError(Reject({"angle_mode: alpha_beta", "reference_area_m2: 0.5",
-                      "beta_deg: [-5, 5, 5]"}),
+  ExpectError(Reject({"angle_mode: alpha_beta", "reference_area_m2: 0.5", "beta_deg: [-5, 5, 5]"}),
               2, "beta_deg[2]", {"strictly increasing"});
-  ExpectError(Reject({"angle_mode: alpha_beta", "reference_area_m2: 0.5", "beta_deg: [0, 95]"}),
-              2, "beta_deg[1]", {"must be in [-90, 90]"});
+  ExpectError(Reject({"angle_mode: alpha_beta", "reference_area_m2: 0.5", "beta_deg: [0, 95]"}), 2,
+              "beta_deg[1]", {"must be in [-90, 90]"});
   ExpectError(Reject({"reference_area_m2: 0.5", "roll_angle_deg: [0, 45, 30]"}), 1,
               "roll_angle_deg[2]", {"strictly increasing"});
   ExpectError(Reject({"reference_area_m2: 0.5", "roll_angle_deg: [0, 190]"}), 1,
@@ -181,9 +181,9 @@ TEST(AeroLoader, RejectsNonIncreasingOrOutOfRangeThirdAxis) {
 TEST(AeroLoader, RejectsThirdAxisOfTheOtherAngleMode) {
   ExpectError(Reject({"reference_area_m2: 0.5", "beta_deg: [0, 5]"}), 1, "beta_deg",
               {"must be absent with angle_mode total", "roll_angle_deg"});
-  ExpectError(Reject({"angle_mode: alpha_beta", "reference_area_m2: 0.5",
-                      "roll_angle_deg: [0, 45]"}),
-              2, "roll_angle_deg", {"must be absent with angle_mode alpha_beta", "beta_deg"});
+  ExpectError(
+      Reject({"angle_mode: alpha_beta", "reference_area_m2: 0.5", "roll_angle_deg: [0, 45]"}), 2,
+      "roll_angle_deg", {"must be absent with angle_mode alpha_beta", "beta_deg"});
 }
 
 TEST(AeroLoader, RejectsSideForceCoefficientInTotalMode) {
@@ -194,12 +194,12 @@ TEST(AeroLoader, RejectsSideForceCoefficientInTotalMode) {
 TEST(AeroLoader, RejectsBadReferenceLengths) {
   ExpectError(Reject({"reference_area_m2: 0.5", "reference_span_m: 0"}), 1, "reference_span_m",
               {"must be in (0, 1000]"});
-  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: -0.3"}), 1,
-              "reference_chord_m", {"must be in (0, 1000]"});
-  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: 5000"}), 1,
-              "reference_chord_m", {"must be in (0, 1000]"});
-  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: [1]"}), 1,
-              "reference_chord_m", {"number"});
+  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: -0.3"}), 1, "reference_chord_m",
+              {"must be in (0, 1000]"});
+  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: 5000"}), 1, "reference_chord_m",
+              {"must be in (0, 1000]"});
+  ExpectError(Reject({"reference_area_m2: 0.5", "reference_chord_m: [1]"}), 1, "reference_chord_m",
+              {"number"});
 }
 
 TEST(AeroLoader, RejectsUnknownDampingRates) {

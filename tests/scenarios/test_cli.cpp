@@ -11,11 +11,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "scenarios/loader.h"
 #include "tests/scenarios/cli_support.h"
@@ -34,27 +33,27 @@ namespace fs = std::filesystem;
 // A single-stage scenario with a bad value on line 12 (the key is
 // vehicle.stages[0].dry.mass_kg).
 const char* kBadScenario =
-    "name: bad_mass\n"                                       // 1
-    "duration_s: 10\n"                                       // 2
-    "initial:\n"                                             // 3
-    "  lat_deg: 10\n"                                        // 4
-    "  lon_deg: 20\n"                                        // 5
-    "  alt_m: 100\n"                                         // 6
-    "  euler_deg: {yaw: 0, pitch: 90, roll: 0}\n"            // 7
-    "vehicle:\n"                                             // 8
-    "  stages:\n"                                            // 9
-    "    - name: s1\n"                                       // 10
-    "      dry:\n"                                           // 11
-    "        mass_kg: -3\n"                                  // 12
-    "        cg_m: [1, 0, 0]\n"                              // 13
-    "        inertia_kg_m2: {xx: 10, yy: 100, zz: 100}\n"    // 14
+    "name: bad_mass\n"                                         // 1
+    "duration_s: 10\n"                                         // 2
+    "initial:\n"                                               // 3
+    "  lat_deg: 10\n"                                          // 4
+    "  lon_deg: 20\n"                                          // 5
+    "  alt_m: 100\n"                                           // 6
+    "  euler_deg: {yaw: 0, pitch: 90, roll: 0}\n"              // 7
+    "vehicle:\n"                                               // 8
+    "  stages:\n"                                              // 9
+    "    - name: s1\n"                                         // 10
+    "      dry:\n"                                             // 11
+    "        mass_kg: -3\n"                                    // 12
+    "        cg_m: [1, 0, 0]\n"                                // 13
+    "        inertia_kg_m2: {xx: 10, yy: 100, zz: 100}\n"      // 14
     "      propellant: {mass_kg: 50, cg_full_m: [1, 0, 0]}\n"  // 15
-    "      engine:\n"                                        // 16
-    "        thrust_vac_N: 5000\n"                           // 17
-    "        isp_vac_s: 250\n"                               // 18
-    "        gimbal_point_m: [0, 0, 0]\n"                    // 19
-    "        ignition: {time_s: 0}\n"                        // 20
-    "      aero: {reference_area_m2: 0.1, CA: 0.3}\n";       // 21
+    "      engine:\n"                                          // 16
+    "        thrust_vac_N: 5000\n"                             // 17
+    "        isp_vac_s: 250\n"                                 // 18
+    "        gimbal_point_m: [0, 0, 0]\n"                      // 19
+    "        ignition: {time_s: 0}\n"                          // 20
+    "      aero: {reference_area_m2: 0.1, CA: 0.3}\n";         // 21
 
 // ---------------------------------------------------------------------------------------
 // Bad input: exit 2, a message naming file:line, key and rule, nothing written
@@ -153,7 +152,8 @@ TEST_F(Cli, CheckEveryShippedScenario) {
     const Result r = Run("check " + n);
     EXPECT_EQ(r.status, 0) << Describe(r);
     EXPECT_NE(r.out.find("ok"), std::string::npos) << Describe(r);
-    const Result f = Run("check '" + std::string(ROCKETSIM_SOURCE_DIR) + "/scenarios/data/" + n + ".yaml'");
+    const Result f =
+        Run("check '" + std::string(ROCKETSIM_SOURCE_DIR) + "/scenarios/data/" + n + ".yaml'");
     EXPECT_EQ(f.status, 0) << Describe(f);
   }
   // check writes nothing.
@@ -200,17 +200,20 @@ TEST_F(Cli, VersionAndHelp) {
 
 TEST_F(Cli, ShortRunWritesAllOutputs) {
   const fs::path out = dir_ / "run5";
-  const Result r = Run("run ascent_nominal --set duration_s=5 --seed 7 --out '" + out.string() + "'");
+  const Result r =
+      Run("run ascent_nominal --set duration_s=5 --seed 7 --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << Describe(r);
 
   // trajectory.csv: the required columns, one row per 0.1 s (10 Hz) including t = 0 and 5.
   const auto traj = Lines(Body(ReadFile(out / "trajectory.csv")));
   ASSERT_GE(traj.size(), 2u);
   const auto header = Split(traj[0], ',');
-  for (const char* col : {"t_s", "lat_deg", "lon_deg", "alt_m", "v_north_m_s", "v_east_m_s", "v_down_m_s",
-                          "yaw_deg", "pitch_deg", "roll_deg", "omega_x_rad_s", "omega_y_rad_s",
-                          "omega_z_rad_s", "mass_kg", "mach", "qbar_Pa", "alpha_deg", "thrust_N"}) {
-    EXPECT_NE(std::find(header.begin(), header.end(), col), header.end()) << "missing column " << col;
+  for (const char* col :
+       {"t_s", "lat_deg", "lon_deg", "alt_m", "v_north_m_s", "v_east_m_s", "v_down_m_s", "yaw_deg",
+        "pitch_deg", "roll_deg", "omega_x_rad_s", "omega_y_rad_s", "omega_z_rad_s", "mass_kg",
+        "mach", "qbar_Pa", "alpha_deg", "thrust_N"}) {
+    EXPECT_NE(std::find(header.begin(), header.end(), col), header.end())
+        << "missing column " << col;
   }
   EXPECT_EQ(header.front(), "t_s");
   EXPECT_EQ(traj.size(), 1u + 51u);
@@ -300,9 +303,12 @@ TEST_F(Cli, SameSeedGivesIdenticalOutputs) {
   const std::string ta = ReadFile(dir_ / "a" / "trajectory.csv");
   ASSERT_FALSE(ta.empty());
   // Identical but for the run id line, which names the same scenario (hash) and seed.
-  EXPECT_TRUE(Body(ta) == Body(ReadFile(dir_ / "b" / "trajectory.csv"))) << "trajectory.csv differs between runs";
-  EXPECT_TRUE(Body(ReadFile(dir_ / "a" / "events.csv")) == Body(ReadFile(dir_ / "b" / "events.csv")));
-  EXPECT_TRUE(Body(ReadFile(dir_ / "a" / "trajectory.kml")) == Body(ReadFile(dir_ / "b" / "trajectory.kml")));
+  EXPECT_TRUE(Body(ta) == Body(ReadFile(dir_ / "b" / "trajectory.csv")))
+      << "trajectory.csv differs between runs";
+  EXPECT_TRUE(Body(ReadFile(dir_ / "a" / "events.csv")) ==
+              Body(ReadFile(dir_ / "b" / "events.csv")));
+  EXPECT_TRUE(Body(ReadFile(dir_ / "a" / "trajectory.kml")) ==
+              Body(ReadFile(dir_ / "b" / "trajectory.kml")));
   const auto ja = nlohmann::json::parse(ReadFile(dir_ / "a" / "summary.json"));
   const auto jb = nlohmann::json::parse(ReadFile(dir_ / "b" / "summary.json"));
   EXPECT_EQ(ja["run"]["scenario_hash"], jb["run"]["scenario_hash"]);
@@ -323,14 +329,18 @@ TEST_F(Cli, EveryFileCarriesTheRunId) {
   const std::string line = "# rocketsim run_id=" + id + " scenario=paper_accel_step seed=" +
                            std::to_string(j["run"]["seed"].get<int>()) + " version=";
   int files = 0;
-  for (const char* f : {"trajectory.csv", "events.csv", "navigation.csv", "imu.csv", "fdi_gyro.csv", "fdi_accel.csv"}) {
+  for (const char* f : {"trajectory.csv", "events.csv", "navigation.csv", "imu.csv", "fdi_gyro.csv",
+                        "fdi_accel.csv"}) {
     const std::string text = ReadFile(out / f);
     EXPECT_EQ(text.rfind(line, 0), 0u) << f << " starts: " << text.substr(0, 120);
-    EXPECT_NE(text.find("scenario_hash=" + j["run"]["scenario_hash"].get<std::string>()), std::string::npos) << f;
+    EXPECT_NE(text.find("scenario_hash=" + j["run"]["scenario_hash"].get<std::string>()),
+              std::string::npos)
+        << f;
     ++files;
   }
   EXPECT_EQ(files, 6);
-  EXPECT_NE(ReadFile(out / "trajectory.kml").find("<!-- rocketsim run_id=" + id + " "), std::string::npos);
+  EXPECT_NE(ReadFile(out / "trajectory.kml").find("<!-- rocketsim run_id=" + id + " "),
+            std::string::npos);
   // A changed scenario changes the hash.
   const Result r2 = Run("run paper_accel_step --set duration_s=3 --out ids2 --quiet");
   ASSERT_EQ(r2.status, 0) << Describe(r2);
@@ -357,7 +367,8 @@ TEST_F(Cli, RuntimeFailureExits3AndKeepsOutputs) {
   const double t_fail = j.at("failure").at("t_s").get<double>();
   EXPECT_GT(t_fail, 0.1);
   EXPECT_LT(t_fail, 5.0);
-  EXPECT_NE(j.at("failure").at("reason").get<std::string>().find("CV"), std::string::npos) << j.dump(2);
+  EXPECT_NE(j.at("failure").at("reason").get<std::string>().find("CV"), std::string::npos)
+      << j.dump(2);
   EXPECT_EQ(j.at("scenario"), "ascent_nominal");
   // The rows written before the failure are kept: 10 Hz rows from t = 0 up to the failure.
   const auto traj = Lines(Body(ReadFile(out / "trajectory.csv")));
@@ -381,13 +392,16 @@ namespace {
 TEST_F(Cli, RunPrintsADigestUnlessQuiet) {
   const Result r = Run("run paper_accel_step --set duration_s=40 --set fdi.csv=false --out d");
   ASSERT_EQ(r.status, 0) << Describe(r);
-  EXPECT_NE(r.out.find("  ended: end of the flight time at t = 40.00 s"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.out.find("  ended: end of the flight time at t = 40.00 s"), std::string::npos)
+      << Describe(r);
   EXPECT_NE(r.out.find("  events: ignition stage1 at 0.00 s"), std::string::npos) << Describe(r);
   EXPECT_NE(r.out.find("fault_start accel 1 step at 30.00 s"), std::string::npos) << Describe(r);
-  EXPECT_NE(r.out.find("fdi_isolation accel sensor 1 at 30.00 s"), std::string::npos) << Describe(r);
+  EXPECT_NE(r.out.find("fdi_isolation accel sensor 1 at 30.00 s"), std::string::npos)
+      << Describe(r);
   EXPECT_NE(r.out.find("  navigation error at the end: "), std::string::npos) << Describe(r);
   EXPECT_EQ(r.out.find("  orbit"), std::string::npos) << Describe(r);  // no orbit guidance
-  const Result q = Run("run paper_accel_step --set duration_s=2 --set fdi.csv=false --out q --quiet");
+  const Result q =
+      Run("run paper_accel_step --set duration_s=2 --set fdi.csv=false --out q --quiet");
   ASSERT_EQ(q.status, 0) << Describe(q);
   EXPECT_EQ(Lines(q.out).size(), 1u) << Describe(q);
   // With orbit guidance: the cut-off among the events, and the orbit at the end of thrust.
@@ -398,7 +412,8 @@ TEST_F(Cli, RunPrintsADigestUnlessQuiet) {
   EXPECT_NE(o.out.find(" s, guidance): perigee "), std::string::npos) << Describe(o);
   const Result early = Run("run orbit_insertion --set duration_s=200 --outputs events --out e");
   ASSERT_EQ(early.status, 0) << Describe(early);
-  EXPECT_NE(early.out.find("  orbit: the guided stage's thrust had not ended"), std::string::npos) << Describe(early);
+  EXPECT_NE(early.out.find("  orbit: the guided stage's thrust had not ended"), std::string::npos)
+      << Describe(early);
 }
 
 // A file with base: and no name of its own is named after itself, so it does not write into

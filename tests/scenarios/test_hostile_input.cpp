@@ -45,7 +45,8 @@ TEST(HostileInput, AliasFanOutIsRefusedQuickly) {
   const auto t0 = std::chrono::steady_clock::now();
   const InputError e = test::RejectScenario(AliasFanOut(), kFile);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_NE(e.rule().find("more than 500000 values once aliases are expanded"), std::string::npos) << e.rule();
+  EXPECT_NE(e.rule().find("more than 500000 values once aliases are expanded"), std::string::npos)
+      << e.rule();
   EXPECT_LT(s, 10.0);  // a budget of 500,000 values, not 10^9 (about 0.1 s in Release)
   const InputError set = test::RejectScenario("name: x\n", kFile, {"x=" + AliasFanOut().substr(8)});
   EXPECT_EQ(set.file(), "--set");
@@ -66,7 +67,8 @@ TEST(HostileInput, MapKeyThatIsAList) {
 
 // A maximum step that makes a flight crawl (0.2 us steps flew 0.5 s in 11 s).
 TEST(HostileInput, MaximumStepBelowAMicrosecond) {
-  const InputError e = test::RejectScenario("base: nesc_01\nname: x\n", kFile, {"integrator.max_step_s=2e-7"});
+  const InputError e =
+      test::RejectScenario("base: nesc_01\nname: x\n", kFile, {"integrator.max_step_s=2e-7"});
   EXPECT_EQ(e.key(), "integrator.max_step_s");
   EXPECT_NE(e.rule().find("must be 0 (no limit) or >= 1e-06"), std::string::npos) << e.rule();
 }
@@ -88,7 +90,8 @@ TEST(HostileInput, ErrorsInAFileWithBaseCarryTheirLine) {
 // A gyro noise of 1e-12 deg/h passed check and failed the run at 0.05 s (the compensation
 // filter's covariance is not positive in double precision): check refuses it now.
 TEST(HostileInput, SensorNoiseBelowWhatTheCompensationFilterResolves) {
-  const InputError e = test::RejectScenario("base: paper_no_fault\nname: x\n", kFile, {"imu.gyro.noise_1sigma_deg_h=1e-12"});
+  const InputError e = test::RejectScenario("base: paper_no_fault\nname: x\n", kFile,
+                                            {"imu.gyro.noise_1sigma_deg_h=1e-12"});
   EXPECT_EQ(e.key(), "fdi.gyro");
   EXPECT_NE(e.rule().find("at least 1e-06 deg/h"), std::string::npos) << e.rule();
   EXPECT_NE(e.rule().find("imu.gyro.noise_1sigma_deg_h"), std::string::npos) << e.rule();
@@ -100,14 +103,18 @@ TEST(HostileInput, PhysicallyMeaninglessVehicleAndInitialValues) {
     std::string set, key, rule;
   };
   const std::vector<Case> cases = {
-      {"vehicle.stages[0].engine.thrust_vac_N=1e15", "vehicle.stages[0].engine.thrust_vac_N", "(0, 1000000000]"},
+      {"vehicle.stages[0].engine.thrust_vac_N=1e15", "vehicle.stages[0].engine.thrust_vac_N",
+       "(0, 1000000000]"},
       // Within the thrust range, but 2,000 g on this 150 t vehicle.
-      {"vehicle.stages[0].engine.thrust_vac_N=3e9", "vehicle.stages[0].engine.thrust_vac_N", "(0, 1000000000]"},
+      {"vehicle.stages[0].engine.thrust_vac_N=3e9", "vehicle.stages[0].engine.thrust_vac_N",
+       "(0, 1000000000]"},
       {"vehicle.stages[0].engine.thrust_vac_N=9e8", "vehicle.stages[0].engine", "more than 100 g"},
-      {"vehicle.stages[0].dry.cg_m=[1e12, 0, 0]", "vehicle.stages[0].dry.cg_m", "within [-1000, 1000] m"},
+      {"vehicle.stages[0].dry.cg_m=[1e12, 0, 0]", "vehicle.stages[0].dry.cg_m",
+       "within [-1000, 1000] m"},
       {"vehicle.stages[1].aero.CA=-1000", "vehicle.stages[1].aero.CA", "within [-100, 100]"},
       {"initial.body_rates_deg_s=[1e6, 0, 0]", "initial.body_rates_deg_s", "one turn per second"},
-      {"environment.earth={shape: sphere, radius_m: 1}", "environment.earth.radius_m", "[100000, 100000000]"},
+      {"environment.earth={shape: sphere, radius_m: 1}", "environment.earth.radius_m",
+       "[100000, 100000000]"},
   };
   for (const auto& c : cases) {
     const InputError e = test::RejectScenario("base: ascent_nominal\nname: x\n", kFile, {c.set});

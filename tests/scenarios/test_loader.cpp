@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/loader.h"
 #include "reject_support.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -54,27 +54,27 @@ std::string Replace(std::string text, const std::string& from, const std::string
 // A compact complete scenario with known line numbers. Keep the numbering comments right.
 const std::vector<std::string>& CompactLines() {
   static const std::vector<std::string> lines = {
-      "name: compact",                                        // 1
-      "duration_s: 10",                                       // 2
-      "initial:",                                             // 3
-      "  lat_deg: 10",                                        // 4
-      "  lon_deg: 20",                                        // 5
-      "  alt_m: 100",                                         // 6
-      "  euler_deg: {yaw: 0, pitch: 90, roll: 0}",            // 7
-      "vehicle:",                                             // 8
-      "  stages:",                                            // 9
-      "    - name: s1",                                       // 10
-      "      dry:",                                           // 11
-      "        mass_kg: 100",                                 // 12
-      "        cg_m: [1, 0, 0]",                              // 13
-      "        inertia_kg_m2: {xx: 10, yy: 100, zz: 100}",    // 14
+      "name: compact",                                          // 1
+      "duration_s: 10",                                         // 2
+      "initial:",                                               // 3
+      "  lat_deg: 10",                                          // 4
+      "  lon_deg: 20",                                          // 5
+      "  alt_m: 100",                                           // 6
+      "  euler_deg: {yaw: 0, pitch: 90, roll: 0}",              // 7
+      "vehicle:",                                               // 8
+      "  stages:",                                              // 9
+      "    - name: s1",                                         // 10
+      "      dry:",                                             // 11
+      "        mass_kg: 100",                                   // 12
+      "        cg_m: [1, 0, 0]",                                // 13
+      "        inertia_kg_m2: {xx: 10, yy: 100, zz: 100}",      // 14
       "      propellant: {mass_kg: 50, cg_full_m: [1, 0, 0]}",  // 15
-      "      engine:",                                        // 16
-      "        thrust_vac_N: 5000",                           // 17
-      "        isp_vac_s: 250",                               // 18
-      "        gimbal_point_m: [0, 0, 0]",                    // 19
-      "        ignition: {time_s: 0}",                        // 20
-      "      aero: {reference_area_m2: 0.1, CA: 0.3}",        // 21
+      "      engine:",                                          // 16
+      "        thrust_vac_N: 5000",                             // 17
+      "        isp_vac_s: 250",                                 // 18
+      "        gimbal_point_m: [0, 0, 0]",                      // 19
+      "        ignition: {time_s: 0}",                          // 20
+      "      aero: {reference_area_m2: 0.1, CA: 0.3}",          // 21
   };
   return lines;
 }
@@ -111,7 +111,8 @@ void ExpectError(const InputError& e, const std::string& file, int line, const s
   EXPECT_EQ(e.line(), line) << e.what();
   EXPECT_EQ(e.key(), key) << e.what();
   for (const auto& p : rule_parts) {
-    EXPECT_NE(e.rule().find(p), std::string::npos) << "rule '" << e.rule() << "' lacks '" << p << "'";
+    EXPECT_NE(e.rule().find(p), std::string::npos)
+        << "rule '" << e.rule() << "' lacks '" << p << "'";
   }
   const std::string what = e.what();
   EXPECT_NE(what.find(e.rule()), std::string::npos) << what;
@@ -173,7 +174,8 @@ TEST(ScenarioLoader, ShippedFileOnDiskEqualsEmbedded) {
     ss << in.rdbuf();
     EXPECT_EQ(ss.str(), EmbeddedScenarioText(n)) << "embedded copy is stale: re-run cmake";
   }
-  const std::string path = std::string(ROCKETSIM_SOURCE_DIR) + "/scenarios/data/ascent_nominal.yaml";
+  const std::string path =
+      std::string(ROCKETSIM_SOURCE_DIR) + "/scenarios/data/ascent_nominal.yaml";
   const Scenario a = LoadScenarioFile(path);
   const Scenario b = LoadScenarioFile("ascent_nominal");
   const Scenario c = LoadScenarioFile("ascent_nominal.yaml");
@@ -208,11 +210,12 @@ TEST(ScenarioLoader, ShippedFileOnDiskEqualsEmbedded) {
 TEST(ScenarioLoader, SetOverridesChangeValues) {
   const std::string text = Nominal();
   const Scenario base = LoadScenario(text, kFile);
-  const Scenario s = LoadScenario(
-      text, kFile,
-      {"duration_s=5", "seed=42", "initial.euler_deg.pitch=80",
-       "vehicle.stages[0].dry.mass_kg=15000", "guidance.phases[1].angle_deg=2.5",
-       "environment.wind.east_m_s=[1, 2, 3, 4, 5, 6]", "output={trajectory_rate_hz: 20, kml: false}"});
+  const Scenario s =
+      LoadScenario(text, kFile,
+                   {"duration_s=5", "seed=42", "initial.euler_deg.pitch=80",
+                    "vehicle.stages[0].dry.mass_kg=15000", "guidance.phases[1].angle_deg=2.5",
+                    "environment.wind.east_m_s=[1, 2, 3, 4, 5, 6]",
+                    "output={trajectory_rate_hz: 20, kml: false}"});
   EXPECT_DOUBLE_EQ(s.duration_s, 5.0);
   EXPECT_EQ(s.seed, 42u);
   EXPECT_NEAR(s.truth.initial.euler.pitch_rad, 80.0 * dynamics::kDegToRad, 1e-15);
@@ -229,7 +232,8 @@ TEST(ScenarioLoader, SetOverridesChangeValues) {
   EXPECT_DOUBLE_EQ(LoadScenario(text, kFile, {"duration_s=5", "duration_s=7"}).duration_s, 7.0);
   EXPECT_DOUBLE_EQ(LoadScenarioFile("ascent_nominal", {"duration_s=3"}).duration_s, 3.0);
   // An optional key that the file lacks can be added.
-  EXPECT_DOUBLE_EQ(LoadScenario(text, kFile, {"integrator.max_step_s=0.5"}).truth.integration.max_step_s, 0.5);
+  EXPECT_DOUBLE_EQ(
+      LoadScenario(text, kFile, {"integrator.max_step_s=0.5"}).truth.integration.max_step_s, 0.5);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -245,17 +249,19 @@ TEST(ScenarioLoaderUnknownKey, TopLevelInFile) {
 TEST(ScenarioLoaderUnknownKey, NestedInCompactDocument) {
   ExpectError(Reject(Compact({{12, "        mass_kg: 100\n        mass_lb: 220"}})), kFile, 13,
               "vehicle.stages[0].dry.mass_lb", {"unknown key"});
-  ExpectError(Reject(Compact({{21, "      aero: {reference_area_m2: 0.1, CA: 0.3, CX: 1}"}})), kFile,
-              21, "vehicle.stages[0].aero.CX", {"unknown key"});
-  ExpectError(Reject(Compact({{7, "  euler_deg: {yaw: 0, pitch: 90, roll: 0, tilt: 0}"}})), kFile, 7,
-              "initial.euler_deg.tilt", {"unknown key"});
+  ExpectError(Reject(Compact({{21, "      aero: {reference_area_m2: 0.1, CA: 0.3, CX: 1}"}})),
+              kFile, 21, "vehicle.stages[0].aero.CX", {"unknown key"});
+  ExpectError(Reject(Compact({{7, "  euler_deg: {yaw: 0, pitch: 90, roll: 0, tilt: 0}"}})), kFile,
+              7, "initial.euler_deg.tilt", {"unknown key"});
   ExpectError(Reject(Compact({{10, "    - name: s1\n      colour: red"}})), kFile, 11,
               "vehicle.stages[0].colour", {"unknown key"});
 }
 
 TEST(ScenarioLoaderUnknownKey, InStage) {
-  const std::string t = Replace(Nominal(), "    - name: stage2\n", "    - name: stage2\n      bogus_key: 1\n");
-  ExpectError(Reject(t), kFile, LineOf(t, "bogus_key"), "vehicle.stages[1].bogus_key", {"unknown key"});
+  const std::string t =
+      Replace(Nominal(), "    - name: stage2\n", "    - name: stage2\n      bogus_key: 1\n");
+  ExpectError(Reject(t), kFile, LineOf(t, "bogus_key"), "vehicle.stages[1].bogus_key",
+              {"unknown key"});
 }
 
 TEST(ScenarioLoaderUnknownKey, InAero) {
@@ -265,8 +271,10 @@ TEST(ScenarioLoaderUnknownKey, InAero) {
 }
 
 TEST(ScenarioLoaderUnknownKey, InGuidancePhase) {
-  const std::string t = Replace(Nominal(), "{type: vertical, end_s: 8}", "{type: vertical, end_s: 8, angle: 3}");
-  ExpectError(Reject(t), kFile, LineOf(t, "end_s: 8, angle: 3"), "guidance.phases[0].angle", {"unknown key"});
+  const std::string t =
+      Replace(Nominal(), "{type: vertical, end_s: 8}", "{type: vertical, end_s: 8, angle: 3}");
+  ExpectError(Reject(t), kFile, LineOf(t, "end_s: 8, angle: 3"), "guidance.phases[0].angle",
+              {"unknown key"});
 }
 
 TEST(ScenarioLoaderUnknownKey, CreatedBySet) {
@@ -284,7 +292,8 @@ TEST(ScenarioLoaderUnknownKey, CreatedBySet) {
 TEST(ScenarioLoaderUnknownKey, InMapValueGivenBySet) {
   // A whole map given by --set: the unknown key inside it has no line in the file either.
   // (Keys of a --set value carry the line of the --set text, not of the scenario file.)
-  const InputError e = Reject(Nominal(), {"guidance.phases[0]={type: vertical, end_s: 8, bogus: 1}"});
+  const InputError e =
+      Reject(Nominal(), {"guidance.phases[0]={type: vertical, end_s: 8, bogus: 1}"});
   EXPECT_EQ(e.key(), "guidance.phases[0].bogus");
   EXPECT_EQ(e.file(), kSetFile) << e.what();
   EXPECT_EQ(e.line(), 0) << e.what();
@@ -315,9 +324,18 @@ TEST(ScenarioLoaderWrongType, NumberOrStringWhereBoolExpected) {
 }
 
 TEST(ScenarioLoaderWrongType, MapWhereListExpected) {
-  ExpectError(Reject(Compact({{9, "  stages: {name: s1}"}, {10, kDelete}, {11, kDelete}, {12, kDelete},
-                              {13, kDelete}, {14, kDelete}, {15, kDelete}, {16, kDelete},
-                              {17, kDelete}, {18, kDelete}, {19, kDelete}, {20, kDelete},
+  ExpectError(Reject(Compact({{9, "  stages: {name: s1}"},
+                              {10, kDelete},
+                              {11, kDelete},
+                              {12, kDelete},
+                              {13, kDelete},
+                              {14, kDelete},
+                              {15, kDelete},
+                              {16, kDelete},
+                              {17, kDelete},
+                              {18, kDelete},
+                              {19, kDelete},
+                              {20, kDelete},
                               {21, kDelete}})),
               kFile, 9, "vehicle.stages", {"must be a list"});
   ExpectError(Reject(Compact({{13, "        cg_m: {x: 1, y: 0, z: 0}"}})), kFile, 13,
@@ -330,19 +348,20 @@ TEST(ScenarioLoaderWrongType, MapWhereListExpected) {
 }
 
 TEST(ScenarioLoaderWrongType, ScalarOrListWhereMapExpected) {
-  ExpectError(Reject(Compact({{11, "      dry: 100"}, {12, kDelete}, {13, kDelete}, {14, kDelete}})),
-              kFile, 11, "vehicle.stages[0].dry", {"must be a map", "'100'"});
+  ExpectError(
+      Reject(Compact({{11, "      dry: 100"}, {12, kDelete}, {13, kDelete}, {14, kDelete}})), kFile,
+      11, "vehicle.stages[0].dry", {"must be a map", "'100'"});
   ExpectError(Reject(Compact({{7, "  euler_deg: [0, 90, 0]"}})), kFile, 7, "initial.euler_deg",
               {"must be a map", "a list"});
 }
 
 TEST(ScenarioLoaderWrongType, WrongVectorSizeAndChoice) {
-  ExpectError(Reject(Compact({{13, "        cg_m: [1, 0]"}})), kFile, 13, "vehicle.stages[0].dry.cg_m",
-              {"must be a list of 3 numbers"});
+  ExpectError(Reject(Compact({{13, "        cg_m: [1, 0]"}})), kFile, 13,
+              "vehicle.stages[0].dry.cg_m", {"must be a list of 3 numbers"});
   ExpectError(Reject(Compact({}, {"integrator: {method: rk4}"})), kFile, 22, "integrator.method",
               {"must be one of", "adams", "bdf", "'rk4'"});
-  ExpectError(Reject(Compact({}, {"integrator: {max_order: 2.5}"})), kFile, 22, "integrator.max_order",
-              {"must be an integer", "2.5"});
+  ExpectError(Reject(Compact({}, {"integrator: {max_order: 2.5}"})), kFile, 22,
+              "integrator.max_order", {"must be an integer", "2.5"});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -353,15 +372,17 @@ TEST(ScenarioLoaderMissingKey, TopLevel) {
   ExpectError(Reject(Compact({{1, kDelete}})), kFile, 1, "name", {"required key is missing"});
   // The shipped text without its duration: the root map starts at its first key.
   const std::string t = Replace(Nominal(), "duration_s: 380\n", "");
-  ExpectError(Reject(t), kFile, LineOf(t, "name: ascent_nominal"), "duration_s", {"required key is missing"});
+  ExpectError(Reject(t), kFile, LineOf(t, "name: ascent_nominal"), "duration_s",
+              {"required key is missing"});
 }
 
 TEST(ScenarioLoaderMissingKey, Nested) {
   ExpectError(Reject(Compact({{12, kDelete}})), kFile, 12, "vehicle.stages[0].dry.mass_kg",
               {"required key is missing", "vehicle.stages[0].dry"});
-  ExpectError(Reject(Compact({{4, kDelete}})), kFile, 4, "initial.lat_deg", {"required key is missing"});
-  ExpectError(Reject(Compact({{19, kDelete}})), kFile, 17, "vehicle.stages[0].engine.gimbal_point_m",
+  ExpectError(Reject(Compact({{4, kDelete}})), kFile, 4, "initial.lat_deg",
               {"required key is missing"});
+  ExpectError(Reject(Compact({{19, kDelete}})), kFile, 17,
+              "vehicle.stages[0].engine.gimbal_point_m", {"required key is missing"});
   ExpectError(Reject(Compact({{14, "        inertia_kg_m2: {xx: 10, zz: 100}"}})), kFile, 14,
               "vehicle.stages[0].dry.inertia_kg_m2.yy", {"required key is missing"});
 }
@@ -370,20 +391,22 @@ TEST(ScenarioLoaderMissingKey, ExactlyOneOf) {
   ExpectError(Reject(Compact({{18, kDelete}})), kFile, 17, "vehicle.stages[0].engine",
               {"exactly one of isp_vac_s and mass_flow_kg_s"});
   ExpectError(Reject(Compact({{20, "        ignition: {}"}})), kFile, 20,
-              "vehicle.stages[0].engine.ignition", {"exactly one of time_s and after_separation_s"});
+              "vehicle.stages[0].engine.ignition",
+              {"exactly one of time_s and after_separation_s"});
 }
 
 // ---------------------------------------------------------------------------------------
 // Out-of-range values
 
 TEST(ScenarioLoaderRange, InFile) {
-  ExpectError(Reject(Compact({{12, "        mass_kg: -5"}})), kFile, 12, "vehicle.stages[0].dry.mass_kg",
-              {"must be in (0, 10000000]", "-5"});
+  ExpectError(Reject(Compact({{12, "        mass_kg: -5"}})), kFile, 12,
+              "vehicle.stages[0].dry.mass_kg", {"must be in (0, 10000000]", "-5"});
   ExpectError(Reject(Compact({{7, "  euler_deg: {yaw: 0, pitch: 95, roll: 0}"}})), kFile, 7,
               "initial.euler_deg.pitch", {"must be in [-90, 90]", "95"});
   ExpectError(Reject(Compact({{4, "  lat_deg: -91"}})), kFile, 4, "initial.lat_deg",
               {"must be in [-90, 90]", "-91"});
-  ExpectError(Reject(Compact({{2, "duration_s: 0"}})), kFile, 2, "duration_s", {"must be in (0, ", "0"});
+  ExpectError(Reject(Compact({{2, "duration_s: 0"}})), kFile, 2, "duration_s",
+              {"must be in (0, ", "0"});
   ExpectError(Reject(Compact({{17, "        thrust_vac_N: 0"}})), kFile, 17,
               "vehicle.stages[0].engine.thrust_vac_N", {"must be in (0, 1000000000]"});
 }
@@ -394,23 +417,30 @@ TEST(ScenarioLoaderRange, BySetOnShippedText) {
     std::string set, key, rule;
   };
   const std::vector<Case> cases = {
-      {"vehicle.stages[0].dry.mass_kg=-14000", "vehicle.stages[0].dry.mass_kg", "must be in (0, 10000000]"},
-      {"vehicle.stages[0].dry.mass_kg=20000000", "vehicle.stages[0].dry.mass_kg", "must be in (0, 10000000]"},
-      {"vehicle.stages[1].propellant.mass_kg=-1", "vehicle.stages[1].propellant.mass_kg", "must be in [0, 10000000]"},
+      {"vehicle.stages[0].dry.mass_kg=-14000", "vehicle.stages[0].dry.mass_kg",
+       "must be in (0, 10000000]"},
+      {"vehicle.stages[0].dry.mass_kg=20000000", "vehicle.stages[0].dry.mass_kg",
+       "must be in (0, 10000000]"},
+      {"vehicle.stages[1].propellant.mass_kg=-1", "vehicle.stages[1].propellant.mass_kg",
+       "must be in [0, 10000000]"},
       {"initial.euler_deg.pitch=90.5", "initial.euler_deg.pitch", "must be in [-90, 90]"},
       {"initial.lon_deg=400", "initial.lon_deg", "must be in [-180, 360]"},
       {"integrator.rel_tol=0.5", "integrator.rel_tol", "must be in [1e-14, 0.01]"},
       {"integrator.rel_tol=1e-300", "integrator.rel_tol", "must be in [1e-14, 0.01]"},
-      {"integrator.abs_tol_position_m=5000", "integrator.abs_tol_position_m", "must be in [1e-09, 1000]"},
+      {"integrator.abs_tol_position_m=5000", "integrator.abs_tol_position_m",
+       "must be in [1e-09, 1000]"},
       {"environment.gravity.reference_radius_m=1e+300", "environment.gravity.reference_radius_m",
        "must be in [100000, 100000000]"},
-      {"environment.gravity.gm_m3_s2=1", "environment.gravity.gm_m3_s2", "must be in [1000000000, 1e+18]"},
+      {"environment.gravity.gm_m3_s2=1", "environment.gravity.gm_m3_s2",
+       "must be in [1000000000, 1e+18]"},
       {"vehicle.tvc.max_gimbal_deg=45", "vehicle.tvc.max_gimbal_deg", "must be in [0, 30]"},
       {"guidance.phases[1].angle_deg=90", "guidance.phases[1].angle_deg", "must be in (0, 90)"},
-      {"guidance.weaves[0].amplitude_deg=50", "guidance.weaves[0].amplitude_deg", "must be in [0, 45]"},
+      {"guidance.weaves[0].amplitude_deg=50", "guidance.weaves[0].amplitude_deg",
+       "must be in [0, 45]"},
       {"seed=-1", "seed", "must be in [0, 2000000000]"},
       {"tick_rate_hz=0.5", "tick_rate_hz", "must be in [1, 10000]"},
-      {"vehicle.stages[0].aero.reference_area_m2=0", "vehicle.stages[0].aero.reference_area_m2", "must be in (0, 1000]"},
+      {"vehicle.stages[0].aero.reference_area_m2=0", "vehicle.stages[0].aero.reference_area_m2",
+       "must be in (0, 1000]"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.set);
@@ -444,15 +474,15 @@ TEST(ScenarioLoaderRange, CrossFieldRules) {
     EXPECT_EQ(e.key(), "guidance.roll_program.end_s");
     EXPECT_NE(e.rule().find("must be > start_s"), std::string::npos) << e.rule();
   }
-  ExpectError(Reject(Compact({}, {"guidance: {mode: none}", "autopilot: {enabled: true}"})), kFile, 23,
-              "autopilot", {"needs a guidance programme"});
+  ExpectError(Reject(Compact({}, {"guidance: {mode: none}", "autopilot: {enabled: true}"})), kFile,
+              23, "autopilot", {"needs a guidance programme"});
   // With guidance off, the programme's keys are unknown (strict: nothing is silently ignored).
-  ExpectError(Reject(t, {"guidance.mode=none"}), kFile, LineOf(t, "azimuth_deg:"), "guidance.azimuth_deg",
-              {"unknown key"});
-  ExpectError(Reject(Compact({{14, "        inertia_kg_m2: {xx: 10, yy: 10, zz: 100}"}})), kFile, 14,
-              "vehicle.stages[0].dry.inertia_kg_m2", {"triangle inequality"});
-  ExpectError(Reject(Compact({{15, "      propellant: {mass_kg: 0, cg_full_m: [1, 0, 0]}"}})), kFile, 17,
-              "vehicle.stages[0].engine", {"needs propellant"});
+  ExpectError(Reject(t, {"guidance.mode=none"}), kFile, LineOf(t, "azimuth_deg:"),
+              "guidance.azimuth_deg", {"unknown key"});
+  ExpectError(Reject(Compact({{14, "        inertia_kg_m2: {xx: 10, yy: 10, zz: 100}"}})), kFile,
+              14, "vehicle.stages[0].dry.inertia_kg_m2", {"triangle inequality"});
+  ExpectError(Reject(Compact({{15, "      propellant: {mass_kg: 0, cg_full_m: [1, 0, 0]}"}})),
+              kFile, 17, "vehicle.stages[0].engine", {"needs propellant"});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -461,8 +491,8 @@ TEST(ScenarioLoaderRange, CrossFieldRules) {
 TEST(ScenarioLoaderNonFinite, NanAndInf) {
   ExpectError(Reject(Compact({{2, "duration_s: .nan"}})), kFile, 2, "duration_s",
               {"must be a finite number", "'.nan'"});
-  ExpectError(Reject(Compact({{12, "        mass_kg: .inf"}})), kFile, 12, "vehicle.stages[0].dry.mass_kg",
-              {"must be a finite number", "'.inf'"});
+  ExpectError(Reject(Compact({{12, "        mass_kg: .inf"}})), kFile, 12,
+              "vehicle.stages[0].dry.mass_kg", {"must be a finite number", "'.inf'"});
   ExpectError(Reject(Compact({{6, "  alt_m: -.inf"}})), kFile, 6, "initial.alt_m",
               {"must be a finite number", "'-.inf'"});
   ExpectError(Reject(Compact({{19, "        gimbal_point_m: [0, .NaN, 0]"}})), kFile, 19,
@@ -472,7 +502,8 @@ TEST(ScenarioLoaderNonFinite, NanAndInf) {
 }
 
 TEST(ScenarioLoaderNonFinite, BySet) {
-  const InputError e = Reject(Nominal(), {"environment.wind.alt_m=[0, 2000, .inf, 12000, 18000, 30000]"});
+  const InputError e =
+      Reject(Nominal(), {"environment.wind.alt_m=[0, 2000, .inf, 12000, 18000, 30000]"});
   EXPECT_EQ(e.key(), "environment.wind.alt_m[2]");
   EXPECT_NE(e.rule().find("must be a finite number"), std::string::npos) << e.rule();
   const InputError f = Reject(Nominal(), {"vehicle.stages[0].dry.cg_m=[.nan, 0, 0]"});
@@ -484,36 +515,44 @@ TEST(ScenarioLoaderNonFinite, BySet) {
 // Non-increasing table breakpoints
 
 TEST(ScenarioLoaderBreakpoints, AeroMach) {
-  const std::string t = Replace(Nominal(), "mach:      [0.0, 0.6, 0.9,", "mach:      [0.0, 0.6, 0.6,");
+  const std::string t =
+      Replace(Nominal(), "mach:      [0.0, 0.6, 0.9,", "mach:      [0.0, 0.6, 0.6,");
   ExpectError(Reject(t), kFile, LineOf(t, "[0.0, 0.6, 0.6,"), "vehicle.stages[0].aero.mach[2]",
               {"strictly increasing", "0.6"});
-  ExpectError(Reject(Compact({{21, "      aero: {reference_area_m2: 0.1, mach: [0, 2, 1], CA: [0.3, 0.3, 0.3]}"}})),
-              kFile, 21, "vehicle.stages[0].aero.mach[2]", {"strictly increasing"});
+  ExpectError(
+      Reject(Compact(
+          {{21, "      aero: {reference_area_m2: 0.1, mach: [0, 2, 1], CA: [0.3, 0.3, 0.3]}"}})),
+      kFile, 21, "vehicle.stages[0].aero.mach[2]", {"strictly increasing"});
 }
 
 TEST(ScenarioLoaderBreakpoints, AeroAngle) {
-  const std::string t = Replace(Nominal(), "angle_deg: [0, 4, 10, 20]", "angle_deg: [0, 4, 10, 10]");
-  ExpectError(Reject(t), kFile, LineOf(t, "angle_deg: [0, 4, 10, 10]"), "vehicle.stages[0].aero.angle_deg[3]",
-              {"strictly increasing"});
+  const std::string t =
+      Replace(Nominal(), "angle_deg: [0, 4, 10, 20]", "angle_deg: [0, 4, 10, 10]");
+  ExpectError(Reject(t), kFile, LineOf(t, "angle_deg: [0, 4, 10, 10]"),
+              "vehicle.stages[0].aero.angle_deg[3]", {"strictly increasing"});
 }
 
 TEST(ScenarioLoaderBreakpoints, WindAltitude) {
-  const InputError e = Reject(Nominal(), {"environment.wind.alt_m=[0, 2000, 1000, 12000, 18000, 30000]"});
+  const InputError e =
+      Reject(Nominal(), {"environment.wind.alt_m=[0, 2000, 1000, 12000, 18000, 30000]"});
   EXPECT_EQ(e.key(), "environment.wind.alt_m[2]");
   EXPECT_NE(e.rule().find("strictly increasing"), std::string::npos) << e.rule();
-  const std::string t = Replace(Nominal(), "alt_m:     [0, 2000, 6000,", "alt_m:     [0, 2000, 2000,");
+  const std::string t =
+      Replace(Nominal(), "alt_m:     [0, 2000, 6000,", "alt_m:     [0, 2000, 2000,");
   ExpectError(Reject(t), kFile, LineOf(t, "[0, 2000, 2000,"), "environment.wind.alt_m[2]",
               {"strictly increasing"});
 }
 
 TEST(ScenarioLoaderBreakpoints, ThrustTableTime) {
-  const std::string table = "thrust_table: {time_s: [0, 100, 100], thrust_vac_N: [306000, 306000, 306000]}";
+  const std::string table =
+      "thrust_table: {time_s: [0, 100, 100], thrust_vac_N: [306000, 306000, 306000]}";
   const std::string t = Replace(Nominal(), "thrust_vac_N: 306000", table);
-  ExpectError(Reject(t), kFile, LineOf(t, "thrust_table:"), "vehicle.stages[1].engine.thrust_table.time_s[2]",
-              {"strictly increasing"});
+  ExpectError(Reject(t), kFile, LineOf(t, "thrust_table:"),
+              "vehicle.stages[1].engine.thrust_table.time_s[2]", {"strictly increasing"});
   // The same document with a good table loads.
-  const std::string good = Replace(Nominal(), "thrust_vac_N: 306000",
-                                   "thrust_table: {time_s: [0, 100, 200], thrust_vac_N: [306000, 306000, 300000]}");
+  const std::string good =
+      Replace(Nominal(), "thrust_vac_N: 306000",
+              "thrust_table: {time_s: [0, 100, 200], thrust_vac_N: [306000, 306000, 300000]}");
   EXPECT_NO_THROW(LoadScenario(good, kFile));
 }
 
@@ -527,8 +566,8 @@ TEST(ScenarioLoaderBreakpoints, GuidancePhaseEnd) {
 }
 
 TEST(ScenarioLoaderBreakpoints, GuidanceTablePhaseTime) {
-  const InputError e = Reject(
-      Nominal(), {"guidance.phases[3]={type: table, end_s: 400, time_s: [150, 300, 200], pitch_deg: [40, 20, 10]}"});
+  const InputError e = Reject(Nominal(), {"guidance.phases[3]={type: table, end_s: 400, time_s: "
+                                          "[150, 300, 200], pitch_deg: [40, 20, 10]}"});
   EXPECT_EQ(e.key(), "guidance.phases[3].time_s[2]");
   EXPECT_NE(e.rule().find("strictly increasing"), std::string::npos) << e.rule();
 }
@@ -537,14 +576,16 @@ TEST(ScenarioLoaderBreakpoints, GuidanceTablePhaseTime) {
 // Wrong table sizes
 
 TEST(ScenarioLoaderTableSize, WindComponents) {
-  const std::string t = Replace(Nominal(), "north_m_s: [0, 2, 5, 8, 3, 0]", "north_m_s: [0, 2, 5, 8, 3]");
+  const std::string t =
+      Replace(Nominal(), "north_m_s: [0, 2, 5, 8, 3, 0]", "north_m_s: [0, 2, 5, 8, 3]");
   ExpectError(Reject(t), kFile, LineOf(t, "north_m_s:"), "environment.wind.north_m_s",
               {"as many entries as alt_m (6)"});
 }
 
 TEST(ScenarioLoaderTableSize, AeroCoefficients) {
   // One value per Mach breakpoint (stage 2 has 4).
-  const std::string t = Replace(Nominal(), "CA: [0.25, 0.45, 0.30, 0.20]", "CA: [0.25, 0.45, 0.30]");
+  const std::string t =
+      Replace(Nominal(), "CA: [0.25, 0.45, 0.30, 0.20]", "CA: [0.25, 0.45, 0.30]");
   ExpectError(Reject(t), kFile, LineOf(t, "CA: [0.25, 0.45, 0.30]"), "vehicle.stages[1].aero.CA",
               {"one entry per mach breakpoint (4)"});
   // Rows of one value per angle breakpoint (stage 1 has 4 angles).
@@ -554,12 +595,14 @@ TEST(ScenarioLoaderTableSize, AeroCoefficients) {
 }
 
 TEST(ScenarioLoaderTableSize, ThrustTableAndGuidanceTable) {
-  const std::string t = Replace(Nominal(), "thrust_vac_N: 306000",
-                                "thrust_table: {time_s: [0, 100, 200], thrust_vac_N: [306000, 306000]}");
-  ExpectError(Reject(t), kFile, LineOf(t, "thrust_table:"), "vehicle.stages[1].engine.thrust_table.thrust_vac_N",
+  const std::string t =
+      Replace(Nominal(), "thrust_vac_N: 306000",
+              "thrust_table: {time_s: [0, 100, 200], thrust_vac_N: [306000, 306000]}");
+  ExpectError(Reject(t), kFile, LineOf(t, "thrust_table:"),
+              "vehicle.stages[1].engine.thrust_table.thrust_vac_N",
               {"as many entries as time_s (3)"});
-  const InputError e = Reject(
-      Nominal(), {"guidance.phases[3]={type: table, end_s: 400, time_s: [150, 300], pitch_deg: [40, 20, 10]}"});
+  const InputError e = Reject(Nominal(), {"guidance.phases[3]={type: table, end_s: 400, time_s: "
+                                          "[150, 300], pitch_deg: [40, 20, 10]}"});
   EXPECT_EQ(e.key(), "guidance.phases[3].pitch_deg");
   EXPECT_NE(e.rule().find("as many entries as time_s (2)"), std::string::npos) << e.rule();
 }
@@ -586,7 +629,8 @@ TEST(ScenarioLoaderSyntax, SyntaxErrorNamesTheLine) {
   EXPECT_NE(e.rule().find("YAML syntax error"), std::string::npos) << e.rule();
   // The message names the file and the line.
   EXPECT_NE(std::string(e.what()).find(std::string(kFile) + ":" + std::to_string(e.line())),
-            std::string::npos) << e.what();
+            std::string::npos)
+      << e.what();
 }
 
 TEST(ScenarioLoaderSyntax, DocumentMustBeAMap) {
@@ -610,10 +654,13 @@ TEST(ScenarioLoaderSyntax, DuplicateKeyIsRejected) {
 
 TEST(ScenarioLoaderSet, Malformed) {
   const std::string t = Nominal();
-  ExpectError(Reject(t, {"duration_s"}), "--set", 0, "duration_s", {"must have the form key.path=value"});
+  ExpectError(Reject(t, {"duration_s"}), "--set", 0, "duration_s",
+              {"must have the form key.path=value"});
   ExpectError(Reject(t, {"=5"}), "--set", 0, "=5", {"must have the form key.path=value"});
-  ExpectError(Reject(t, {"duration_s=[1, 2"}), "--set", 0, "duration_s", {"value is not valid YAML"});
-  ExpectError(Reject(t, {"guidance.phases[1.end_s=3"}), "--set", 0, "guidance.phases[1.end_s", {"unclosed '['"});
+  ExpectError(Reject(t, {"duration_s=[1, 2"}), "--set", 0, "duration_s",
+              {"value is not valid YAML"});
+  ExpectError(Reject(t, {"guidance.phases[1.end_s=3"}), "--set", 0, "guidance.phases[1.end_s",
+              {"unclosed '['"});
   ExpectError(Reject(t, {"guidance.phases[x].end_s=3"}), "--set", 0, "guidance.phases[x].end_s",
               {"must be a non-negative integer"});
   ExpectError(Reject(t, {"guidance.phases[-1].end_s=3"}), "--set", 0, "guidance.phases[-1].end_s",
@@ -655,7 +702,8 @@ TEST(ScenarioLoaderFile, MissingFileOrName) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/dir/none.yaml");
     EXPECT_NE(e.rule().find("no such file"), std::string::npos) << e.rule();
-    EXPECT_NE(e.rule().find("ascent_nominal"), std::string::npos) << "lists the shipped names: " << e.rule();
+    EXPECT_NE(e.rule().find("ascent_nominal"), std::string::npos)
+        << "lists the shipped names: " << e.rule();
   }
 }
 
@@ -700,7 +748,8 @@ TEST(ScenarioLoaderClosedLoop, DefaultsAndValues) {
   // The truth is dispersed, the onboard model's nominal vehicle is not.
   EXPECT_DOUBLE_EQ(d.truth.vehicle.stages[0].engine->thrust_vac_N,
                    1.02 * d.nominal_vehicle.stages[0].engine->thrust_vac_N);
-  EXPECT_DOUBLE_EQ(d.truth.vehicle.stages[1].dry.cg_m.x(), d.nominal_vehicle.stages[1].dry.cg_m.x() + 0.1);
+  EXPECT_DOUBLE_EQ(d.truth.vehicle.stages[1].dry.cg_m.x(),
+                   d.nominal_vehicle.stages[1].dry.cg_m.x() + 0.1);
   const Scenario m = LoadScenarioFile("paper_no_fault", {"fdi.gyro.regressor=model"});
   EXPECT_EQ(m.fdi_gyro.config.regressor, fdi::ChannelConfig::RegressorSource::Model);
   const Scenario off = LoadScenarioFile("paper_no_fault", {"fdi.enabled=false"});
@@ -714,7 +763,8 @@ TEST(ScenarioLoaderClosedLoop, BadInputNamesKeyAndRule) {
   };
   const std::vector<Case> cases = {
       {"navigation.feedback=estimates", "navigation.feedback", "must be one of"},
-      {"navigation.alignment.attitude_deg=[20, 0, 0]", "navigation.alignment.attitude_deg", "at most 10 deg"},
+      {"navigation.alignment.attitude_deg=[20, 0, 0]", "navigation.alignment.attitude_deg",
+       "at most 10 deg"},
       {"navigation.alignment.heading=1", "navigation.alignment.heading", "unknown key"},
       {"dispersions.thrust_scale=-1", "dispersions.thrust_scale", "must be in (-1, 10)"},
       {"dispersions.cg_offset_m=[0, 0]", "dispersions.cg_offset_m", ""},

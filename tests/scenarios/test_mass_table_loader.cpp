@@ -11,8 +11,8 @@
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/vehicle.h"
-#include "scenarios/loader.h"
 #include "reject_support.h"
+#include "scenarios/loader.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
@@ -27,31 +27,31 @@ const std::string kTable = "vehicle.stages[0].mass_table";
 // Keep the numbering comments right.
 std::vector<std::string> Lines() {
   return {
-      "name: table",                                      // 1
-      "duration_s: 10",                                   // 2
-      "initial:",                                         // 3
-      "  lat_deg: 10",                                    // 4
-      "  lon_deg: 20",                                    // 5
-      "  alt_m: 100",                                     // 6
-      "  euler_deg: {yaw: 0, pitch: 90, roll: 0}",        // 7
-      "vehicle:",                                         // 8
-      "  stages:",                                        // 9
-      "    - name: s1",                                   // 10
-      "      mass_table:",                                // 11
-      "        variable: consumed_propellant_kg",         // 12
-      "        breakpoints: [0, 25, 50]",                 // 13
-      "        mass_kg: [150, 125, 100]",                 // 14
-      "        cg_x_m: [1.2, 1.1, 1.0]",                  // 15
-      "        Ixx_kg_m2: [14, 12, 10]",                  // 16
-      "        Iyy_kg_m2: [140, 120, 100]",               // 17
-      "        Izz_kg_m2: [140, 120, 100]",               // 18
-      "        inertia_about: cg",                        // 19
-      "      engine:",                                    // 20
-      "        thrust_vac_N: 5000",                       // 21
-      "        isp_vac_s: 250",                           // 22
-      "        gimbal_point_m: [0, 0, 0]",                // 23
-      "        ignition: {time_s: 0}",                    // 24
-      "      aero: {reference_area_m2: 0.1, CA: 0.3}",    // 25
+      "name: table",                                    // 1
+      "duration_s: 10",                                 // 2
+      "initial:",                                       // 3
+      "  lat_deg: 10",                                  // 4
+      "  lon_deg: 20",                                  // 5
+      "  alt_m: 100",                                   // 6
+      "  euler_deg: {yaw: 0, pitch: 90, roll: 0}",      // 7
+      "vehicle:",                                       // 8
+      "  stages:",                                      // 9
+      "    - name: s1",                                 // 10
+      "      mass_table:",                              // 11
+      "        variable: consumed_propellant_kg",       // 12
+      "        breakpoints: [0, 25, 50]",               // 13
+      "        mass_kg: [150, 125, 100]",               // 14
+      "        cg_x_m: [1.2, 1.1, 1.0]",                // 15
+      "        Ixx_kg_m2: [14, 12, 10]",                // 16
+      "        Iyy_kg_m2: [140, 120, 100]",             // 17
+      "        Izz_kg_m2: [140, 120, 100]",             // 18
+      "        inertia_about: cg",                      // 19
+      "      engine:",                                  // 20
+      "        thrust_vac_N: 5000",                     // 21
+      "        isp_vac_s: 250",                         // 22
+      "        gimbal_point_m: [0, 0, 0]",              // 23
+      "        ignition: {time_s: 0}",                  // 24
+      "      aero: {reference_area_m2: 0.1, CA: 0.3}",  // 25
   };
 }
 
@@ -71,19 +71,20 @@ std::string Doc(const std::map<int, std::string>& replace = {}) {
   return out;
 }
 
-InputError Reject(const std::string& text) {
-  return test::RejectScenario(text, kFile);
-}
+InputError Reject(const std::string& text) { return test::RejectScenario(text, kFile); }
 
-void ExpectError(const InputError& e, int line, const std::string& key, const std::vector<std::string>& parts) {
+void ExpectError(const InputError& e, int line, const std::string& key,
+                 const std::vector<std::string>& parts) {
   EXPECT_EQ(e.file(), kFile) << e.what();
   EXPECT_EQ(e.line(), line) << e.what();
   EXPECT_EQ(e.key(), key) << e.what();
   for (const auto& p : parts) {
-    EXPECT_NE(e.rule().find(p), std::string::npos) << "rule '" << e.rule() << "' lacks '" << p << "'";
+    EXPECT_NE(e.rule().find(p), std::string::npos)
+        << "rule '" << e.rule() << "' lacks '" << p << "'";
   }
   const std::string what = e.what();
-  EXPECT_NE(what.find(std::string(kFile) + ":" + std::to_string(line) + ":"), std::string::npos) << what;
+  EXPECT_NE(what.find(std::string(kFile) + ":" + std::to_string(line) + ":"), std::string::npos)
+      << what;
   EXPECT_NE(what.find("'" + key + "'"), std::string::npos) << what;
 }
 
@@ -98,21 +99,23 @@ TEST(MassTableLoader, ConsumedMassTableLoadsAsGiven) {
   EXPECT_EQ(st.mass_table->consumed_kg, (std::vector<double>{0, 25, 50}));
   EXPECT_EQ(st.mass_table->mass_kg, (std::vector<double>{150, 125, 100}));
   EXPECT_EQ(st.mass_table->cg_m[1], dynamics::Vec3(1.1, 0, 0));
-  EXPECT_EQ(st.mass_table->inertia_cg_kg_m2[2], dynamics::Mat3(dynamics::Vec3(10, 100, 100).asDiagonal()));
+  EXPECT_EQ(st.mass_table->inertia_cg_kg_m2[2],
+            dynamics::Mat3(dynamics::Vec3(10, 100, 100).asDiagonal()));
   // Defaults: the nozzle exit is the gimbal point; the rotation is rigid.
   EXPECT_FALSE(st.engine->nozzle_exit_m.has_value());
   EXPECT_EQ(s.truth.vehicle.variable_mass_terms, dynamics::VehicleParams::RotationalTerms::Rigid);
 }
 
 TEST(MassTableLoader, FractionTableRunsEmptyToFullAndIsStoredFullToEmpty) {
-  const Scenario s = LoadScenario(Doc({{12, "        variable: propellant_fraction"},
-                                       {13, "        breakpoints: [0, 0.5, 1]"},
-                                       {14, "        mass_kg: [100, 125, 150]"},
-                                       {15, "        cg_x_m: [1.0, 1.1, 1.2]\n        cg_z_m: [0.01, 0, 0]"},
-                                       {16, "        Ixx_kg_m2: [10, 12, 14]"},
-                                       {17, "        Iyy_kg_m2: [100, 120, 140]"},
-                                       {18, "        Izz_kg_m2: [100, 120, 140]\n        Ixy_kg_m2: [2, 0, 0]"}}),
-                                  kFile, {});
+  const Scenario s =
+      LoadScenario(Doc({{12, "        variable: propellant_fraction"},
+                        {13, "        breakpoints: [0, 0.5, 1]"},
+                        {14, "        mass_kg: [100, 125, 150]"},
+                        {15, "        cg_x_m: [1.0, 1.1, 1.2]\n        cg_z_m: [0.01, 0, 0]"},
+                        {16, "        Ixx_kg_m2: [10, 12, 14]"},
+                        {17, "        Iyy_kg_m2: [100, 120, 140]"},
+                        {18, "        Izz_kg_m2: [100, 120, 140]\n        Ixy_kg_m2: [2, 0, 0]"}}),
+                   kFile, {});
   const dynamics::MassTable& t = *Stage(s).mass_table;
   EXPECT_EQ(Stage(s).propellant_mass_kg, 50.0);
   EXPECT_EQ(t.consumed_kg, (std::vector<double>{0, 25, 50}));
@@ -141,11 +144,12 @@ TEST(MassTableLoader, TimeTableIsConvertedThroughTheEngineMassFlow) {
 TEST(MassTableLoader, InertiaAboutTheReferencePointIsMovedToTheCg) {
   // Row 0: 150 kg at x = 1.2: Iyy about the reference = 140 + 150 (1.44) = 356; Ixx unchanged.
   // Row 2: 100 kg at x = 1.0: Iyy = 100 + 100 = 200. Row 1: 125 kg at 1.1: 120 + 151.25.
-  const Scenario s = LoadScenario(Doc({{17, "        Iyy_kg_m2: [356, 271.25, 200]"},
-                                       {18, "        Izz_kg_m2: [356, 271.25, 200]"},
-                                       {19, "        inertia_about: reference"},
-                                       {23, "        gimbal_point_m: [0, 0, 0]\n        nozzle_exit_m: [-0.3, 0, 0]"}}),
-                                  kFile, {"vehicle.variable_mass_terms=full"});
+  const Scenario s = LoadScenario(
+      Doc({{17, "        Iyy_kg_m2: [356, 271.25, 200]"},
+           {18, "        Izz_kg_m2: [356, 271.25, 200]"},
+           {19, "        inertia_about: reference"},
+           {23, "        gimbal_point_m: [0, 0, 0]\n        nozzle_exit_m: [-0.3, 0, 0]"}}),
+      kFile, {"vehicle.variable_mass_terms=full"});
   const dynamics::MassTable& t = *Stage(s).mass_table;
   const double expected[3] = {140, 120, 100};
   for (int i = 0; i < 3; ++i) {
@@ -174,17 +178,21 @@ TEST(MassTableLoader, DocumentedExamplesReproduceTheShippedStage) {
       "        inertia_about: cg\n";
   const std::vector<std::string> tables = {
       "      mass_table:\n        variable: propellant_fraction\n        breakpoints: [0, 0.5, 1]\n"
-      "        mass_kg: [14000, 69000, 124000]\n        cg_x_m: [10.0, 7.6087, 10.8871]\n" + rows,
-      "      mass_table:\n        variable: consumed_propellant_kg\n        breakpoints: [0, 55000, 110000]\n"
+      "        mass_kg: [14000, 69000, 124000]\n        cg_x_m: [10.0, 7.6087, 10.8871]\n" +
+          rows,
+      "      mass_table:\n        variable: consumed_propellant_kg\n        breakpoints: [0, "
+      "55000, 110000]\n"
       "        mass_kg: [124000, 69000, 14000]\n        cg_x_m: [10.8871, 7.6087, 10.0]\n"
       "        Ixx_kg_m2: [155250, 93375, 31500]\n        Iyy_kg_m2: [4487419, 2710435, 745000]\n"
       "        Izz_kg_m2: [4487419, 2710435, 745000]\n        inertia_about: cg\n",
-      "      mass_table:\n        variable: time_since_ignition_s\n        breakpoints: [0, 73.55, 147.1]\n"
+      "      mass_table:\n        variable: time_since_ignition_s\n        breakpoints: [0, 73.55, "
+      "147.1]\n"
       "        mass_kg: [124000, 69000, 14000]\n        cg_x_m: [10.8871, 7.6087, 10.0]\n"
       "        Ixx_kg_m2: [155250, 93375, 31500]\n        Iyy_kg_m2: [4487419, 2710435, 745000]\n"
       "        Izz_kg_m2: [4487419, 2710435, 745000]\n        inertia_about: cg\n",
       "      mass_table:\n        variable: propellant_fraction\n        breakpoints: [0, 1]\n"
-      "        mass_kg: [14000, 124000]\n        cg_x_m: [10.0, 10.8871]\n        Ixx_kg_m2: [31500, 155250]\n"
+      "        mass_kg: [14000, 124000]\n        cg_x_m: [10.0, 10.8871]\n        Ixx_kg_m2: "
+      "[31500, 155250]\n"
       "        Iyy_kg_m2: [2145000, 19185000]\n        Izz_kg_m2: [2145000, 19185000]\n"
       "        inertia_about: reference\n"};
   const Scenario shipped = LoadScenario(nominal, kFile, {});
@@ -205,28 +213,31 @@ TEST(MassTableLoader, DocumentedExamplesReproduceTheShippedStage) {
       EXPECT_NEAR(got.mass_kg, want.mass_kg, 1e-6) << p;
       EXPECT_NEAR(got.cg_m.x(), want.cg_m.x(), 1e-4) << p;
       // The CG rounded to 0.1 mm moves m c^2 by up to 2 m c dc ~ 8 kg m^2 (1.3e-6 relative).
-      EXPECT_LT((got.inertia_kg_m2 - want.inertia_kg_m2).norm(), 1e-5 * want.inertia_kg_m2.norm()) << p;
+      EXPECT_LT((got.inertia_kg_m2 - want.inertia_kg_m2).norm(), 1e-5 * want.inertia_kg_m2.norm())
+          << p;
     }
   }
 }
 
 // --- Rejections ------------------------------------------------------------------------------
 TEST(MassTableLoaderReject, BreakpointsNotIncreasing) {
-  ExpectError(Reject(Doc({{13, "        breakpoints: [0, 25, 25]"}})), 13, kTable + ".breakpoints[2]",
-              {"strictly increasing"});
-  ExpectError(Reject(Doc({{13, "        breakpoints: [5, 25, 50]"}})), 13, kTable + ".breakpoints[0]",
-              {"must start at 0", "full stage"});
+  ExpectError(Reject(Doc({{13, "        breakpoints: [0, 25, 25]"}})), 13,
+              kTable + ".breakpoints[2]", {"strictly increasing"});
+  ExpectError(Reject(Doc({{13, "        breakpoints: [5, 25, 50]"}})), 13,
+              kTable + ".breakpoints[0]", {"must start at 0", "full stage"});
 }
 
 TEST(MassTableLoaderReject, ColumnLengthMismatch) {
   ExpectError(Reject(Doc({{15, "        cg_x_m: [1.2, 1.1]"}})), 15, kTable + ".cg_x_m",
               {"as many entries as breakpoints (3)", "found 2"});
-  ExpectError(Reject(Doc({{18, "        Izz_kg_m2: [140, 120, 100]\n        Iyz_kg_m2: [0, 0, 0, 0]"}})), 19,
-              kTable + ".Iyz_kg_m2", {"as many entries as breakpoints (3)"});
+  ExpectError(
+      Reject(Doc({{18, "        Izz_kg_m2: [140, 120, 100]\n        Iyz_kg_m2: [0, 0, 0, 0]"}})),
+      19, kTable + ".Iyz_kg_m2", {"as many entries as breakpoints (3)"});
 }
 
 TEST(MassTableLoaderReject, NonPositiveMass) {
-  ExpectError(Reject(Doc({{14, "        mass_kg: [150, 125, 0]"}})), 14, kTable + ".mass_kg[2]", {"must be in (0, 10000000]"});
+  ExpectError(Reject(Doc({{14, "        mass_kg: [150, 125, 0]"}})), 14, kTable + ".mass_kg[2]",
+              {"must be in (0, 10000000]"});
 }
 
 TEST(MassTableLoaderReject, MassIncreasingAsPropellantIsConsumed) {
@@ -251,16 +262,17 @@ TEST(MassTableLoaderReject, MassMustFallByThePropellantConsumed) {
 
 TEST(MassTableLoaderReject, InertiaNotPositiveDefinite) {
   // Row 1: Ixx 12, Iyy 120, Ixy 200: the xy block has determinant 1440 - 40000 < 0.
-  ExpectError(Reject(Doc({{18, "        Izz_kg_m2: [140, 120, 100]\n        Ixy_kg_m2: [0, 200, 0]"}})), 16,
-              kTable + ".Ixx_kg_m2[1]", {"row 1", "positive definite"});
+  ExpectError(
+      Reject(Doc({{18, "        Izz_kg_m2: [140, 120, 100]\n        Ixy_kg_m2: [0, 200, 0]"}})), 16,
+      kTable + ".Ixx_kg_m2[1]", {"row 1", "positive definite"});
   // About the reference point: Iyy 140 < m x^2 = 216 leaves a negative moment about the CG.
   ExpectError(Reject(Doc({{19, "        inertia_about: reference"}})), 16, kTable + ".Ixx_kg_m2[0]",
               {"row 0", "positive definite", "about the reference point"});
 }
 
 TEST(MassTableLoaderReject, InertiaViolatesTheTriangleInequality) {
-  ExpectError(Reject(Doc({{18, "        Izz_kg_m2: [300, 120, 100]"}})), 16, kTable + ".Ixx_kg_m2[0]",
-              {"row 0", "triangle inequality"});
+  ExpectError(Reject(Doc({{18, "        Izz_kg_m2: [300, 120, 100]"}})), 16,
+              kTable + ".Ixx_kg_m2[0]", {"row 0", "triangle inequality"});
 }
 
 TEST(MassTableLoaderReject, FractionNotSpanningZeroToOne) {
@@ -274,23 +286,32 @@ TEST(MassTableLoaderReject, FractionNotSpanningZeroToOne) {
 }
 
 TEST(MassTableLoaderReject, InconsistentWithTheEngine) {
-  ExpectError(Reject(Doc({{13, "        breakpoints: [0, 25, 45]"}})), 13, kTable + ".breakpoints[2]",
-              {"must equal the table's mass drop", "(50 kg)", "0.5 %"});
+  ExpectError(Reject(Doc({{13, "        breakpoints: [0, 25, 45]"}})), 13,
+              kTable + ".breakpoints[2]", {"must equal the table's mass drop", "(50 kg)", "0.5 %"});
   // 20 s of 2.0394 kg/s is 40.79 kg, not 50.
   ExpectError(Reject(Doc({{12, "        variable: time_since_ignition_s"},
                           {13, "        breakpoints: [0, 10, 20]"}})),
-              13, kTable + ".breakpoints[2]", {"engine's nominal propellant use", "40.78", "0.5 %"});
+              13, kTable + ".breakpoints[2]",
+              {"engine's nominal propellant use", "40.78", "0.5 %"});
   // A time table needs an engine to be converted.
   ExpectError(Reject(Doc({{12, "        variable: time_since_ignition_s"},
-                          {20, kDelete}, {21, kDelete}, {22, kDelete}, {23, kDelete}, {24, kDelete}})),
+                          {20, kDelete},
+                          {21, kDelete},
+                          {22, kDelete},
+                          {23, kDelete},
+                          {24, kDelete}})),
               12, kTable + ".variable", {"needs an engine"});
 }
 
 TEST(MassTableLoaderReject, ExactlyOneFormOfMassProperties) {
-  ExpectError(Reject(Doc({{10, "    - name: s1\n      dry: {mass_kg: 100, cg_m: [1, 0, 0], inertia_kg_m2: {xx: 10, yy: 100, zz: 100}}"}})),
-              10, "vehicle.stages[0]", {"exactly one form of mass properties", "dry", "mass_table"});
-  ExpectError(Reject(Doc({{10, "    - name: s1\n      propellant: {mass_kg: 50, cg_full_m: [1, 0, 0]}"}})), 10,
-              "vehicle.stages[0]", {"exactly one form of mass properties"});
+  ExpectError(Reject(Doc({{10,
+                           "    - name: s1\n      dry: {mass_kg: 100, cg_m: [1, 0, 0], "
+                           "inertia_kg_m2: {xx: 10, yy: 100, zz: 100}}"}})),
+              10, "vehicle.stages[0]",
+              {"exactly one form of mass properties", "dry", "mass_table"});
+  ExpectError(
+      Reject(Doc({{10, "    - name: s1\n      propellant: {mass_kg: 50, cg_full_m: [1, 0, 0]}"}})),
+      10, "vehicle.stages[0]", {"exactly one form of mass properties"});
   std::map<int, std::string> none;
   for (int l = 11; l <= 19; ++l) none[l] = kDelete;
   ExpectError(Reject(Doc(none)), 10, "vehicle.stages[0]", {"exactly one form of mass properties"});
@@ -301,8 +322,8 @@ TEST(MassTableLoaderReject, UnknownKeysAndChoices) {
               {"must be one of", "cg", "reference"});
   ExpectError(Reject(Doc({{12, "        variable: mass_kg"}})), 12, kTable + ".variable",
               {"must be one of", "propellant_fraction"});
-  ExpectError(Reject(Doc({{19, "        inertia_about: cg\n        Ixx_kg_m2_ref: [1, 2, 3]"}})), 20,
-              kTable + ".Ixx_kg_m2_ref", {"unknown key"});
+  ExpectError(Reject(Doc({{19, "        inertia_about: cg\n        Ixx_kg_m2_ref: [1, 2, 3]"}})),
+              20, kTable + ".Ixx_kg_m2_ref", {"unknown key"});
 }
 
 }  // namespace

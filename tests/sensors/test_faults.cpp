@@ -1,10 +1,10 @@
 // Fault injection: each fault type starts and ends on the right tick, has its
 // stated effect, touches only its sensor, and its transitions are reported.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <ostream>
 #include <tuple>
-
-#include <gtest/gtest.h>
 
 #include "sensors/imu.h"
 #include "test_support.h"
@@ -37,11 +37,16 @@ class FaultEffect : public ::testing::TestWithParam<FaultCase> {};
 double MagnitudeFor(FaultType t, SensorKind kind) {
   const double unit = kind == SensorKind::Gyro ? 1e-2 : 0.5;
   switch (t) {
-    case FaultType::Step: return 3.0 * unit;
-    case FaultType::Ramp: return 10.0 * unit;  // per second
-    case FaultType::NoiseScale: return 7.0;
-    case FaultType::ScaleFactor: return 0.02;
-    default: return 0.0;
+    case FaultType::Step:
+      return 3.0 * unit;
+    case FaultType::Ramp:
+      return 10.0 * unit;  // per second
+    case FaultType::NoiseScale:
+      return 7.0;
+    case FaultType::ScaleFactor:
+      return 0.02;
+    default:
+      return 0.0;
   }
 }
 
@@ -96,32 +101,42 @@ TEST_P(FaultEffect, StartsEndsActsOnlyOnItsSensor) {
     const double truth = H.row(s).dot(x);
     const double tol = 1e-13 * (1.0 + std::abs(za(s)));
     switch (type) {
-      case FaultType::Step: EXPECT_NEAR(zb(s) - za(s), m, tol) << k; break;
-      case FaultType::Ramp: EXPECT_NEAR(zb(s) - za(s), m * (k / 100.0 - 0.305), tol) << k; break;
-      case FaultType::Stuck: EXPECT_EQ(zb(s), before_onset) << k; break;
-      case FaultType::Zero: EXPECT_EQ(zb(s), 0.0) << k; break;
+      case FaultType::Step:
+        EXPECT_NEAR(zb(s) - za(s), m, tol) << k;
+        break;
+      case FaultType::Ramp:
+        EXPECT_NEAR(zb(s) - za(s), m * (k / 100.0 - 0.305), tol) << k;
+        break;
+      case FaultType::Stuck:
+        EXPECT_EQ(zb(s), before_onset) << k;
+        break;
+      case FaultType::Zero:
+        EXPECT_EQ(zb(s), 0.0) << k;
+        break;
       case FaultType::NoiseScale:
         EXPECT_NEAR(zb(s) - truth, m * (za(s) - truth), tol * m) << k;
         EXPECT_NE(za(s), truth);
         break;
-      case FaultType::ScaleFactor: EXPECT_NEAR(zb(s), (1.0 + m) * za(s), tol) << k; break;
+      case FaultType::ScaleFactor:
+        EXPECT_NEAR(zb(s), (1.0 + m) * za(s), tol) << k;
+        break;
     }
   }
 }
 
 std::string CaseName(const ::testing::TestParamInfo<FaultCase>& info) {
-  return std::string(ToString(std::get<0>(info.param))) + "_" +
-         ToString(std::get<1>(info.param)) + std::to_string(std::get<2>(info.param) + 1);
+  return std::string(ToString(std::get<0>(info.param))) + "_" + ToString(std::get<1>(info.param)) +
+         std::to_string(std::get<2>(info.param) + 1);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllTypes, FaultEffect,
-    ::testing::Combine(::testing::Values(FaultType::Step, FaultType::Ramp, FaultType::Stuck,
-                                         FaultType::Zero, FaultType::NoiseScale,
-                                         FaultType::ScaleFactor),
-                       ::testing::Values(SensorKind::Gyro, SensorKind::Accel),
-                       ::testing::Values(0, 5)),
-    CaseName);
+INSTANTIATE_TEST_SUITE_P(AllTypes, FaultEffect,
+                         ::testing::Combine(::testing::Values(FaultType::Step, FaultType::Ramp,
+                                                              FaultType::Stuck, FaultType::Zero,
+                                                              FaultType::NoiseScale,
+                                                              FaultType::ScaleFactor),
+                                            ::testing::Values(SensorKind::Gyro, SensorKind::Accel),
+                                            ::testing::Values(0, 5)),
+                         CaseName);
 
 TEST(Faults, StepAndScaleFactorActOutsideAndOnTheDrawnScaleFactor) {
   ImuConfig clean = IdealConfig();
@@ -162,7 +177,8 @@ TEST(Faults, SeveralFaultsPerRunAndOpenEnded) {
       const FaultSpec& f = c.faults[tr.fault_index];
       EXPECT_EQ(tr.kind, f.kind);
       EXPECT_EQ(tr.sensor_index, f.sensor_index);
-      EXPECT_EQ(k, tr.started ? FirstTickAtOrAfter(f.onset_s, 100) : FirstTickAtOrAfter(f.end_s, 100));
+      EXPECT_EQ(k,
+                tr.started ? FirstTickAtOrAfter(f.onset_s, 100) : FirstTickAtOrAfter(f.end_s, 100));
       (tr.started ? starts : ends)++;
     }
     if (k == 20) {

@@ -1,8 +1,8 @@
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "sensors/geometry.h"
 
@@ -93,8 +93,8 @@ TEST(Geometry, ValidateAxesRejectsEachRule) {
 
 TEST(Geometry, ValidateAxesTolerance) {
   MatN3 printed(6, 3);  // Eq. 18 as printed, lengths 1 - 1.5e-6
-  printed << 0.52573, 0, 0.85065, -0.52573, 0, 0.85065, 0.85065, 0.52573, 0, 0.85065, -0.52573,
-      0, 0, 0.85065, 0.52573, 0, 0.85065, -0.52573;
+  printed << 0.52573, 0, 0.85065, -0.52573, 0, 0.85065, 0.85065, 0.52573, 0, 0.85065, -0.52573, 0,
+      0, 0.85065, 0.52573, 0, 0.85065, -0.52573;
   EXPECT_EQ(ValidateAxes(printed, kAxisUnitTol), "");
   EXPECT_NE(ValidateAxes(printed, 1e-7), "");
   const MatN3 n = NormalizeRows(printed);

@@ -1,10 +1,10 @@
 // Deterministic behaviour of the IMU model: Eq. 1, units, configuration checks,
 // quantisation, saturation, determinism.
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "sensors/imu.h"
 #include "test_support.h"
@@ -143,7 +143,7 @@ TEST(ImuModel, DeterministicErrorsMatchEq1) {
     const Eigen::RowVector3d h = H.row(i), u = TestU(h), w = h.cross(u);
     const MatN2& ma = *c.accel.fixed_misalignment_rad;
     const Eigen::RowVector3d row =
-        (ma(i, 0) * u + ma(i, 1) * w + (*c.accel.fixed_scale_factor)(i) * h) * c.R_BC.transpose();
+        (ma(i, 0) * u + ma(i, 1) * w + (*c.accel.fixed_scale_factor)(i)*h) * c.R_BC.transpose();
     EXPECT_LE((He.row(i) - row).norm(), 1e-18);
   }
 }
@@ -162,8 +162,8 @@ TEST(ImuModel, DrawnErrorsAreTheOnesApplied) {
   const VecN expect =
       (VecN::Ones(6) + e.scale_factor).asDiagonal() * ((DodecahedronAxes() + e.H_ma) * f + e.bias);
   EXPECT_LE((s.z_accel - expect).cwiseAbs().maxCoeff(), 1e-13);
-  const VecN zg_expect = (VecN::Ones(6) + imu.gyro_errors().scale_factor).asDiagonal() *
-                         imu.gyro_errors().bias;
+  const VecN zg_expect =
+      (VecN::Ones(6) + imu.gyro_errors().scale_factor).asDiagonal() * imu.gyro_errors().bias;
   EXPECT_LE((s.z_gyro - zg_expect).cwiseAbs().maxCoeff(), 1e-20);
 }
 
@@ -270,7 +270,7 @@ TEST(ImuModel, TicksMustIncrease) {
 
 TEST(ImuTicks, FirstTickAtOrAfter) {
   EXPECT_EQ(FirstTickAtOrAfter(0.0, 100.0), 0);
-  EXPECT_EQ(FirstTickAtOrAfter(0.07, 100.0), 7);  // 0.07 * 100 = 7.000000000000001
+  EXPECT_EQ(FirstTickAtOrAfter(0.07, 100.0), 7);   // 0.07 * 100 = 7.000000000000001
   EXPECT_EQ(FirstTickAtOrAfter(0.29, 100.0), 29);  // 0.29 * 100 = 28.999999999999996
   EXPECT_EQ(FirstTickAtOrAfter(30.0, 100.0), 3000);
   EXPECT_EQ(FirstTickAtOrAfter(0.305, 100.0), 31);

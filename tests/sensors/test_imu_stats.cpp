@@ -2,12 +2,12 @@
 // deterministic; each states its confidence. Where a test makes m checks, each
 // check uses alpha / m (Bonferroni), so a correct model passes the whole test with
 // probability >= 1 - alpha for a random seed. alpha = 1e-3 (99.9 %) throughout.
-#include <cmath>
-#include <vector>
+#include <gtest/gtest.h>
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <vector>
 
 #include "sensors/imu.h"
 #include "test_support.h"
@@ -99,7 +99,7 @@ TEST(ImuStats, WhiteNoiseMeanVarianceWhiteness) {
 TEST(ImuStats, DensityGivesRandomWalkOfStatedSize) {
   ImuConfig c = IdealConfig();
   c.rate_hz = 200.0;
-  const double arw = ArwDegPerSqrtHourToRadPerSqrtS(0.5);      // 0.5 deg/sqrt(h)
+  const double arw = ArwDegPerSqrtHourToRadPerSqrtS(0.5);       // 0.5 deg/sqrt(h)
   const double vrw = VrwMPerSPerSqrtHourToMPerSPerSqrtS(0.03);  // 0.03 m/s/sqrt(h)
   c.gyro.noise_density_per_sqrt_s = arw;
   c.accel.noise_density_per_sqrt_s = vrw;
@@ -204,8 +204,7 @@ TEST(ImuStats, GaussMarkovDrift) {
     for (int r = 0; r < runs; ++r) {
       Imu imu(c, DeriveSeed(7, r));
       const double g0 = imu.Sample(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).z_gyro(0);
-      const double g10 =
-          imu.Sample(10, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).z_gyro(0);
+      const double g10 = imu.Sample(10, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).z_gyro(0);
       ss0 += g0 * g0;
       ss10 += (g10 - phi10 * g0) * (g10 - phi10 * g0);
     }
