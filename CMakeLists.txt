@@ -75,6 +75,7 @@ find_package(GeographicLib REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)  # libfmt-dev: the campaign tables
 find_package(Boost 1.74 REQUIRED)
 
 add_library(GeographicLib::GeographicLib INTERFACE IMPORTED)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config dpkg-dev xz-utils
   libsundials-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libboost-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libfmt-dev libboost-dev libgtest-dev libbenchmark-dev
   python3-matplotlib python3-jsonschema  # plots; summary.json schema tests
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas  # the Python module and its tests
   libopenmpi-dev openmpi-bin  # optional (CMake ROCKETSIM_MPI): mpirun support
