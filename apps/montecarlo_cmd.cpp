@@ -12,11 +12,13 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "apps/stop_signals.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
+#include "montecarlo/campaign_report.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/executor.h"
@@ -222,22 +224,22 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   if (!root) return 0;
   out.close();
   try {
-    const nlohmann::json summary = montecarlo::SummarizeCampaign(c, runs_csv.string());
-    output::WriteJsonFile((fs::path(dir) / "summary.json").string(), summary);
-    std::cout << montecarlo::CampaignTable(summary);
+    const montecarlo::CampaignReport report = montecarlo::SummarizeCampaign(c, runs_csv.string());
+    output::WriteJsonFile((fs::path(dir) / "summary.json").string(),
+                          montecarlo::ReportJson(report));
+    std::cout << montecarlo::CampaignTable(report);
     std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
     if (StopRequested().load()) {
-      std::cerr << "rocketsim: interrupted after " << summary["runs_completed"].get<long>()
-                << " of " << c.runs << " runs (runs.csv is whole; --resume continues)\n";
+      std::cerr << "rocketsim: interrupted after " << report.runs_completed << " of " << c.runs
+                << " runs (runs.csv is whole; --resume continues)\n";
       return 128 + StopSignal();
     }
     // Runs whose flight failed are kept (status column) but count in no rate: a campaign
     // with any of them did not measure what it was asked to.
-    const long failed = summary["configurations"].empty()
-                            ? 0
-                            : summary["configurations"][0]["failed_runs"].get<long>();
+    const long failed =
+        report.configurations.empty() ? 0 : report.configurations.front().failed_runs;
     if (failed > 0) {
-      std::cerr << "rocketsim: " << failed << " of " << summary["runs_completed"].get<long>()
+      std::cerr << "rocketsim: " << failed << " of " << report.runs_completed
                 << " flights failed (status in runs.csv); their rates are left out\n";
       return 3;
     }
@@ -249,6 +251,21 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
 }
 
 }  // namespace
+
+bool PrintCampaignTable(const std::string& dir) {
+  const std::string path = (std::filesystem::path(dir) / "summary.json").string();
+  try {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read it");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    std::cout << montecarlo::CampaignTable(montecarlo::ReportFromJson(summary)) << std::flush;
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "rocketsim: no campaign table: " << path << ": " << e.what()
+              << " (`rocketsim montecarlo --resume --out " << dir << "` writes it)\n";
+    return false;
+  }
+}
 
 int RunMonteCarlo(const MonteCarloOptions& o) {
   const montecarlo::MpiContext mpi = montecarlo::MpiInit(o.argc, o.argv);

@@ -1,4 +1,5 @@
-// `rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]`.
+// `rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]`, and the
+// campaign table of a directory it wrote.
 #pragma once
 
 #include <string>
@@ -17,5 +18,10 @@ struct MonteCarloOptions {
 
 // Returns the exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure.
 int RunMonteCarlo(const MonteCarloOptions& o);
+
+// Prints to stdout the table `rocketsim montecarlo` printed for the campaign directory `dir`,
+// from its summary.json (`rocketsim plot` on a campaign directory). Returns false, with a
+// message on stderr, when the directory has no readable summary.json.
+bool PrintCampaignTable(const std::string& dir);
 
 }  // namespace rocketsim::apps

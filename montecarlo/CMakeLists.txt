@@ -6,6 +6,8 @@ add_library(rocketsim_montecarlo STATIC
   campaign_file.cpp
   campaign_draw.cpp
   campaign_run.cpp
+  campaign_report.cpp
+  campaign_table.cpp
   campaign_summary.cpp
   campaign_mission.cpp
   campaign_windows.cpp
@@ -15,7 +17,7 @@ add_library(rocketsim_montecarlo STATIC
   mpi_runner.cpp)
 target_include_directories(rocketsim_montecarlo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_montecarlo PUBLIC rocketsim_flight rocketsim_scenarios)
-target_link_libraries(rocketsim_montecarlo PRIVATE Boost::headers)
+target_link_libraries(rocketsim_montecarlo PRIVATE Boost::headers fmt::fmt)
 
 # MPI (Debian: libopenmpi-dev openmpi-bin). Only the C API is used, from C++. FindMPI's C
 # component needs the C language, which the top-level project does not enable, so enable it

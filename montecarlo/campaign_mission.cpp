@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "dynamics/vehicle.h"
@@ -13,11 +12,7 @@ namespace rocketsim::montecarlo {
 
 namespace {
 
-using nlohmann::json;
-
 std::string Number(double v) { return CsvNumber(v); }
-
-json Rate(long k, long n) { return RateJson(k, n); }
 
 double Value(const std::string& text, const std::string& column) {
   double v = 0.0;
@@ -28,11 +23,10 @@ double Value(const std::string& text, const std::string& column) {
   return v;
 }
 
-json AbsStats(const std::vector<double>& v) {
-  if (v.empty())
-    return {{"n", 0}, {"median_abs", nullptr}, {"p95_abs", nullptr}, {"max_abs", nullptr}};
+AbsErrorFigures AbsStats(const std::vector<double>& v) {
+  if (v.empty()) return {0, NAN, NAN, NAN};
   const auto s = montecarlo::Summarize(v);
-  return {{"n", s.n}, {"median_abs", s.median}, {"p95_abs", s.p95}, {"max_abs", s.max}};
+  return {s.n, s.median, s.p95, s.max};
 }
 
 }  // namespace
@@ -106,74 +100,15 @@ void MissionTotals::Add(bool faulty_run,
   inclination_.push_back(abs_value("inclination_err_deg"));
 }
 
-json MissionTotals::Json() const {
-  return {{"flown_runs", n_},
-          {"success", Rate(k_, n_)},
-          {"success_faulty_runs", Rate(k_faulty_, n_faulty_)},
-          {"success_fault_free_runs", Rate(k_ - k_faulty_, n_ - n_faulty_)},
-          {"not_inserted", n_ - static_cast<long>(perigee_.size())},
-          {"insertion_errors",
-           {{"perigee_alt_m", AbsStats(perigee_)},
-            {"apogee_alt_m", AbsStats(apogee_)},
-            {"inclination_deg", AbsStats(inclination_)}}}};
-}
-
-json MissionTolerancesJson(const Campaign& c) {
-  if (!c.mission.enabled) return nullptr;
-  return {{"perigee_alt_m", c.mission.perigee_alt_m},
-          {"apogee_alt_m", c.mission.apogee_alt_m},
-          {"inclination_deg", c.mission.inclination_rad * dynamics::kRadToDeg},
-          {"rule",
-           "success: the guided stage's thrust ended (commanded cut-off or depletion) and |truth - "
-           "target| "
-           "of perigee altitude, apogee altitude and inclination are each within the tolerance"}};
-}
-
-std::string MissionTable(const json& summary) {
-  if (!summary.contains("mission_tolerances") || summary["mission_tolerances"].is_null()) return "";
-  std::string o;
-  char buf[256];
-  const json& t = summary["mission_tolerances"];
-  std::snprintf(buf, sizeof buf,
-                "\nmission outcome (success: |perigee err| <= %g km, |apogee err| <= %g km, |incl "
-                "err| <= %g deg):\n",
-                t["perigee_alt_m"].get<double>() / 1e3, t["apogee_alt_m"].get<double>() / 1e3,
-                t["inclination_deg"].get<double>());
-  o += buf;
-  std::snprintf(buf, sizeof buf, "%-12s %6s %8s %17s %8s %8s %12s %12s\n", "config", "flown",
-                "P_succ", "ci95", "faulty", "no_fault", "perigee_p95", "apogee_p95");
-  o += buf;
-  auto rate = [](const json& r) {
-    char b[32];
-    if (r["rate"].is_null()) return std::string("-");
-    std::snprintf(b, sizeof b, "%.4f", r["rate"].get<double>());
-    return std::string(b);
-  };
-  auto km = [](const json& s) {
-    char b[32];
-    if (s["p95_abs"].is_null()) return std::string("-");
-    std::snprintf(b, sizeof b, "%.2f km", s["p95_abs"].get<double>() / 1e3);
-    return std::string(b);
-  };
-  for (const auto& c : summary["configurations"]) {
-    if (!c.contains("mission") || c["mission"].is_null()) continue;
-    const json& m = c["mission"];
-    char ci[48];
-    std::snprintf(ci, sizeof ci, "[%.4f, %.4f]", m["success"]["ci95"][0].get<double>(),
-                  m["success"]["ci95"][1].get<double>());
-    std::snprintf(buf, sizeof buf, "%-12s %6ld %8s %17s %8s %8s %12s %12s\n",
-                  c["name"].get<std::string>().c_str(), m["flown_runs"].get<long>(),
-                  rate(m["success"]).c_str(), ci, rate(m["success_faulty_runs"]).c_str(),
-                  rate(m["success_fault_free_runs"]).c_str(),
-                  km(m["insertion_errors"]["perigee_alt_m"]).c_str(),
-                  km(m["insertion_errors"]["apogee_alt_m"]).c_str());
-    o += buf;
-  }
-  o += "(P_succ over the configuration's flown runs that completed, 95 % Wilson interval; faulty / "
-       "no_fault: the\n"
-       "same over the runs with / without a fault; p95: 95th percentile of |truth - target| over "
-       "inserted runs)\n";
-  return o;
+MissionFigures MissionTotals::Figures() const {
+  return {n_,
+          n_ - static_cast<long>(perigee_.size()),
+          Rate::Of(k_, n_),
+          Rate::Of(k_faulty_, n_faulty_),
+          Rate::Of(k_ - k_faulty_, n_ - n_faulty_),
+          AbsStats(perigee_),
+          AbsStats(apogee_),
+          AbsStats(inclination_)};
 }
 
 }  // namespace rocketsim::montecarlo

@@ -5,12 +5,12 @@
 #pragma once
 
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "flight/orbit_report.h"
 #include "montecarlo/campaign.h"
+#include "montecarlo/campaign_report.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
@@ -32,26 +32,18 @@ std::string MissionColumns(const Campaign& c);
 // did not fly (a monitor) or whose flight failed (`ins` null).
 std::string MissionCells(const Campaign& c, const flight::Insertion* ins);
 
-// One configuration's mission figures over its flown rows, for summary.json.
+// One configuration's mission figures over its flown rows, for the campaign report.
 class MissionTotals {
  public:
   // One flown row whose flight completed; `cell` returns the text of a column of that row.
   // Throws std::runtime_error on a malformed cell.
   void Add(bool faulty_run, const std::function<const std::string&(const std::string&)>& cell);
-  // {flown_runs, success, success_faulty_runs, success_fault_free_runs (each {k, n, rate,
-  // ci95}), not_inserted, insertion_errors: {perigee_alt_m, apogee_alt_m, inclination_deg:
-  // {n, median_abs, p95_abs, max_abs}}}.
-  nlohmann::json Json() const;
+  // The rows so far: success rates (all, faulty, fault-free runs) and insertion errors.
+  MissionFigures Figures() const;
 
  private:
   long n_ = 0, k_ = 0, n_faulty_ = 0, k_faulty_ = 0, not_inserted_ = 0;
   std::vector<double> perigee_, apogee_, inclination_;  // |errors| of the inserted runs
 };
-
-// The summary's `mission_tolerances` (null without `mission`).
-nlohmann::json MissionTolerancesJson(const Campaign& c);
-
-// The table's lines on the mission outcome ("" when the summary has none).
-std::string MissionTable(const nlohmann::json& summary);
 
 }  // namespace rocketsim::montecarlo

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "montecarlo/campaign_draw.h"
@@ -12,8 +11,6 @@
 namespace rocketsim::montecarlo {
 
 namespace {
-
-using nlohmann::json;
 
 // Window offsets within a million seconds of the onset (finite).
 const scenarios::Range kOffsetRange = scenarios::Range::Closed(-1e6, 1e6);
@@ -27,8 +24,6 @@ bool ValidName(const std::string& s) {
 }
 
 std::string Number(double v) { return CsvNumber(v); }
-
-json Rate(long k, long n) { return RateJson(k, n); }
 
 long Count(const std::string& text, const std::string& column) {
   long v = 0;
@@ -143,63 +138,16 @@ void SampleWindowTotals::Add(const Campaign& c, bool faulty_run,
   }
 }
 
-json SampleWindowTotals::Json(const Campaign& c) const {
-  json out = json::array();
+std::vector<WindowFigures> SampleWindowTotals::Figures(const Campaign& c) const {
+  std::vector<WindowFigures> out;
   for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
     const CampaignSampleWindow& sw = c.sample_windows[w];
-    const auto t =
-        w < totals_.size() ? totals_[w] : std::array<flight::FdiMonitor::SampleCounts, 2>{};
-    auto rates = [](const flight::FdiMonitor::SampleCounts& s) {
-      return json{{"raw", Rate(s.k_raw, s.n_raw)}, {"compensated", Rate(s.k_comp, s.n_comp)}};
-    };
-    out.push_back({{"name", sw.name},
-                   {"from_onset_s", sw.from_onset_s},
-                   {"to_onset_s", sw.to_onset_s},
-                   {"faulty_runs_measure", sw.after_onset() ? "detection" : "false_alarm"},
-                   {"fault_free_runs", rates(t[0])},
-                   {"faulty_runs", rates(t[1])}});
+    const auto t = w < totals_.size() ? totals_[w] : decltype(totals_)::value_type{};
+    out.push_back({sw.name, sw.from_onset_s, sw.to_onset_s, sw.after_onset(),
+                   Rate::Of(t[0].k_raw, t[0].n_raw), Rate::Of(t[0].k_comp, t[0].n_comp),
+                   Rate::Of(t[1].k_raw, t[1].n_raw), Rate::Of(t[1].k_comp, t[1].n_comp)});
   }
   return out;
-}
-
-std::string SampleWindowTable(const json& summary) {
-  bool any = false;
-  for (const auto& c : summary["configurations"]) {
-    if (c.contains("per_sample_windows") && !c["per_sample_windows"].empty()) any = true;
-  }
-  if (!any) return "";
-  auto rate = [](const json& r) {
-    if (r["rate"].is_null()) return std::string("-");
-    char b[32];
-    std::snprintf(b, sizeof b, "%.3g", r["rate"].get<double>());
-    return std::string(b);
-  };
-  std::string o =
-      "\nper-sample rates in the windows (from_s, to_s after the onset), no persistence:\n";
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-12s %-20s %8s %8s %10s %10s %10s %10s %8s\n", "config",
-                "window", "from_s", "to_s", "ff_raw", "ff_comp", "faulty_raw", "faulty_comp",
-                "faulty");
-  o += buf;
-  for (const auto& c : summary["configurations"]) {
-    if (!c.contains("per_sample_windows")) continue;
-    for (const auto& w : c["per_sample_windows"]) {
-      std::snprintf(buf, sizeof buf, "%-12s %-20s %8g %8g %10s %10s %10s %10s %8s\n",
-                    c["name"].get<std::string>().c_str(), w["name"].get<std::string>().c_str(),
-                    w["from_onset_s"].get<double>(), w["to_onset_s"].get<double>(),
-                    rate(w["fault_free_runs"]["raw"]).c_str(),
-                    rate(w["fault_free_runs"]["compensated"]).c_str(),
-                    rate(w["faulty_runs"]["raw"]).c_str(),
-                    rate(w["faulty_runs"]["compensated"]).c_str(),
-                    w["faulty_runs_measure"] == "detection" ? "detect" : "FA");
-      o += buf;
-    }
-  }
-  o += "(ff: fault-free runs, false alarms per sample on both channels; faulty: faulty runs, per\n"
-       "sample detections on the faulty channel (detect) or false alarms on both channels before "
-       "the\n"
-       "onset (FA); 95 % Wilson intervals in summary.json)\n";
-  return o;
 }
 
 }  // namespace rocketsim::montecarlo

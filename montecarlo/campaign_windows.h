@@ -6,13 +6,13 @@
 
 #include <array>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "flight/fdi_monitor.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
+#include "montecarlo/campaign_report.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
@@ -46,23 +46,19 @@ std::string SampleWindowCells(const Campaign& c, const RunDraw& d,
                               const flight::FdiMonitor::CampaignFigures& accel);
 
 // The counts of one configuration's rows summed over fault-free and over faulty runs, for
-// summary.json.
+// the campaign report.
 class SampleWindowTotals {
  public:
   // One row whose flight completed; `cell` returns the text of a column of that row.
   // Throws std::runtime_error if a cell is not a count.
   void Add(const Campaign& c, bool faulty_run,
            const std::function<const std::string&(const std::string&)>& cell);
-  // [{name, from_onset_s, to_onset_s, faulty_runs_measure, fault_free_runs: {raw,
-  // compensated}, faulty_runs: {raw, compensated}}], each rate {k, n, rate, ci95}.
-  nlohmann::json Json(const Campaign& c) const;
+  // Per window in campaign order, its rates over fault-free and over faulty runs.
+  std::vector<WindowFigures> Figures(const Campaign& c) const;
 
  private:
   std::vector<std::array<flight::FdiMonitor::SampleCounts, 2>>
       totals_;  // per window: [fault-free, faulty]
 };
-
-// The table's lines on the windows ("" when the summary has none).
-std::string SampleWindowTable(const nlohmann::json& summary);
 
 }  // namespace rocketsim::montecarlo

@@ -171,12 +171,15 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
   }
   out.close();
   if (failure) std::rethrow_exception(failure);
-  const nlohmann::json summary = rocketsim::montecarlo::SummarizeCampaign(c, runs_csv.string());
+  // One report: summary.json, the returned summary and the table all come from it.
+  const rocketsim::montecarlo::CampaignReport report =
+      rocketsim::montecarlo::SummarizeCampaign(c, runs_csv.string());
+  const nlohmann::json summary = rocketsim::montecarlo::ReportJson(report);
   rocketsim::output::WriteJsonFile((dir / "summary.json").string(), summary);
   if (python_error) throw std::move(*python_error);
   if (!progress.is_none()) progress(done.load(), c.runs);
   return py::make_tuple(summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-                        rocketsim::montecarlo::CampaignTable(summary));
+                        rocketsim::montecarlo::CampaignTable(report));
 }
 
 // The closed loop one tick at a time (rocketsim.Flight).

@@ -262,7 +262,8 @@ TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
     f << "4," << k << ",,5,0,1,gyro,5,step,0.3,deg_h,10,0,,,0,0,0,100,0,0.6,0.4,1,ok,0,50,0,50,1\n";
   }
   f.close();
-  const nlohmann::json s = rocketsim::montecarlo::SummarizeCampaign(c, path);
+  const nlohmann::json s =
+      rocketsim::montecarlo::ReportJson(rocketsim::montecarlo::SummarizeCampaign(c, path));
   ASSERT_EQ(s["configurations"].size(), 3u);
   const auto& ls = s["configurations"][1];
   EXPECT_EQ(ls["name"], "ls");

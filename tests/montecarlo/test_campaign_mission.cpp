@@ -206,7 +206,8 @@ TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
   const std::string path =
       (std::filesystem::path(::testing::TempDir()) / "mission_runs.csv").string();
   std::ofstream(path) << rocketsim::montecarlo::CampaignRunsHeader(c) << "\n" << rows;
-  const nlohmann::json sum = rocketsim::montecarlo::SummarizeCampaign(c, path);
+  const auto report = rocketsim::montecarlo::SummarizeCampaign(c, path);
+  const nlohmann::json sum = rocketsim::montecarlo::ReportJson(report);
   EXPECT_EQ(sum["fly"], "ls");
   EXPECT_DOUBLE_EQ(sum["mission_tolerances"]["perigee_alt_m"].get<double>(), 5000.0);
   const auto& ls = sum["configurations"][0];
@@ -216,7 +217,7 @@ TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
   EXPECT_NEAR(ls["mission"]["insertion_errors"]["perigee_alt_m"]["max_abs"].get<double>(),
               std::fabs(std::stod(r[0].at("perigee_err_m"))), 1e-9);
   EXPECT_TRUE(sum["configurations"][1]["mission"].is_null());
-  const std::string table = rocketsim::montecarlo::CampaignTable(sum);
+  const std::string table = rocketsim::montecarlo::CampaignTable(report);
   EXPECT_NE(table.find("mission outcome"), std::string::npos) << table;
   std::filesystem::remove(path);
 }

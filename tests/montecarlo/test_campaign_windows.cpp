@@ -335,7 +335,8 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
       << "failed,0,50,0,50,0,2000,2000,1800,1800,400,400,400,400,1600,1600,1600,1600\n";
   }
   f.close();
-  const nlohmann::json s = rocketsim::montecarlo::SummarizeCampaign(c, path);
+  const auto report = rocketsim::montecarlo::SummarizeCampaign(c, path);
+  const nlohmann::json s = rocketsim::montecarlo::ReportJson(report);
   const auto& ls = s["configurations"][1];
   ASSERT_EQ(ls["name"], "ls");
   ASSERT_EQ(ls["per_sample_windows"].size(), 3u);
@@ -367,7 +368,7 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   expect_rate(later["fault_free_runs"]["raw"], 5, 1600);
   expect_rate(later["fault_free_runs"]["compensated"], 1, 1600);
   EXPECT_NE(s["notes"].get<std::string>().find("per_sample_windows"), std::string::npos);
-  const std::string table = rocketsim::montecarlo::CampaignTable(s);
+  const std::string table = rocketsim::montecarlo::CampaignTable(report);
   EXPECT_NE(table.find("from_2s_to_10s"), std::string::npos) << table;
   EXPECT_NE(table.find("0.875"), std::string::npos)
       << table;  // ls faulty raw rate in from_2s_to_10s
@@ -384,11 +385,13 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   p << rocketsim::montecarlo::CampaignRunsHeader(plain) << "\n";
   p << "0,ls" << base_faulty << "ok,0,50,0,50,0\n";
   p.close();
-  const nlohmann::json sp = rocketsim::montecarlo::SummarizeCampaign(plain, path);
+  const auto plain_report = rocketsim::montecarlo::SummarizeCampaign(plain, path);
+  const nlohmann::json sp = rocketsim::montecarlo::ReportJson(plain_report);
   EXPECT_FALSE(sp["configurations"][1].contains("per_sample_windows"));
   EXPECT_EQ(sp["notes"].get<std::string>().find("per_sample_windows"), std::string::npos);
-  EXPECT_EQ(rocketsim::montecarlo::CampaignTable(sp).find("per-sample rates in the windows"),
-            std::string::npos);
+  EXPECT_EQ(
+      rocketsim::montecarlo::CampaignTable(plain_report).find("per-sample rates in the windows"),
+      std::string::npos);
 }
 
 // On ideal sensors (white noise only: no bias, scale-factor or misalignment error) the raw

@@ -1,0 +1,115 @@
+// A campaign's figures as plain data: filled once from runs.csv (SummarizeCampaign,
+// campaign_summary.h), written as summary.json (ReportJson), read back from it
+// (ReportFromJson) and printed as the one campaign table (CampaignTable) that `rocketsim
+// montecarlo`, `rocketsim plot` on a campaign directory and the Python module all show.
+// Field names are summary.json's keys; docs/montecarlo.md describes them and the table.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rocketsim::montecarlo {
+
+// k successes in n trials: rate = k / n (NaN when n = 0) with its 95 % Wilson score interval
+// [lo, hi] ([0, 1] when n = 0). JSON {k, n, rate (null when n = 0), ci95: [lo, hi]}.
+struct Rate {
+  long k = 0, n = 0;
+  double rate = 0.0, lo = 0.0, hi = 1.0;
+  static Rate Of(long k, long n);
+  bool Defined() const { return n > 0; }
+};
+
+// Detection delays of the detected faulty runs, seconds.
+struct DelayFigures {
+  long n = 0;
+  double median = 0.0, p95 = 0.0, mean = 0.0, min = 0.0, max = 0.0;
+};
+
+// One point of the per-run ROC over the peak statistics (rates NaN for an empty set).
+struct RocFigure {
+  double threshold_scale = 0.0, false_alarm_rate = 0.0, detection_rate = 0.0;
+};
+
+// Per-sample rates in one window relative to the drawn onset (campaign_windows.h).
+struct WindowFigures {
+  std::string name;
+  double from_onset_s = 0.0, to_onset_s = 0.0;
+  bool detection = false;  // faulty runs count detections (after the onset), else false alarms
+  Rate fault_free_raw, fault_free_comp, faulty_raw, faulty_comp;
+};
+
+// |truth - target| over the inserted runs (n = 0: the others are absent, NaN).
+struct AbsErrorFigures {
+  long n = 0;
+  double median_abs = 0.0, p95_abs = 0.0, max_abs = 0.0;
+};
+
+// One flying configuration's mission outcome over its flown runs that completed.
+struct MissionFigures {
+  long flown_runs = 0, not_inserted = 0;
+  Rate success, success_faulty_runs, success_fault_free_runs;
+  AbsErrorFigures perigee_alt_m, apogee_alt_m, inclination_deg;
+};
+
+// The rows of one configuration with one sweep value.
+struct SweepValueFigures {
+  double value = 0.0;
+  long runs = 0, faulty_runs = 0, excluded_at_onset = 0;
+  Rate per_sample_false_alarm, per_sample_false_alarm_gyro, per_sample_false_alarm_accel;
+  Rate per_mission_false_alarm, missed_detection, correct_isolation;
+  std::optional<double> detection_delay_median_s;
+  std::vector<WindowFigures> per_sample_windows;
+};
+
+// One FDI configuration over all its rows. failed_runs count in no rate; excluded_at_onset:
+// faulty runs on a sensor the configuration had already excluded at the onset, left out of
+// the missed and isolation rates (whose n is faulty_runs_scored).
+struct ConfigFigures {
+  std::string name;
+  bool flies = false;
+  long runs = 0, failed_runs = 0, faulty_runs = 0, faulty_runs_scored = 0;
+  Rate excluded_at_onset;
+  Rate per_sample_false_alarm, per_sample_false_alarm_gyro, per_sample_false_alarm_accel;
+  Rate per_mission_false_alarm, missed_detection, correct_isolation, wrong_isolation;
+  std::optional<DelayFigures> detection_delay_s;
+  std::vector<RocFigure> roc;
+  std::optional<MissionFigures> mission;  // flying configurations of a campaign with `mission`
+  std::vector<WindowFigures> per_sample_windows;
+  std::vector<SweepValueFigures> by_sweep_value;  // in the sweep's order
+};
+
+struct SweepInfo {
+  std::string name;
+  std::vector<std::string> keys;
+  std::vector<double> base, values;
+};
+
+struct MissionTolerances {
+  double perigee_alt_m = 0.0, apogee_alt_m = 0.0, inclination_deg = 0.0;
+};
+
+struct CampaignReport {
+  std::string campaign, file, scenario, fly;  // fly: "each" or the flying configuration
+  std::uint64_t seed = 0;
+  long runs_planned = 0, runs_completed = 0;
+  std::optional<SweepInfo> sweep;
+  std::optional<MissionTolerances> mission_tolerances;
+  bool has_windows = false;                   // the campaign has per_sample_windows
+  std::vector<ConfigFigures> configurations;  // in campaign order
+};
+
+// summary.json.
+nlohmann::json ReportJson(const CampaignReport& r);
+// summary.json read back (std::runtime_error when it is not one).
+CampaignReport ReportFromJson(const nlohmann::json& summary);
+// A rate's JSON {k, n, rate, ci95}.
+nlohmann::json RateJson(const Rate& r);
+
+// The campaign table: one line per configuration, then the per-sample windows, the mission
+// outcome and the sweep values when the campaign has them.
+std::string CampaignTable(const CampaignReport& r);
+
+}  // namespace rocketsim::montecarlo

@@ -1,0 +1,117 @@
+// The campaign table (CampaignTable, campaign_report.h): the report's main figures per
+// configuration, then its per-sample windows, mission outcome and sweep values.
+#include <fmt/format.h>
+
+#include <iterator>
+#include <string>
+
+#include "montecarlo/campaign_report.h"
+
+namespace rocketsim::montecarlo {
+
+namespace {
+
+// A rate as a fraction with four decimals ("-" when it has no trials).
+std::string Fraction(const Rate& r) { return r.Defined() ? fmt::format("{:.4f}", r.rate) : "-"; }
+// The same in three significant digits (the tiny per-sample rates of the windows).
+std::string Significant(const Rate& r) { return r.Defined() ? fmt::format("{:.3g}", r.rate) : "-"; }
+
+void ConfigLines(const CampaignReport& r, std::string& o) {
+  constexpr const char* kLine =
+      "{:<12} {:>6} {:>6} {:>6} {:>5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}\n";
+  fmt::format_to(std::back_inserter(o), kLine, "config", "runs", "failed", "faulty", "excl",
+                 "missed", "correct_iso", "mission_FA", "sample_FA", "delay_med", "delay_p95");
+  for (const ConfigFigures& c : r.configurations) {
+    const auto& d = c.detection_delay_s;
+    fmt::format_to(std::back_inserter(o), kLine, c.name + (c.flies ? "*" : ""), c.runs,
+                   c.failed_runs, c.faulty_runs, c.excluded_at_onset.k,
+                   Fraction(c.missed_detection), Fraction(c.correct_isolation),
+                   Fraction(c.per_mission_false_alarm), Fraction(c.per_sample_false_alarm),
+                   d ? fmt::format("{:.2f}", d->median) : "-",
+                   d ? fmt::format("{:.2f}", d->p95) : "-");
+  }
+  o += "(* flies the vehicle (with `fly: each`, every configuration its own); failed: flights that "
+       "ended in an error (runs.csv status), left out of\n"
+       "every rate; excl: faults on a sensor that configuration had already excluded at the "
+       "onset,\n"
+       "left out of missed and isolation rates; rates as fractions, 95 % Wilson intervals in\n"
+       "summary.json)\n";
+}
+
+void WindowLines(const CampaignReport& r, std::string& o) {
+  bool any = false;
+  for (const ConfigFigures& c : r.configurations) any = any || !c.per_sample_windows.empty();
+  if (!any) return;
+  constexpr const char* kHead = "{:<12} {:<20} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>8}\n";
+  constexpr const char* kLine = "{:<12} {:<20} {:8g} {:8g} {:>10} {:>10} {:>10} {:>10} {:>8}\n";
+  o += "\nper-sample rates in the windows (from_s, to_s after the onset), no persistence:\n";
+  fmt::format_to(std::back_inserter(o), kHead, "config", "window", "from_s", "to_s", "ff_raw",
+                 "ff_comp", "faulty_raw", "faulty_comp", "faulty");
+  for (const ConfigFigures& c : r.configurations) {
+    for (const WindowFigures& w : c.per_sample_windows) {
+      fmt::format_to(std::back_inserter(o), kLine, c.name, w.name, w.from_onset_s, w.to_onset_s,
+                     Significant(w.fault_free_raw), Significant(w.fault_free_comp),
+                     Significant(w.faulty_raw), Significant(w.faulty_comp),
+                     w.detection ? "detect" : "FA");
+    }
+  }
+  o += "(ff: fault-free runs, false alarms per sample on both channels; faulty: faulty runs, per\n"
+       "sample detections on the faulty channel (detect) or false alarms on both channels before "
+       "the\n"
+       "onset (FA); 95 % Wilson intervals in summary.json)\n";
+}
+
+void MissionLines(const CampaignReport& r, std::string& o) {
+  if (!r.mission_tolerances) return;
+  const MissionTolerances& t = *r.mission_tolerances;
+  fmt::format_to(std::back_inserter(o),
+                 "\nmission outcome (success: |perigee err| <= {:g} km, |apogee err| <= {:g} km, "
+                 "|incl err| <= {:g} deg):\n",
+                 t.perigee_alt_m / 1e3, t.apogee_alt_m / 1e3, t.inclination_deg);
+  constexpr const char* kLine = "{:<12} {:>6} {:>8} {:>17} {:>8} {:>8} {:>12} {:>12}\n";
+  fmt::format_to(std::back_inserter(o), kLine, "config", "flown", "P_succ", "ci95", "faulty",
+                 "no_fault", "perigee_p95", "apogee_p95");
+  auto km = [](const AbsErrorFigures& e) {
+    return e.n > 0 ? fmt::format("{:.2f} km", e.p95_abs / 1e3) : std::string("-");
+  };
+  for (const ConfigFigures& c : r.configurations) {
+    if (!c.mission) continue;
+    const MissionFigures& m = *c.mission;
+    fmt::format_to(std::back_inserter(o), kLine, c.name, m.flown_runs, Fraction(m.success),
+                   fmt::format("[{:.4f}, {:.4f}]", m.success.lo, m.success.hi),
+                   Fraction(m.success_faulty_runs), Fraction(m.success_fault_free_runs),
+                   km(m.perigee_alt_m), km(m.apogee_alt_m));
+  }
+  o += "(P_succ over the configuration's flown runs that completed, 95 % Wilson interval; faulty / "
+       "no_fault: the\n"
+       "same over the runs with / without a fault; p95: 95th percentile of |truth - target| over "
+       "inserted runs)\n";
+}
+
+void SweepLines(const CampaignReport& r, std::string& o) {
+  if (!r.sweep) return;
+  fmt::format_to(std::back_inserter(o), "\nby {}:\n", r.sweep->name);
+  fmt::format_to(std::back_inserter(o), "{:<12} {:>10} {:>6} {:>12} {:>12} {:>12} {:>12}\n",
+                 "config", "value", "runs", "gyro_smp_FA", "accel_smp_FA", "mission_FA", "missed");
+  for (const ConfigFigures& c : r.configurations) {
+    for (const SweepValueFigures& v : c.by_sweep_value) {
+      fmt::format_to(std::back_inserter(o), "{:<12} {:10g} {:6} {:>12} {:>12} {:>12} {:>12}\n",
+                     c.name, v.value, v.runs, Fraction(v.per_sample_false_alarm_gyro),
+                     Fraction(v.per_sample_false_alarm_accel), Fraction(v.per_mission_false_alarm),
+                     Fraction(v.missed_detection));
+    }
+  }
+}
+
+}  // namespace
+
+std::string CampaignTable(const CampaignReport& r) {
+  std::string o;
+  ConfigLines(r, o);
+  WindowLines(r, o);
+  MissionLines(r, o);
+  SweepLines(r, o);
+  return o;
+}
+
+}  // namespace rocketsim::montecarlo
