@@ -219,6 +219,10 @@ TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
   EXPECT_TRUE(sum["configurations"][1]["mission"].is_null());
   const std::string table = rocketsim::montecarlo::CampaignTable(report);
   EXPECT_NE(table.find("mission outcome"), std::string::npos) << table;
+  // summary.json reads back to the same report.
+  const auto again = rocketsim::montecarlo::ReportFromJson(nlohmann::json::parse(sum.dump()));
+  EXPECT_EQ(rocketsim::montecarlo::ReportJson(again), sum);
+  EXPECT_EQ(rocketsim::montecarlo::CampaignTable(again), table);
   std::filesystem::remove(path);
 }
 

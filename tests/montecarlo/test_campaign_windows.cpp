@@ -372,6 +372,10 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   EXPECT_NE(table.find("from_2s_to_10s"), std::string::npos) << table;
   EXPECT_NE(table.find("0.875"), std::string::npos)
       << table;  // ls faulty raw rate in from_2s_to_10s
+  // summary.json reads back to the same report.
+  const auto again = rocketsim::montecarlo::ReportFromJson(nlohmann::json::parse(s.dump()));
+  EXPECT_EQ(rocketsim::montecarlo::ReportJson(again), s);
+  EXPECT_EQ(rocketsim::montecarlo::CampaignTable(again), table);
 
   // A count that is not one is refused, naming the file.
   std::ofstream bad(path);

@@ -290,3 +290,46 @@ def test_example_threshold_roc(tmp_path):
     # The compensated (ls) configuration raises no false alarm at its own threshold where the
     # raw GLT does in most fault-free windows (docs/verification/montecarlo.md).
     assert "P_FA per 10 s window 0.00" in lines["ls"]
+
+
+def test_one_campaign_table_from_the_module_montecarlo_and_plot(tmp_path):
+    small = os.path.join(SOURCE, "tests", "montecarlo", "data", "small.yaml")
+    r = rocketsim.montecarlo(small, runs=6, jobs=2, out=str(tmp_path / "py"))
+    c = cli("montecarlo", small, "--runs", "6", "--jobs", "2", "--out", str(tmp_path / "cli"))
+    assert c.returncode == 0, c.stderr
+    p = cli("plot", str(tmp_path / "py"), "--out", str(tmp_path / "png"))
+    assert p.returncode == 0, p.stderr
+    table = c.stdout.split("outputs in")[0]
+    assert r.table == table
+    assert p.stdout.startswith(table + "\n")  # then the PNGs written
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert r.summary == json.load(f)
+    # Each figure of the table is the summary's, under the table's column names.
+    lines = table.splitlines()
+    head = lines[0].split()
+    rows = {}
+    for line in lines[1:]:
+        cells = line.split()
+        if len(cells) != len(head):
+            break
+        rows[cells[0]] = dict(zip(head, cells))
+    fixed = lambda v, d: "-" if v is None else "%.*f" % (d, v)
+    configs = r.summary["configurations"]
+    assert len(rows) == len(configs) == 3
+    for cfg in configs:
+        row = rows[cfg["name"] + ("*" if cfg["flies"] else "")]
+        delay = cfg["detection_delay_s"]
+        assert row == {
+            "config": cfg["name"] + ("*" if cfg["flies"] else ""),
+            "runs": str(cfg["runs"]),
+            "failed": str(cfg["failed_runs"]),
+            "faulty": str(cfg["faulty_runs"]),
+            "excl": str(cfg["excluded_at_onset"]["k"]),
+            "missed": fixed(cfg["missed_detection"]["rate"], 4),
+            "correct_iso": fixed(cfg["correct_isolation"]["rate"], 4),
+            "mission_FA": fixed(cfg["per_mission_false_alarm"]["rate"], 4),
+            "sample_FA": fixed(cfg["per_sample_false_alarm"]["rate"], 4),
+            "delay_med": fixed(delay and delay["median"], 2),
+            "delay_p95": fixed(delay and delay["p95"], 2),
+        }
+    assert sum(cfg["faulty_runs"] for cfg in configs) > 0
