@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/montecarlo_cmd.h"
+
 extern const char* const kPlotScript;            // plots/plot_run.py, embedded at build time
 extern const char* const kCompareScript;         // plots/compare_runs.py, embedded at build time
 extern const char* const kMonteCarloPlotScript;  // plots/plot_montecarlo.py, embedded
@@ -38,6 +40,7 @@ int Plot(const std::string& run_dir, const std::string& out) {
                  "to a python3 with matplotlib)\n";
     return 2;
   }
+  if (campaign && PrintCampaignTable(run_dir)) std::cout << "\n" << std::flush;
   std::string cmd = Quote(python) + " - " + Quote(run_dir);
   if (!out.empty()) cmd += " --out " + Quote(out);
   FILE* p = popen(cmd.c_str(), "w");
