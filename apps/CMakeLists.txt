@@ -1,5 +1,7 @@
-# The plot scripts are embedded so that `rocketsim plot` and `compare` work from any directory.
-set(_scripts kPlotScript plot_run kCompareScript compare_runs kMonteCarloPlotScript plot_montecarlo)
+# The plot scripts and the helper modules they import are embedded so that `rocketsim plot`
+# and `compare` work from any directory (apps/python_scripts.cpp feeds the modules first).
+set(_scripts kPlotScript plot_run kCompareScript compare_runs kMonteCarloPlotScript plot_montecarlo
+             kPlotCommonModule plot_common)
 set(_embedded "")
 while(_scripts)
   list(POP_FRONT _scripts _symbol _name)
@@ -23,4 +25,5 @@ include(GNUInstallDirs)
 install(TARGETS rocketsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/plots/plot_run.py ${PROJECT_SOURCE_DIR}/plots/compare_runs.py
               ${PROJECT_SOURCE_DIR}/plots/plot_montecarlo.py
+              ${PROJECT_SOURCE_DIR}/plots/plot_common.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rocketsim/plots)

@@ -13,6 +13,7 @@
 extern const char* const kPlotScript;            // plots/plot_run.py, embedded at build time
 extern const char* const kCompareScript;         // plots/compare_runs.py, embedded at build time
 extern const char* const kMonteCarloPlotScript;  // plots/plot_montecarlo.py, embedded
+extern const char* const kPlotCommonModule;      // plots/plot_common.py, embedded
 
 namespace rocketsim::apps {
 
@@ -21,6 +22,45 @@ std::string Quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+// The helper modules the embedded scripts import, in dependency order: (module name, text).
+struct EmbeddedModule {
+  const char* name;
+  const char* const* text;
+};
+constexpr EmbeddedModule kModules[] = {{"plot_common", &kPlotCommonModule}};
+
+// s as a Python bytes literal (printable ASCII kept, every other byte as \xHH).
+std::string BytesLiteral(const char* s) {
+  std::string out = "b\"";
+  for (const char* c = s; *c != '\0'; ++c) {
+    const auto byte = static_cast<unsigned char>(*c);
+    if (byte >= 0x20 && byte < 0x7f && byte != '\\' && byte != '"') {
+      out += *c;
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
+      out += hex;
+    }
+  }
+  return out + "\"";
+}
+
+// Feeds an embedded script to python3 on stdin. A first line creates each embedded helper
+// module from its text (types.ModuleType, registered in sys.modules), so that the script's
+// `import plot_common` works from any directory without the plots/ files; then the script.
+void WriteScript(FILE* p, const char* script) {
+  std::string prelude = "import sys as _rs_sys, types as _rs_types";
+  for (const auto& m : kModules) {
+    const std::string name = m.name;
+    prelude += "; _rs_m = _rs_types.ModuleType('" + name + "'); _rs_sys.modules['" + name +
+               "'] = _rs_m; exec(compile(" + BytesLiteral(*m.text) +
+               ".decode('utf-8'), '<embedded plots/" + name + ".py>', 'exec'), _rs_m.__dict__)";
+  }
+  prelude += "; del _rs_sys, _rs_types, _rs_m\n";
+  std::fputs(prelude.c_str(), p);
+  std::fputs(script, p);
 }
 }  // namespace
 
@@ -48,7 +88,7 @@ int Plot(const std::string& run_dir, const std::string& out) {
     std::cerr << "rocketsim plot: cannot start " << python << "\n";
     return 2;
   }
-  std::fputs(campaign ? kMonteCarloPlotScript : kPlotScript, p);
+  WriteScript(p, campaign ? kMonteCarloPlotScript : kPlotScript);
   const int status = pclose(p);
   if (status == -1 || !WIFEXITED(status)) return 2;
   return WEXITSTATUS(status);
@@ -95,7 +135,7 @@ int Compare(const std::vector<std::string>& run_dirs, const std::string& out, bo
     std::cerr << "rocketsim compare: cannot start " << python << "\n";
     return 2;
   }
-  std::fputs(kCompareScript, p);
+  WriteScript(p, kCompareScript);
   const int status = pclose(p);
   if (status == -1 || !WIFEXITED(status)) return 2;
   return WEXITSTATUS(status);

@@ -41,15 +41,19 @@ directory, no FDI file in any run, or matplotlib/numpy unavailable (one line on 
 """
 
 import argparse
-import csv
-import json
 import math
 import os
 import sys
 
+sys.dont_write_bytecode = True   # importing plot_common leaves no __pycache__ beside the scripts
+import plot_common  # noqa: E402  (beside this file, or embedded by `rocketsim`)
+from plot_common import (CHANNEL_TITLE, CHANNELS, DRAW_BUCKETS, RunError,  # noqa: E402
+                         bucket_median, check_run_ids, envelope, fail, fault_label,
+                         import_plotting, is_num, positive, read_events, read_numeric_csv,
+                         read_summary, warn)
+
 PROG = "rocketsim compare"
-CHANNELS = ("gyro", "accel")
-CHANNEL_TITLE = {"gyro": "gyroscopes", "accel": "accelerometers"}
+plot_common.PROG = PROG
 # Run colours: tab10 without red (fault onset) and grey (raw FD, threshold).
 RUN_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink",
               "tab:olive", "tab:cyan")
@@ -57,136 +61,11 @@ RUN_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", 
 RUN_STYLES = ("-", (0, (5, 2)), (0, (1, 1.5)), (0, (6, 2, 1, 2)))
 FIGSIZE = (11, 6.5)
 DPI = 120
-# Dense records are drawn as the per-bucket min/max envelope (faint) and median (solid).
-DRAW_BUCKETS = 2500
-MEDIAN_BUCKETS = 600
-
-
-class RunError(Exception):
-    """A file of a run directory is unusable."""
-
-
-def fail(msg, code=2):
-    sys.stderr.write("%s: %s\n" % (PROG, " ".join(str(msg).split())))
-    sys.exit(code)
-
-
-def warn(msg):
-    sys.stderr.write("%s: warning: %s\n" % (PROG, " ".join(str(msg).split())))
-
-
-def is_num(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 # --------------------------------------------------------------------------------------
 # Input
 # --------------------------------------------------------------------------------------
-
-def _to_float(s):
-    try:
-        return float(s)
-    except ValueError:
-        return math.nan
-
-
-RUN_FILES = ("trajectory.csv", "events.csv", "navigation.csv", "imu.csv", "fdi_gyro.csv",
-             "fdi_accel.csv", "trajectory.kml")
-
-
-def file_run_id(path):
-    """The run_id= of a file's comment line (the first line, or the second of a KML file),
-    or None when it has none."""
-    with open(path, "rb") as f:
-        head = [f.readline(4096).decode("utf-8", "replace") for _ in range(2)]
-    for line in head:
-        if line.startswith("#") or line.startswith("<!--"):
-            for tok in line.split():
-                if tok.startswith("run_id="):
-                    return tok[len("run_id="):]
-    return None
-
-
-def check_run_ids(run_dir, summary):
-    """Fails (exit 2) when a file of run_dir comes from another run than its summary.json."""
-    run = summary.get("run") if isinstance(summary.get("run"), dict) else {}
-    expected = run.get("id")
-    for name in RUN_FILES:
-        path = os.path.join(run_dir, name)
-        if not os.path.isfile(path):
-            continue
-        rid = file_run_id(path)
-        if rid != expected:
-            fail("%s: run id %s, but summary.json has %s: %s mixes files of different runs "
-                 "(fly the run again into an empty directory)"
-                 % (path, rid or "(none)", expected or "(none)", run_dir))
-
-
-def next_row(reader):
-    """The next row that is not a '#' comment line."""
-    for r in reader:
-        if not (r and r[0].startswith("#")):
-            return r
-    raise StopIteration
-
-
-def read_numeric_csv(path, np):
-    """{column: numpy array}; 'nan'/empty -> NaN; rows with a wrong field count dropped;
-    '#' comment lines (the run id) skipped."""
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        try:
-            header = [h.strip() for h in next_row(reader)]
-        except StopIteration:
-            raise RunError("%s is empty" % path)
-        n = len(header)
-        try:
-            data = np.loadtxt(f, delimiter=",", ndmin=2, dtype=float)
-            if data.size == 0:
-                data = np.empty((0, n))
-            if data.shape[1] == n:
-                return {name: data[:, i] for i, name in enumerate(header)}
-        except ValueError:
-            pass
-        f.seek(0)
-        reader = csv.reader(f)
-        next_row(reader)
-        rows = [r for r in reader if len(r) == n]
-    if not rows:
-        data = np.empty((0, n))
-    else:
-        data = np.array([[_to_float(x) for x in r] for r in rows], dtype=float)
-    return {name: data[:, i] for i, name in enumerate(header)}
-
-
-def read_events(path):
-    events = []
-    if not os.path.isfile(path):
-        return events
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        for r in reader:
-            if r and r[0].startswith("#"):
-                continue
-            if r[:1] == ["t_s"]:
-                continue
-            if len(r) >= 2:
-                t = _to_float(r[0])
-                if math.isfinite(t):
-                    events.append((t, r[1].strip(), r[2].strip() if len(r) > 2 else ""))
-    return events
-
-
-def read_summary(path):
-    try:
-        with open(path) as f:
-            s = json.load(f)
-    except (OSError, ValueError) as e:
-        fail("cannot read %s: %s" % (path, e))
-    if not isinstance(s, dict):
-        fail("%s is not a JSON object" % path)
-    return s
-
 
 def channel_faults(channel, summary, events):
     """Faults of one channel, sorted by onset: dicts sensor, type, onset_s, end_s and
@@ -259,52 +138,9 @@ def run_names(run_dirs):
     return out
 
 
-def fault_text(channel, f):
-    s = channel + (" %d" % f["sensor"] if f["sensor"] is not None else "")
-    return ("%s %s" % (s, f["type"])).strip()
-
-
 # --------------------------------------------------------------------------------------
 # Drawing
 # --------------------------------------------------------------------------------------
-
-def positive(v, np):
-    v = np.asarray(v, dtype=float)
-    return np.where(v > 0, v, np.nan)
-
-
-def envelope(t, v, np, buckets=DRAW_BUCKETS):
-    """(t, v) reduced to the min and max of each time bucket, in time order."""
-    n = v.size
-    if n <= 2 * buckets:
-        return t, v
-    k = -(-n // buckets)
-    nb = -(-n // k)
-    pad = nb * k - n
-    vv = np.concatenate((v, np.full(pad, np.nan))).reshape(nb, k)
-    tt = np.concatenate((t, np.full(pad, t[-1]))).reshape(nb, k)
-    finite = np.isfinite(vv)
-    imin = np.argmin(np.where(finite, vv, np.inf), axis=1)
-    imax = np.argmax(np.where(finite, vv, -np.inf), axis=1)
-    idx = np.stack((np.minimum(imin, imax), np.maximum(imin, imax)), axis=1)
-    rows = np.arange(nb)[:, None]
-    vals = vv[rows, idx]
-    vals[~finite.any(axis=1)] = np.nan
-    return tt[rows, idx].ravel(), vals.ravel()
-
-
-def bucket_median(t, v, np, buckets=MEDIAN_BUCKETS):
-    import warnings
-    n = v.size
-    k = max(1, -(-n // buckets))
-    nb = -(-n // k)
-    pad = nb * k - n
-    vv = np.concatenate((v, np.full(pad, np.nan))).reshape(nb, k)
-    tt = np.concatenate((t, np.full(pad, np.nan))).reshape(nb, k)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return np.nanmean(tt, axis=1), np.nanmedian(vv, axis=1), k
-
 
 def plot_series(ax, t, v, np, color, label, linewidth=1.0, zorder=2, alpha=0.9, ls="-"):
     """Short records: the samples. Dense ones: faint min/max envelope + bucket median.
@@ -435,7 +271,8 @@ def plot_channel(channel, runs, out_dir, show_raw, tmin, tmax, np, plt):
         f, labels = onsets[key]
         who = "" if len(labels) == len(runs) else " (%s)" % ", ".join(labels)
         ax.axvline(f["onset_s"], color="tab:red", linestyle="--", linewidth=1.5, zorder=4,
-                   label="fault onset %.3f s: %s%s" % (f["onset_s"], fault_text(channel, f), who))
+                   label="fault onset %.3f s: %s%s"
+                   % (f["onset_s"], fault_label(channel, f), who))
 
     if not set_log_limits(ax, arrays, np):
         ax.text(0.5, 0.5, "no positive FD* values", transform=ax.transAxes, ha="center",
@@ -509,21 +346,6 @@ def print_table(rows):
 # Main
 # --------------------------------------------------------------------------------------
 
-def import_plotting():
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except Exception:
-        fail("matplotlib is not available to /usr/bin/python3: apt-get install "
-             "python3-matplotlib")
-    try:
-        import numpy as np
-    except Exception:
-        fail("numpy is not available to /usr/bin/python3: apt-get install python3-numpy")
-    return np, plt
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="compare_runs.py",
@@ -546,7 +368,8 @@ def main(argv=None):
             fail("run directory not found: %s" % d)
         if not os.path.isfile(os.path.join(d, "summary.json")):
             fail("no summary.json in %s (not a rocketsim run directory?)" % d)
-    summaries = [read_summary(os.path.join(d, "summary.json")) for d in args.run_dirs]
+    summaries = [read_summary(os.path.join(d, "summary.json"), required=True)
+                 for d in args.run_dirs]
     for d, s in zip(args.run_dirs, summaries):
         check_run_ids(d, s)
     present = [c for c in CHANNELS

@@ -56,13 +56,18 @@ nothing written).
 import argparse
 import csv
 import io
-import json
 import math
 import os
 import re
 import sys
 
+sys.dont_write_bytecode = True   # importing plot_common leaves no __pycache__ beside the scripts
+import plot_common  # noqa: E402  (beside this file, or embedded by `rocketsim`)
+from plot_common import (CHANNEL_TITLE, fail, import_plotting, note,  # noqa: E402
+                         read_summary, warn)
+
 PROG = "rocketsim plot-montecarlo"
+plot_common.PROG = PROG
 FIGSIZE = (10, 6.5)
 DPI = 120
 # Configuration colours (tab10 without red and grey, which mark thresholds and chance).
@@ -70,25 +75,11 @@ CONFIG_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown
                  "tab:olive", "tab:cyan")
 CONFIG_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 UNIT_LABEL = {"deg_h": "deg/h", "mg": "mg", "deg_h_per_s": "deg/h/s", "mg_per_s": "mg/s"}
-CHANNEL_TITLE = {"gyro": "gyroscopes", "accel": "accelerometers"}
 Z95 = 1.959963984540054          # standard-normal quantile at 0.975
 K_RANGE = (0.1, 1000.0)          # default threshold-scale sweep of the ROC
 K_POINTS = 600
 MAX_DISCRETE_SIZES = 12          # at most this many distinct fault sizes: one point per size
 REQUIRED_COLUMNS = ("run", "config", "fault")
-
-
-def fail(msg, code=2):
-    sys.stderr.write("%s: %s\n" % (PROG, " ".join(str(msg).split())))
-    sys.exit(code)
-
-
-def warn(msg):
-    sys.stderr.write("%s: warning: %s\n" % (PROG, " ".join(str(msg).split())))
-
-
-def note(msg):
-    sys.stderr.write("%s: note: %s\n" % (PROG, " ".join(str(msg).split())))
 
 
 # --------------------------------------------------------------------------------------
@@ -242,22 +233,6 @@ def read_runs(path):
     return rows, header, notes
 
 
-def read_summary(path):
-    """summary.json as a dict, {} when absent; a broken file is a warning, not an error."""
-    if not os.path.isfile(path):
-        return {}
-    try:
-        with open(path) as f:
-            s = json.load(f)
-    except (OSError, ValueError) as e:
-        warn("cannot read %s (%s); ignoring it" % (path, e))
-        return {}
-    if not isinstance(s, dict):
-        warn("%s is not a JSON object; ignoring it" % path)
-        return {}
-    return s
-
-
 def summary_config_order(summary):
     """Configuration names in campaign order from summary.json, whatever its shape."""
     cfgs = summary.get("configurations")
@@ -338,22 +313,6 @@ def print_table(configs, stats):
 # --------------------------------------------------------------------------------------
 # Figures
 # --------------------------------------------------------------------------------------
-
-def import_plotting():
-    """(numpy, pyplot), or exit 2 with one line on stderr."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except Exception:  # ImportError, or a broken install: one line, no traceback
-        fail("matplotlib is not available to /usr/bin/python3: apt-get install "
-             "python3-matplotlib")
-    try:
-        import numpy as np
-    except Exception:
-        fail("numpy is not available to /usr/bin/python3: apt-get install python3-numpy")
-    return np, plt
-
 
 def style(i):
     return CONFIG_COLORS[i % len(CONFIG_COLORS)], CONFIG_MARKERS[i % len(CONFIG_MARKERS)]

@@ -32,20 +32,25 @@ run directory or matplotlib/numpy unavailable.
 """
 
 import argparse
-import csv
 import json
 import math
 import os
 import sys
 
+sys.dont_write_bytecode = True   # importing plot_common leaves no __pycache__ beside the scripts
+import plot_common  # noqa: E402  (beside this file, or embedded by `rocketsim`)
+from plot_common import (CHANNEL_TITLE, CHANNELS, DRAW_BUCKETS, RunError,  # noqa: E402
+                         bucket_median, check_run_ids, envelope, fail, fault_label,
+                         import_plotting, positive, read_events, read_numeric_csv,
+                         read_summary, warn)
+
 PROG = "rocketsim plot"
+plot_common.PROG = PROG
 G0 = 9.80665                      # m/s^2 per g
 MG = G0 * 1e-3                    # m/s^2 per mg
 RAD_S_TO_DEG_H = 180.0 / math.pi * 3600.0
 RAD_TO_DEG = 180.0 / math.pi
 
-CHANNELS = ("gyro", "accel")
-CHANNEL_TITLE = {"gyro": "gyroscopes", "accel": "accelerometers"}
 # Parity components are in sensor units (SI); shown in the units of the paper's Table 1.
 PARITY_UNIT = {"gyro": (RAD_S_TO_DEG_H, "deg/h"), "accel": (1.0 / MG, "mg")}
 
@@ -70,142 +75,9 @@ FIGSIZE = (10, 7)
 DPI = 120
 
 
-class RunError(Exception):
-    """A problem that makes the run directory unusable (exit 2)."""
-
-
-def fail(msg, code=2):
-    sys.stderr.write("%s: %s\n" % (PROG, " ".join(str(msg).split())))
-    sys.exit(code)
-
-
-def warn(msg):
-    sys.stderr.write("%s: warning: %s\n" % (PROG, " ".join(str(msg).split())))
-
-
 # --------------------------------------------------------------------------------------
 # Input
 # --------------------------------------------------------------------------------------
-
-def _to_float(s):
-    try:
-        return float(s)
-    except ValueError:
-        return math.nan
-
-
-def is_comment(row):
-    """'#' lines (the run id line rocketsim writes first) are not data."""
-    return bool(row) and row[0].lstrip().startswith("#")
-
-
-RUN_FILES = ("trajectory.csv", "events.csv", "navigation.csv", "imu.csv", "fdi_gyro.csv",
-             "fdi_accel.csv", "trajectory.kml")
-
-
-def file_run_id(path):
-    """The run_id= of a file's comment line (the first line, or the second of a KML file),
-    or None when it has none."""
-    with open(path, "rb") as f:
-        head = [f.readline(4096).decode("utf-8", "replace") for _ in range(2)]
-    for line in head:
-        if line.startswith("#") or line.startswith("<!--"):
-            for tok in line.split():
-                if tok.startswith("run_id="):
-                    return tok[len("run_id="):]
-    return None
-
-
-def check_run_ids(run_dir, summary):
-    """Fails (exit 2) when a file of run_dir comes from another run than its summary.json."""
-    run = summary.get("run") if isinstance(summary.get("run"), dict) else {}
-    expected = run.get("id")
-    for name in RUN_FILES:
-        path = os.path.join(run_dir, name)
-        if not os.path.isfile(path):
-            continue
-        rid = file_run_id(path)
-        if rid != expected:
-            fail("%s: run id %s, but summary.json has %s: %s mixes files of different runs "
-                 "(fly the run again into an empty directory)"
-                 % (path, rid or "(none)", expected or "(none)", run_dir))
-
-
-def next_row(reader):
-    """The next row that is not a '#' comment line (StopIteration at the end)."""
-    for r in reader:
-        if not is_comment(r):
-            return r
-    raise StopIteration
-
-
-def read_numeric_csv(path, np):
-    """Returns {column: numpy array}. Header row required; 'nan'/empty -> NaN; '#'
-    comment lines skipped.
-
-    Rows with the wrong field count (e.g. a truncated last line of a run that was
-    interrupted) are dropped.
-    """
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        try:
-            header = [h.strip() for h in next_row(reader)]
-        except StopIteration:
-            raise RunError("%s is empty" % path)
-        n = len(header)
-        try:  # fast path: numpy's C parser ("nan" parses as NaN, '#' lines are skipped)
-            data = np.loadtxt(f, delimiter=",", ndmin=2, dtype=float, comments="#")
-            if data.size == 0:
-                data = np.empty((0, n))
-            if data.shape[1] == n:
-                return {name: data[:, i] for i, name in enumerate(header)}
-        except ValueError:
-            pass
-        f.seek(0)
-        reader = csv.reader(f)
-        next_row(reader)
-        rows = [r for r in reader if len(r) == n and not is_comment(r)]
-    if not rows:
-        data = np.empty((0, n))
-    else:
-        try:
-            data = np.array(rows, dtype=float)
-        except ValueError:  # some non-numeric field: convert one by one
-            data = np.array([[_to_float(x) for x in r] for r in rows], dtype=float)
-    return {name: data[:, i] for i, name in enumerate(header)}
-
-
-def read_events(path):
-    """Returns a list of (t_s, event, detail); missing file -> []."""
-    events = []
-    if not os.path.isfile(path):
-        return events
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        try:
-            next_row(reader)  # header
-        except StopIteration:
-            return events
-        for r in reader:
-            if len(r) < 2 or is_comment(r):
-                continue
-            t = _to_float(r[0])
-            if math.isfinite(t):
-                events.append((t, r[1].strip(), r[2].strip() if len(r) > 2 else ""))
-    return events
-
-
-def read_summary(path):
-    if not os.path.isfile(path):
-        return {}
-    try:
-        with open(path) as f:
-            s = json.load(f)
-        return s if isinstance(s, dict) else {}
-    except (OSError, ValueError) as e:
-        warn("cannot read %s (%s); ignoring it" % (path, e))
-        return {}
-
 
 def channel_faults(channel, summary, events):
     """Faults on one channel: list of dicts sensor (1-based or None), type, onset_s, end_s.
@@ -246,11 +118,6 @@ def channel_faults(channel, summary, events):
     return faults
 
 
-def fault_label(channel, f):
-    s = "%s %s" % (channel, f["sensor"]) if f["sensor"] is not None else channel
-    return (s + " " + f["type"]).strip()
-
-
 # --------------------------------------------------------------------------------------
 # Figure helpers
 # --------------------------------------------------------------------------------------
@@ -272,55 +139,8 @@ def break_wraps(angle_deg, np):
     return a
 
 
-# Long FDI records (e.g. 100 Hz over a whole ascent) are thinned for drawing: per time
-# bucket the minimum and the maximum sample are kept, so the visible envelope, the spikes
-# and the steps are exactly those of the full record. About 2 points per output pixel.
-DRAW_BUCKETS = 2500
-
-
-def envelope(t, v, np, buckets=DRAW_BUCKETS):
-    """(t, v) reduced to the min and max of each bucket (in time order); NaN gaps kept."""
-    v = np.asarray(v, dtype=float)
-    n = v.size
-    if n <= 2 * buckets:
-        return t, v
-    k = -(-n // buckets)
-    nb = -(-n // k)
-    pad = nb * k - n
-    vv = np.concatenate((v, np.full(pad, np.nan))).reshape(nb, k)
-    tt = np.concatenate((t, np.full(pad, t[-1]))).reshape(nb, k)
-    finite = np.isfinite(vv)
-    imin = np.argmin(np.where(finite, vv, np.inf), axis=1)
-    imax = np.argmax(np.where(finite, vv, -np.inf), axis=1)
-    lo, hi = np.minimum(imin, imax), np.maximum(imin, imax)
-    rows = np.arange(nb)
-    idx = np.stack((lo, hi), axis=1)
-    tv = tt[rows[:, None], idx].ravel()
-    vals = vv[rows[:, None], idx]
-    vals[~finite.any(axis=1)] = np.nan
-    return tv, vals.ravel()
-
-
-MEDIAN_BUCKETS = 600
-
-
 def is_dense(t):
     return t.size > 2 * DRAW_BUCKETS
-
-
-def bucket_median(t, v, np, buckets=MEDIAN_BUCKETS):
-    """Median of each of ~buckets consecutive time buckets, at the bucket mid-time."""
-    import warnings
-    v = np.asarray(v, dtype=float)
-    n = v.size
-    k = max(1, -(-n // buckets))
-    nb = -(-n // k)
-    pad = nb * k - n
-    vv = np.concatenate((v, np.full(pad, np.nan))).reshape(nb, k)
-    tt = np.concatenate((t, np.full(pad, np.nan))).reshape(nb, k)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN buckets -> NaN
-        return np.nanmean(tt, axis=1), np.nanmedian(vv, axis=1), k
 
 
 def bucket_range(t, lo, hi, np, buckets=DRAW_BUCKETS):
@@ -385,11 +205,6 @@ def envelope_flag(t, flag, np, buckets=DRAW_BUCKETS):
     tb = t[::k][:nb]
     # close the last bucket at the final time
     return np.append(tb, t[-1]), np.append(fb, fb[-1])
-
-
-def positive(v, np):
-    v = np.asarray(v, dtype=float)
-    return np.where(v > 0, v, np.nan)
 
 
 def spans_decades(v, np, decades=2.0):
@@ -1328,22 +1143,6 @@ def plot_parity(run_dir, out_dir, channel, fdi, faults, summary, np, plt, writte
 # Main
 # --------------------------------------------------------------------------------------
 
-def import_plotting():
-    """(numpy, pyplot), or exit 2 with one line on stderr."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except Exception:  # ImportError, or a broken install: one line, no traceback
-        fail("matplotlib is not available to /usr/bin/python3: apt-get install "
-             "python3-matplotlib")
-    try:
-        import numpy as np
-    except Exception:
-        fail("numpy is not available to /usr/bin/python3: apt-get install python3-numpy")
-    return np, plt
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="plot_run.py",
@@ -1366,7 +1165,7 @@ def main(argv=None):
              % run_dir)
     summary_path = os.path.join(run_dir, "summary.json")
     if os.path.isfile(summary_path):
-        check_run_ids(run_dir, read_summary(summary_path))
+        check_run_ids(run_dir, read_summary(summary_path, object_warning=False))
 
     np, plt = import_plotting()
 
@@ -1387,7 +1186,7 @@ def main(argv=None):
         if traj["t_s"].size == 0:
             fail("%s has no data rows" % traj_path)
     events = read_events(os.path.join(run_dir, "events.csv"))
-    summary = read_summary(summary_path)
+    summary = read_summary(summary_path, object_warning=False)
 
     written = []
     status = 0

@@ -323,12 +323,14 @@ class CompareRunsTest(unittest.TestCase):
         self.assertEqual(r.stderr.strip(), MISSING_MPL_MSG)
         self.assertFalse(os.path.exists(os.path.join(d, "compare")))
 
-    # `rocketsim compare` (the embedded copy of the script behind the CLI11 subcommand).
+    # `rocketsim compare` (the embedded copy of the script and of its helper modules behind
+    # the CLI11 subcommand), run from the temporary directory: no plots/ there.
     def binary(self, args):
         if not BINARY:
             self.skipTest("ROCKETSIM_BINARY not set")
         return subprocess.run([BINARY, "compare"] + list(args), stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, universal_newlines=True, timeout=300)
+                              stderr=subprocess.PIPE, universal_newlines=True, cwd=self.tmp,
+                              timeout=300)
 
     def test_binary_compare(self):
         a, _, _ = self.make_run("bin a", ONSET + 0.25, regressor="ls")   # a space in the path

@@ -19,10 +19,14 @@ import sys
 import tempfile
 import unittest
 
+sys.dont_write_bytecode = True   # no __pycache__ in the source tree
+from embedded_script import stdin_program   # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "plots",
                                        "plot_montecarlo.py"))
 PYTHON = "/usr/bin/python3"
+BINARY = os.environ.get("ROCKETSIM_BINARY", "")   # `rocketsim plot` is checked when set
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_PNG_BYTES = 20000   # a 10x6.5 in, 120 dpi figure with curves and labels is far larger
 TABLE_HEADER = ["config", "runs", "faulty", "detection", "isolation_ok", "fa_mission",
@@ -111,8 +115,7 @@ def write_runs(d, rows, columns=COLUMNS, tail=""):
 
 def run_script(args, env=None, stdin_script=False):
     if stdin_script:   # as `rocketsim` runs its embedded scripts: python3 - ARGS < script
-        with open(SCRIPT) as f:
-            src = f.read()
+        src = stdin_program(SCRIPT)
         return subprocess.run([PYTHON, "-"] + list(args), input=src, stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, universal_newlines=True, env=env,
                               timeout=300)
@@ -137,6 +140,8 @@ def parse_output(stdout):
 
 def load_module():
     sys.dont_write_bytecode = True   # no __pycache__ in the source tree
+    if os.path.dirname(SCRIPT) not in sys.path:
+        sys.path.insert(0, os.path.dirname(SCRIPT))   # plot_common, beside the script
     spec = importlib.util.spec_from_file_location("plot_montecarlo", SCRIPT)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -261,6 +266,33 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertEqual(order, ["A", "B", "C"])   # campaign (first-appearance) order
         self.assert_known_rates(rows)
         self.assertEqual(sorted(paths), sorted(os.path.join(out, n) for n in expected))
+
+    def test_binary_plot_of_a_campaign_directory(self):
+        # `rocketsim plot` on a directory with runs.csv runs its embedded copy of the script
+        # (and of plot_common.py), here from a directory without plots/: the same PNGs and
+        # messages as the script run from its file.
+        if not BINARY:
+            self.skipTest("ROCKETSIM_BINARY not set")
+        d = self.make_dir("binary", campaign_rows(ramp=True))
+        file_out, bin_out = os.path.join(self.tmp, "binary_file"), os.path.join(self.tmp,
+                                                                             "binary_bin")
+        f = run_script([d, "--out", file_out])
+        cwd = os.path.join(self.tmp, "binary_cwd")
+        os.makedirs(cwd)
+        r = subprocess.run([BINARY, "plot", d, "--out", bin_out], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, universal_newlines=True, cwd=cwd, timeout=300)
+        self.assertEqual((r.returncode, f.returncode), (0, 0), r.stderr + f.stderr)
+        self.assertEqual(r.stderr, f.stderr)
+        # The PNG paths follow the last blank line.
+        self.assertEqual(r.stdout.rsplit("\n\n", 1)[-1],
+                         f.stdout.rsplit("\n\n", 1)[-1].replace(file_out, bin_out))
+        self.assertEqual(sorted(os.listdir(bin_out)), sorted(os.listdir(file_out)))
+        for name in os.listdir(bin_out):
+            self.assert_png(os.path.join(bin_out, name))
+            with open(os.path.join(bin_out, name), "rb") as a, \
+                    open(os.path.join(file_out, name), "rb") as b:
+                self.assertTrue(a.read() == b.read(), "%s differs" % name)
+        self.assertEqual(os.listdir(cwd), [])
 
     def test_stdin_out_option_summary_order_and_ramps(self):
         # As `rocketsim` would run it: /usr/bin/python3 - DIR --out OUT, script on stdin.

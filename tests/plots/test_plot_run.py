@@ -3,7 +3,10 @@
 
 Run:  /usr/bin/python3 tests/plots/test_plot_run.py [-v]
 Builds synthetic run directories in a temporary directory, runs the plot script as a
-subprocess with /usr/bin/python3 and checks exit codes, stderr and the PNGs written.
+subprocess with /usr/bin/python3 and checks exit codes, stderr and the PNGs written. The
+script fed on stdin as the rocketsim binary feeds it, and, with the environment variable
+ROCKETSIM_BINARY (ctest sets it), `rocketsim plot` on a run the binary flies, must write
+the same PNGs as the script run from its file.
 Prints a final line "N passed, M failed" and exits non-zero on any failure.
 """
 
@@ -21,9 +24,13 @@ import tempfile
 import unittest
 import zlib
 
+sys.dont_write_bytecode = True   # no __pycache__ in the source tree
+from embedded_script import stdin_program   # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "plots", "plot_run.py"))
 PYTHON = "/usr/bin/python3"
+BINARY = os.environ.get("ROCKETSIM_BINARY", "")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_PNG_BYTES = 20000   # a 10x7 in, 120 dpi figure with curves is far larger
 MISSING_MPL_MSG = ("rocketsim plot: matplotlib is not available to /usr/bin/python3: "
@@ -244,9 +251,14 @@ def panel(desc, stat):
     raise AssertionError("no %s panel in %r" % (stat, [a["ylabel"] for a in desc["axes"]]))
 
 
-def run_script(args, env=None):
+def run_script(args, env=None, cwd=None, stdin_script=False):
+    if stdin_script:   # as `rocketsim` runs its embedded scripts: python3 - ARGS < program
+        return subprocess.run([PYTHON, "-"] + list(args), input=stdin_program(SCRIPT),
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              universal_newlines=True, env=env, cwd=cwd, timeout=300)
     return subprocess.run([PYTHON, SCRIPT] + list(args), stdout=subprocess.PIPE,
-                          stderr=subprocess.PIPE, universal_newlines=True, env=env, timeout=300)
+                          stderr=subprocess.PIPE, universal_newlines=True, env=env, cwd=cwd,
+                          timeout=300)
 
 
 class PlotRunTest(unittest.TestCase):
@@ -491,6 +503,51 @@ class PlotRunTest(unittest.TestCase):
         self.assert_one_line_error(r)
         self.assertIn("fdi_accel.csv: run id fedcba9876543210, but summary.json has 0123456789abcdef", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(d, "plots")))
+
+    def assert_same_outputs(self, a, a_out, b, b_out, cwd=""):
+        """Two runs of the plot script (results a and b, from cwd into a_out and b_out) wrote
+        the same PNGs, byte for byte, and printed the same (but for the output directory)."""
+        self.assertEqual((a.returncode, a.stderr), (b.returncode, b.stderr))
+        self.assertEqual(a.stdout.replace(a_out, b_out), b.stdout)
+        names = sorted(os.listdir(os.path.join(cwd, a_out)))
+        self.assertEqual(names, sorted(os.listdir(os.path.join(cwd, b_out))))
+        self.assertGreater(len(names), 0)
+        for name in names:
+            with open(os.path.join(cwd, a_out, name), "rb") as fa, \
+                    open(os.path.join(cwd, b_out, name), "rb") as fb:
+                self.assertTrue(fa.read() == fb.read(), "%s differs" % name)
+
+    def test_script_on_stdin_from_another_directory(self):
+        d = self.make_run("stdin", gyro=True)
+        cwd = os.path.join(self.tmp, "stdin_cwd")   # no plots/ here: the helpers come inline
+        os.makedirs(cwd)
+        file_out, stdin_out = os.path.join(self.tmp, "stdin_file"), os.path.join(cwd, "out")
+        f = run_script([d, "--out", file_out])
+        r = run_script([d, "--out", stdin_out], cwd=cwd, stdin_script=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assert_same_outputs(f, file_out, r, stdin_out)
+
+    def test_binary_plot_of_a_flown_run(self):
+        # `rocketsim plot` runs its embedded copies of the script and of its helper modules:
+        # from a directory without plots/, on a run the binary flew.
+        if not BINARY:
+            self.skipTest("ROCKETSIM_BINARY not set")
+        cwd = os.path.join(self.tmp, "binary_cwd")
+        os.makedirs(cwd)
+
+        def binary(*args):
+            return subprocess.run([BINARY] + list(args), stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, universal_newlines=True, cwd=cwd,
+                                  timeout=300)
+
+        r = binary("run", "paper_accel_step", "--out", "run", "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = binary("plot", "run", "--out", "bin_plots")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("fdi_accel_fault1_zoom.png", r.stdout)
+        f = run_script(["run", "--out", "file_plots"], cwd=cwd)
+        self.assertEqual(f.returncode, 0, f.stderr)
+        self.assert_same_outputs(f, "file_plots", r, "bin_plots", cwd=cwd)
 
     def test_missing_matplotlib(self):
         d = self.make_run("nompl", fdi=False)
