@@ -1,7 +1,9 @@
 # The plot scripts and the helper modules they import are embedded so that `rocketsim plot`
 # and `compare` work from any directory (apps/python_scripts.cpp feeds the modules first).
 set(_scripts kPlotScript plot_run kCompareScript compare_runs kMonteCarloPlotScript plot_montecarlo
-             kPlotCommonModule plot_common)
+             kPlotCommonModule plot_common kPlotRunHelpersModule plot_run_helpers
+             kPlotRunTrajectoryModule plot_run_trajectory kPlotRunFdiModule plot_run_fdi
+             kPlotRunZoomModule plot_run_zoom)
 set(_embedded "")
 while(_scripts)
   list(POP_FRONT _scripts _symbol _name)
@@ -26,4 +28,8 @@ install(TARGETS rocketsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/plots/plot_run.py ${PROJECT_SOURCE_DIR}/plots/compare_runs.py
               ${PROJECT_SOURCE_DIR}/plots/plot_montecarlo.py
               ${PROJECT_SOURCE_DIR}/plots/plot_common.py
+              ${PROJECT_SOURCE_DIR}/plots/plot_run_helpers.py
+              ${PROJECT_SOURCE_DIR}/plots/plot_run_trajectory.py
+              ${PROJECT_SOURCE_DIR}/plots/plot_run_fdi.py
+              ${PROJECT_SOURCE_DIR}/plots/plot_run_zoom.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rocketsim/plots)

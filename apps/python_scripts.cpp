@@ -13,7 +13,12 @@
 extern const char* const kPlotScript;            // plots/plot_run.py, embedded at build time
 extern const char* const kCompareScript;         // plots/compare_runs.py, embedded at build time
 extern const char* const kMonteCarloPlotScript;  // plots/plot_montecarlo.py, embedded
-extern const char* const kPlotCommonModule;      // plots/plot_common.py, embedded
+// The modules the scripts import (plots/<name>.py), embedded at build time.
+extern const char* const kPlotCommonModule;
+extern const char* const kPlotRunHelpersModule;
+extern const char* const kPlotRunTrajectoryModule;
+extern const char* const kPlotRunFdiModule;
+extern const char* const kPlotRunZoomModule;
 
 namespace rocketsim::apps {
 
@@ -29,7 +34,11 @@ struct EmbeddedModule {
   const char* name;
   const char* const* text;
 };
-constexpr EmbeddedModule kModules[] = {{"plot_common", &kPlotCommonModule}};
+constexpr EmbeddedModule kModules[] = {{"plot_common", &kPlotCommonModule},
+                                       {"plot_run_helpers", &kPlotRunHelpersModule},
+                                       {"plot_run_trajectory", &kPlotRunTrajectoryModule},
+                                       {"plot_run_fdi", &kPlotRunFdiModule},
+                                       {"plot_run_zoom", &kPlotRunZoomModule}};
 
 // s as a Python bytes literal (printable ASCII kept, every other byte as \xHH).
 std::string BytesLiteral(const char* s) {

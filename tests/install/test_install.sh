@@ -13,7 +13,9 @@ bin="$prefix/bin/rocketsim"
 for f in share/rocketsim/scenarios/paper_accel_step.yaml share/rocketsim/scenarios/ascent_nominal.yaml \
          share/rocketsim/campaigns/fdi_rates.yaml share/rocketsim/plots/plot_run.py \
          share/rocketsim/plots/compare_runs.py share/rocketsim/plots/plot_montecarlo.py \
-         share/rocketsim/plots/plot_common.py \
+         share/rocketsim/plots/plot_common.py share/rocketsim/plots/plot_run_helpers.py \
+         share/rocketsim/plots/plot_run_trajectory.py share/rocketsim/plots/plot_run_fdi.py \
+         share/rocketsim/plots/plot_run_zoom.py \
          share/doc/rocketsim/LICENSE share/doc/rocketsim/README.md \
          share/doc/rocketsim/docs/getting_started.md share/doc/rocketsim/docs/scenario_reference.md; do
   [ -f "$prefix/$f" ] || fail "not installed: $f"

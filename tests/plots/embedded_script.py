@@ -9,7 +9,8 @@ import os
 PLOTS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                       "plots"))
 # The embedded helper modules, in dependency order (as kModules in apps/python_scripts.cpp).
-MODULES = ("plot_common",)
+MODULES = ("plot_common", "plot_run_helpers", "plot_run_trajectory", "plot_run_fdi",
+           "plot_run_zoom")
 
 
 def bytes_literal(data):

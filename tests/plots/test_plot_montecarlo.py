@@ -282,7 +282,7 @@ class PlotMonteCarloTest(unittest.TestCase):
         r = subprocess.run([BINARY, "plot", d, "--out", bin_out], stdout=subprocess.PIPE,
                            stderr=subprocess.PIPE, universal_newlines=True, cwd=cwd, timeout=300)
         self.assertEqual((r.returncode, f.returncode), (0, 0), r.stderr + f.stderr)
-        self.assertEqual(r.stderr, f.stderr)
+        self.assertTrue(r.stderr.endswith(f.stderr), r.stderr)   # after rocketsim's own notes
         # The PNG paths follow the last blank line.
         self.assertEqual(r.stdout.rsplit("\n\n", 1)[-1],
                          f.stdout.rsplit("\n\n", 1)[-1].replace(file_out, bin_out))
