@@ -5,6 +5,9 @@ add_library(rocketsim_flight STATIC
   closed_loop.cpp
   runner.cpp
   orbit_report.cpp
+  fdi_loop.cpp
+  fdi_table.cpp
+  fdi_scorer.cpp
   fdi_monitor.cpp)
 target_include_directories(rocketsim_flight PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_flight PUBLIC rocketsim_dynamics rocketsim_gnc rocketsim_output

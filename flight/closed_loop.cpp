@@ -165,11 +165,11 @@ void ClosedLoop::InjectFault(const sensors::FaultSpec& f) {
   imu_->AddFault(f, k_ + 1);
   const int index = static_cast<int>(imu_->config().faults.size()) - 1;
   for (FdiMonitor* m : {fdi_gyro_.get(), fdi_accel_.get()}) {
-    if (m) m->AddFault(index, f);
+    if (m) m->scorer().AddFault(index, f);
   }
   for (auto* list : {&extra_gyro_, &extra_accel_}) {
     for (auto& m : *list) {
-      if (m) m->AddFault(index, f);
+      if (m) m->scorer().AddFault(index, f);
     }
   }
 }

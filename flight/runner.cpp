@@ -462,12 +462,12 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     if (want_imu)
       imu_table = (t->imu = std::make_unique<output::ColumnTable>(ImuColumns(*s.imu), ticks)).get();
     if (fdi_gyro && s.fdi_csv) {
-      t->fdi_gyro = std::make_unique<output::ColumnTable>(fdi_gyro->columns(), ticks);
-      fdi_gyro->AddTable(t->fdi_gyro.get());
+      t->fdi_gyro = std::make_unique<output::ColumnTable>(fdi_gyro->table().columns(), ticks);
+      fdi_gyro->table().AddSink(t->fdi_gyro.get());
     }
     if (fdi_accel && s.fdi_csv) {
-      t->fdi_accel = std::make_unique<output::ColumnTable>(fdi_accel->columns(), ticks);
-      fdi_accel->AddTable(t->fdi_accel.get());
+      t->fdi_accel = std::make_unique<output::ColumnTable>(fdi_accel->table().columns(), ticks);
+      fdi_accel->table().AddSink(t->fdi_accel.get());
     }
   }
   std::vector<double> imu_row, nav_row;
@@ -533,8 +533,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       if (loop.has_sample()) {
         const sensors::ImuSample& sample = loop.sample();
         for (FdiMonitor* m : {fdi_gyro, fdi_accel}) {
-          if (m && m->detected_this_tick())
-            m->AttachToNewDetections(NavErrorJson(loop.nav_error()));
+          if (m && m->scorer().detected_this_tick())
+            m->scorer().AttachToNewDetections(NavErrorJson(loop.nav_error()));
         }
         if (imu_csv || imu_table) {
           const Eigen::Vector3d& w = loop.w_avg();
@@ -584,8 +584,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   if (traj) flush([&] { traj->Flush(); });
   if (nav_csv) flush([&] { nav_csv->Flush(); });
   if (imu_csv) flush([&] { imu_csv->Flush(); });
-  if (fdi_gyro) flush([&] { fdi_gyro->Flush(); });
-  if (fdi_accel) flush([&] { fdi_accel->Flush(); });
+  if (fdi_gyro) flush([&] { fdi_gyro->table().Flush(); });
+  if (fdi_accel) flush([&] { fdi_accel->table().Flush(); });
   if (kml) flush([&] { kml->Close(); });
 
   result.ok = !failed;
@@ -614,9 +614,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       if (m == nullptr) continue;
       const std::string ch =
           sensors::ToString(m == fdi_gyro ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
-      for (const auto& f : m->FaultResults()) faults.push_back(f);
-      fa[ch] = m->FalseAlarms();
-      fin[ch] = m->FinalState();
+      for (const auto& f : m->scorer().FaultResults()) faults.push_back(f);
+      fa[ch] = m->scorer().FalseAlarms();
+      fin[ch] = m->loop().FinalState();
     }
     summary["faults"] = faults;
     summary["false_alarms"] = fa;

@@ -45,15 +45,15 @@ bool FlyToEnd(flight::ClosedLoop& loop, flight::OrbitReport* orbit) {
 
 void SetWindows(const Campaign& c, const RunDraw& d, flight::FdiMonitor* m) {
   if (!m) return;
-  m->SetReferenceWindow(d.reference_start_s, d.reference_start_s + 10.0);
-  if (!c.sample_windows.empty()) m->SetSampleWindows(SampleWindowTimes(c, d));
+  m->scorer().SetReferenceWindow(d.reference_start_s, d.reference_start_s + 10.0);
+  if (!c.sample_windows.empty()) m->scorer().SetSampleWindows(SampleWindowTimes(c, d));
 }
 
 // A channel's figures; a channel without FDI (a configuration flying without it) never
 // alarms, detects or isolates and has no decision samples.
-flight::FdiMonitor::CampaignFigures FiguresOf(const Campaign& c, const flight::FdiMonitor* m) {
-  if (m) return m->Figures();
-  flight::FdiMonitor::CampaignFigures f;
+flight::FdiScorer::CampaignFigures FiguresOf(const Campaign& c, const flight::FdiMonitor* m) {
+  if (m) return m->scorer().Figures();
+  flight::FdiScorer::CampaignFigures f;
   f.windows.resize(c.sample_windows.size());
   return f;
 }
@@ -61,11 +61,11 @@ flight::FdiMonitor::CampaignFigures FiguresOf(const Campaign& c, const flight::F
 // One runs.csv row of configuration k. `ins`: the flown row's insertion (null: a monitor's
 // row, or a failed flight).
 std::string RunRow(const Campaign& c, long index, const RunDraw& d, std::size_t k, bool flown,
-                   const flight::FdiMonitor::CampaignFigures& fg,
-                   const flight::FdiMonitor::CampaignFigures& fa, double nav_end, bool ok,
+                   const flight::FdiScorer::CampaignFigures& fg,
+                   const flight::FdiScorer::CampaignFigures& fa, double nav_end, bool ok,
                    const flight::Insertion* ins) {
   const bool g = d.spec.kind == sensors::SensorKind::Gyro;
-  const flight::FdiMonitor::CampaignFigures& ff = g ? fg : fa;  // the faulty channel's
+  const flight::FdiScorer::CampaignFigures& ff = g ? fg : fa;  // the faulty channel's
   std::ostringstream r;
   r << index << ',' << c.configs[k].name << ','
     << (c.sweep.values.empty() ? "" : Number(c.sweep.values[c.SweepIndex(index)])) << ',' << d.seed

@@ -80,9 +80,9 @@ std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root)
   return out;
 }
 
-std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c,
-                                                                const RunDraw& d) {
-  std::vector<flight::FdiMonitor::SampleWindow> out;
+std::vector<flight::FdiScorer::SampleWindow> SampleWindowTimes(const Campaign& c,
+                                                               const RunDraw& d) {
+  std::vector<flight::FdiScorer::SampleWindow> out;
   for (const auto& w : c.sample_windows)
     out.push_back({d.drawn_onset_s + w.from_onset_s, d.drawn_onset_s + w.to_onset_s});
   return out;
@@ -96,25 +96,25 @@ std::string SampleWindowColumns(const Campaign& c) {
   return out;
 }
 
-flight::FdiMonitor::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
-                                                 const flight::FdiMonitor::CampaignFigures& gyro,
-                                                 const flight::FdiMonitor::CampaignFigures& accel) {
+flight::FdiScorer::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
+                                                const flight::FdiScorer::CampaignFigures& gyro,
+                                                const flight::FdiScorer::CampaignFigures& accel) {
   if (w >= gyro.windows.size() || w >= accel.windows.size())
     return {};  // the monitors had no windows
   if (d.fault && c.sample_windows[w].after_onset()) {
     return (d.spec.kind == sensors::SensorKind::Gyro ? gyro : accel).windows[w].faulty;
   }
-  flight::FdiMonitor::SampleCounts s = gyro.windows[w].fault_free;
+  flight::FdiScorer::SampleCounts s = gyro.windows[w].fault_free;
   s += accel.windows[w].fault_free;
   return s;
 }
 
 std::string SampleWindowCells(const Campaign& c, const RunDraw& d,
-                              const flight::FdiMonitor::CampaignFigures& gyro,
-                              const flight::FdiMonitor::CampaignFigures& accel) {
+                              const flight::FdiScorer::CampaignFigures& gyro,
+                              const flight::FdiScorer::CampaignFigures& accel) {
   std::string out;
   for (std::size_t w = 0; w < c.sample_windows.size(); ++w) {
-    const flight::FdiMonitor::SampleCounts s = RunWindowCounts(c, d, w, gyro, accel);
+    const flight::FdiScorer::SampleCounts s = RunWindowCounts(c, d, w, gyro, accel);
     for (const long v : {s.n_raw, s.k_raw, s.n_comp, s.k_comp})
       out.append(",").append(std::to_string(v));
   }
@@ -134,7 +134,7 @@ void SampleWindowTotals::Add(const Campaign& c, bool faulty_run,
       throw std::runtime_error("window " + c.sample_windows[w].name +
                                ": more alarm samples than samples");
     }
-    totals_[w][faulty_run ? 1 : 0] += flight::FdiMonitor::SampleCounts{v[0], v[1], v[2], v[3]};
+    totals_[w][faulty_run ? 1 : 0] += flight::FdiScorer::SampleCounts{v[0], v[1], v[2], v[3]};
   }
 }
 

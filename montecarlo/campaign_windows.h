@@ -25,8 +25,7 @@ inline constexpr std::size_t kMaxSampleWindows = 8;
 std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root);
 
 // The windows in flight time for a run: [onset + from, onset + to) of its drawn onset.
-std::vector<flight::FdiMonitor::SampleWindow> SampleWindowTimes(const Campaign& c,
-                                                                const RunDraw& d);
+std::vector<flight::FdiScorer::SampleWindow> SampleWindowTimes(const Campaign& c, const RunDraw& d);
 
 // The runs.csv columns of the windows, each with its leading comma ("" without windows):
 // w_<name>_n_raw, w_<name>_k_raw, w_<name>_n_comp, w_<name>_k_comp per window.
@@ -36,14 +35,14 @@ std::string SampleWindowColumns(const Campaign& c);
 // window after the onset, the faulty channel's faulty samples (detection trials); in every
 // other case (a window before the onset, a fault-free run) the fault-free samples of both
 // channels (false-alarm trials).
-flight::FdiMonitor::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
-                                                 const flight::FdiMonitor::CampaignFigures& gyro,
-                                                 const flight::FdiMonitor::CampaignFigures& accel);
+flight::FdiScorer::SampleCounts RunWindowCounts(const Campaign& c, const RunDraw& d, std::size_t w,
+                                                const flight::FdiScorer::CampaignFigures& gyro,
+                                                const flight::FdiScorer::CampaignFigures& accel);
 
 // The row's cells for SampleWindowColumns, each with its leading comma.
 std::string SampleWindowCells(const Campaign& c, const RunDraw& d,
-                              const flight::FdiMonitor::CampaignFigures& gyro,
-                              const flight::FdiMonitor::CampaignFigures& accel);
+                              const flight::FdiScorer::CampaignFigures& gyro,
+                              const flight::FdiScorer::CampaignFigures& accel);
 
 // The counts of one configuration's rows summed over fault-free and over faulty runs, for
 // the campaign report.
@@ -57,7 +56,7 @@ class SampleWindowTotals {
   std::vector<WindowFigures> Figures(const Campaign& c) const;
 
  private:
-  std::vector<std::array<flight::FdiMonitor::SampleCounts, 2>>
+  std::vector<std::array<flight::FdiScorer::SampleCounts, 2>>
       totals_;  // per window: [fault-free, faulty]
 };
 

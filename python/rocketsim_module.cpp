@@ -313,7 +313,7 @@ class Flight {
     nlohmann::json all = nlohmann::json::array();
     for (const auto* m : {loop_.fdi_gyro(), loop_.fdi_accel()}) {
       if (m == nullptr) continue;
-      for (const auto& f : m->FaultResults()) all.push_back(f);
+      for (const auto& f : m->scorer().FaultResults()) all.push_back(f);
     }
     return all.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }

@@ -140,7 +140,7 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
     result.ok = false;
     result.reason = e.what();
   }
-  for (Channel& ch : channels) ch.monitor->Flush();
+  for (Channel& ch : channels) ch.monitor->table().Flush();
 
   json summary;
   summary["run"] = result.run_id.Json();
@@ -172,9 +172,9 @@ ReplayResult RunReplay(const ReplayConfig& c, const ReplayData& d, const ReplayO
   for (const Channel& ch : channels) {
     const std::string name = sensors::ToString(ch.kind);
     // As a flight's, with navigation_error_at_detection null (a replay has no navigation).
-    for (const auto& f : ch.monitor->FaultResults()) faults.push_back(f);
-    fa[name] = ch.monitor->FalseAlarms();
-    fin[name] = ch.monitor->FinalState();
+    for (const auto& f : ch.monitor->scorer().FaultResults()) faults.push_back(f);
+    fa[name] = ch.monitor->scorer().FalseAlarms();
+    fin[name] = ch.monitor->loop().FinalState();
     timelines[name] = ch.timeline.Json();
   }
   summary["faults"] = faults;

@@ -313,7 +313,7 @@ Detection FlyRamp(const std::string& scenario, const std::string& channel,
   ClosedLoop loop(s);
   Fly(&loop);
   const auto* m = channel == "gyro" ? loop.fdi_gyro() : loop.fdi_accel();
-  const nlohmann::json r = m->FaultResults();
+  const nlohmann::json r = m->scorer().FaultResults();
   Detection d;
   if (r.size() != 1 || r[0]["compensated"]["delay_s"].is_null()) return d;
   d.delay_s = r[0]["compensated"]["delay_s"].get<double>();

@@ -31,7 +31,7 @@ nlohmann::json FlyAndScore(ClosedLoop& loop, double inject_at_s,
     if (e.type.rfind("fault_", 0) == 0)
       fault_events.push_back(std::to_string(e.t_s) + " " + e.type + " " + e.detail);
   }
-  return {{"faults", loop.fdi_accel()->FaultResults()},
+  return {{"faults", loop.fdi_accel()->scorer().FaultResults()},
           {"events", fault_events},
           {"end_alt_m", loop.outputs().geodetic.alt_m}};
 }

@@ -324,7 +324,7 @@ TEST(FdiMonitorScoring, FaultOnASensorIsolatedBeforeItsOnsetIsExcludedAtOnset) {
       if (t >= fault.onset_s - 1e-9) z(fault.sensor_index) += fault.magnitude;
       m.Update(t, z, nullptr, &events);
     }
-    const auto f = m.Figures();
+    const auto f = m.scorer().Figures();
     if (pre_error_sensor == fault.sensor_index) {
       EXPECT_TRUE(f.excluded_at_onset);
       EXPECT_LT(f.detected_s, 0.0);  // nothing left to see
@@ -333,7 +333,8 @@ TEST(FdiMonitorScoring, FaultOnASensorIsolatedBeforeItsOnsetIsExcludedAtOnset) {
       EXPECT_NEAR(f.detected_s, 5.0, 1e-9);
       EXPECT_EQ(f.isolated_sensor, 2);
     }
-    EXPECT_EQ(m.FaultResults()[0]["excluded_at_onset"], pre_error_sensor == fault.sensor_index);
+    EXPECT_EQ(m.scorer().FaultResults()[0]["excluded_at_onset"],
+              pre_error_sensor == fault.sensor_index);
   }
 }
 

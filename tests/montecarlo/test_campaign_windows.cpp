@@ -200,7 +200,7 @@ TEST(CampaignWindowsMonitor, CountsFaultFreeAndFaultySamplesWhileTheSensorIsTrus
     SCOPED_TRACE(isolation);
     cfg.isolation_enabled = isolation;
     FdiMonitor m(rocketsim::sensors::SensorKind::Gyro, cfg, {fault}, "");
-    m.SetSampleWindows({{3.0, 5.0}, {5.0, 7.0}, {4.0, 6.0}});
+    m.scorer().SetSampleWindows({{3.0, 5.0}, {5.0, 7.0}, {4.0, 6.0}});
     std::vector<rocketsim::dynamics::SimEvent> events;
     for (int k = 1; k <= 1000; ++k) {
       const double t = 0.01 * k;
@@ -209,7 +209,7 @@ TEST(CampaignWindowsMonitor, CountsFaultFreeAndFaultySamplesWhileTheSensorIsTrus
       if (active) z(fault.sensor_index) += fault.magnitude;
       m.Update(t, z, nullptr, &events, active ? 1u << fault.sensor_index : 0u);
     }
-    const auto f = m.Figures();
+    const auto f = m.scorer().Figures();
     ASSERT_EQ(f.windows.size(), 3u);
     // [3, 5): 200 fault-free samples, no alarm; no faulty sample.
     EXPECT_EQ(f.windows[0].fault_free.n_raw, 200);
