@@ -23,66 +23,60 @@ CvodeIntegrator::CvodeIntegrator(OdeProblem problem, const IntegratorOptions& op
     throw IntegratorError("CvodeIntegrator: abs_tol has " + std::to_string(options.abs_tol.size()) +
                           " entries, state has " + std::to_string(n_));
   }
-  if (SUNContext_Create(nullptr, &ctx_) != 0) throw IntegratorError("SUNContext_Create failed");
+  SUNContext ctx = nullptr;
+  if (SUNContext_Create(nullptr, &ctx) != 0) throw IntegratorError("SUNContext_Create failed");
+  ctx_.reset(ctx);
   const auto len = static_cast<sunindextype>(n_);
-  y_ = N_VNew_Serial(len, ctx_);
-  abstol_ = N_VNew_Serial(len, ctx_);
+  y_.reset(N_VNew_Serial(len, ctx));
+  abstol_.reset(N_VNew_Serial(len, ctx));
   if (y_ == nullptr || abstol_ == nullptr) throw IntegratorError("N_VNew_Serial failed");
   // Fused vector operations: CVODE's predictor, corrector and rescaling use one pass over
   // the Nordsieck array instead of many N_VLinearSum calls (a large share of the cost for a
   // state this small). Clones made by CVODE inherit the setting.
-  if (N_VEnableFusedOps_Serial(y_, SUNTRUE) != 0)
+  if (N_VEnableFusedOps_Serial(y_.get(), SUNTRUE) != 0)
     throw IntegratorError("N_VEnableFusedOps_Serial failed");
-  std::memcpy(N_VGetArrayPointer(y_), y0.data(), n_ * sizeof(double));
-  std::memcpy(N_VGetArrayPointer(abstol_), options.abs_tol.data(), n_ * sizeof(double));
+  std::memcpy(N_VGetArrayPointer(y_.get()), y0.data(), n_ * sizeof(double));
+  std::memcpy(N_VGetArrayPointer(abstol_.get()), options.abs_tol.data(), n_ * sizeof(double));
 
   const bool adams = options.method == IntegratorOptions::Method::Adams;
-  mem_ = CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx_);
+  mem_.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
   if (mem_ == nullptr) throw IntegratorError("CVodeCreate failed");
-  Check(CVodeSetErrHandlerFn(mem_, QuietErrorHandler, nullptr), "CVodeSetErrHandlerFn");
-  Check(CVodeInit(mem_, RhsTrampoline, t0, y_), "CVodeInit");
-  Check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
-  Check(CVodeSVtolerances(mem_, options.rel_tol, abstol_), "CVodeSVtolerances");
-  Check(CVodeSetMaxNumSteps(mem_, options.max_num_steps), "CVodeSetMaxNumSteps");
-  if (options.max_order > 0) Check(CVodeSetMaxOrd(mem_, options.max_order), "CVodeSetMaxOrd");
-  if (options.max_step_s > 0.0) Check(CVodeSetMaxStep(mem_, options.max_step_s), "CVodeSetMaxStep");
+  Check(CVodeSetErrHandlerFn(mem_.get(), QuietErrorHandler, nullptr), "CVodeSetErrHandlerFn");
+  Check(CVodeInit(mem_.get(), RhsTrampoline, t0, y_.get()), "CVodeInit");
+  Check(CVodeSetUserData(mem_.get(), this), "CVodeSetUserData");
+  Check(CVodeSVtolerances(mem_.get(), options.rel_tol, abstol_.get()), "CVodeSVtolerances");
+  Check(CVodeSetMaxNumSteps(mem_.get(), options.max_num_steps), "CVodeSetMaxNumSteps");
+  if (options.max_order > 0) Check(CVodeSetMaxOrd(mem_.get(), options.max_order), "CVodeSetMaxOrd");
+  if (options.max_step_s > 0.0)
+    Check(CVodeSetMaxStep(mem_.get(), options.max_step_s), "CVodeSetMaxStep");
   if (adams) {
     // Non-stiff: fixed-point (functional) iteration, no Jacobian needed.
-    nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+    nls_.reset(SUNNonlinSol_FixedPoint(y_.get(), 0, ctx));
     if (nls_ == nullptr) throw IntegratorError("SUNNonlinSol_FixedPoint failed");
-    Check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
+    Check(CVodeSetNonlinearSolver(mem_.get(), nls_.get()), "CVodeSetNonlinearSolver");
   } else {
     // BDF: Newton iteration with a dense difference-quotient Jacobian.
-    nls_ = SUNNonlinSol_Newton(y_, ctx_);
-    A_ = SUNDenseMatrix(len, len, ctx_);
-    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    nls_.reset(SUNNonlinSol_Newton(y_.get(), ctx));
+    A_.reset(SUNDenseMatrix(len, len, ctx));
+    ls_.reset(SUNLinSol_Dense(y_.get(), A_.get(), ctx));
     if (nls_ == nullptr || A_ == nullptr || ls_ == nullptr) {
       throw IntegratorError("dense linear solver creation failed");
     }
-    Check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
-    Check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+    Check(CVodeSetNonlinearSolver(mem_.get(), nls_.get()), "CVodeSetNonlinearSolver");
+    Check(CVodeSetLinearSolver(mem_.get(), ls_.get(), A_.get()), "CVodeSetLinearSolver");
   }
   if (problem_.num_roots > 0) {
-    Check(CVodeRootInit(mem_, problem_.num_roots, RootTrampoline), "CVodeRootInit");
-    Check(CVodeSetNoInactiveRootWarn(mem_), "CVodeSetNoInactiveRootWarn");
+    Check(CVodeRootInit(mem_.get(), problem_.num_roots, RootTrampoline), "CVodeRootInit");
+    Check(CVodeSetNoInactiveRootWarn(mem_.get()), "CVodeSetNoInactiveRootWarn");
     if (!problem_.root_directions.empty()) {
       if (problem_.root_directions.size() != static_cast<std::size_t>(problem_.num_roots)) {
         throw IntegratorError("CvodeIntegrator: root_directions size != num_roots");
       }
-      Check(CVodeSetRootDirection(mem_, problem_.root_directions.data()), "CVodeSetRootDirection");
+      Check(CVodeSetRootDirection(mem_.get(), problem_.root_directions.data()),
+            "CVodeSetRootDirection");
     }
   }
   roots_found_.assign(static_cast<std::size_t>(problem_.num_roots), 0);
-}
-
-CvodeIntegrator::~CvodeIntegrator() {
-  if (mem_ != nullptr) CVodeFree(&mem_);
-  if (ls_ != nullptr) SUNLinSolFree(ls_);
-  if (A_ != nullptr) SUNMatDestroy(A_);
-  if (nls_ != nullptr) SUNNonlinSolFree(nls_);
-  if (abstol_ != nullptr) N_VDestroy(abstol_);
-  if (y_ != nullptr) N_VDestroy(y_);
-  if (ctx_ != nullptr) SUNContext_Free(&ctx_);
 }
 
 void CvodeIntegrator::Check(int flag, const char* call) const {
@@ -105,13 +99,13 @@ void CvodeIntegrator::RethrowStored() {
 }
 
 CvodeIntegrator::Status CvodeIntegrator::Advance(double t_out) {
-  Check(CVodeSetStopTime(mem_, t_out), "CVodeSetStopTime");
+  Check(CVodeSetStopTime(mem_.get(), t_out), "CVodeSetStopTime");
   sunrealtype t_reached = t_;
-  const int flag = CVode(mem_, t_out, y_, &t_reached, CV_NORMAL);
+  const int flag = CVode(mem_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);
   RethrowStored();
   t_ = t_reached;
   if (flag == CV_ROOT_RETURN) {
-    Check(CVodeGetRootInfo(mem_, roots_found_.data()), "CVodeGetRootInfo");
+    Check(CVodeGetRootInfo(mem_.get(), roots_found_.data()), "CVodeGetRootInfo");
     return Status::Root;
   }
   Check(flag, "CVode");
@@ -121,19 +115,19 @@ CvodeIntegrator::Status CvodeIntegrator::Advance(double t_out) {
 
 void CvodeIntegrator::Reinitialize(double t, const std::vector<double>& y) {
   if (y.size() != n_) throw IntegratorError("Reinitialize: wrong state size");
-  std::memcpy(N_VGetArrayPointer(y_), y.data(), n_ * sizeof(double));
+  std::memcpy(N_VGetArrayPointer(y_.get()), y.data(), n_ * sizeof(double));
   t_ = t;
-  Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
+  Check(CVodeReInit(mem_.get(), t, y_.get()), "CVodeReInit");
 }
 
 CvodeIntegrator::Stats CvodeIntegrator::stats() const {
   Stats st;
-  CVodeGetNumSteps(mem_, &st.steps);
-  CVodeGetNumRhsEvals(mem_, &st.rhs_evals);
-  CVodeGetNumErrTestFails(mem_, &st.err_test_fails);
-  CVodeGetNumNonlinSolvIters(mem_, &st.nonlin_iters);
-  CVodeGetNumNonlinSolvConvFails(mem_, &st.nonlin_conv_fails);
-  CVodeGetNumGEvals(mem_, &st.root_evals);
+  CVodeGetNumSteps(mem_.get(), &st.steps);
+  CVodeGetNumRhsEvals(mem_.get(), &st.rhs_evals);
+  CVodeGetNumErrTestFails(mem_.get(), &st.err_test_fails);
+  CVodeGetNumNonlinSolvIters(mem_.get(), &st.nonlin_iters);
+  CVodeGetNumNonlinSolvConvFails(mem_.get(), &st.nonlin_conv_fails);
+  CVodeGetNumGEvals(mem_.get(), &st.root_evals);
   return st;
 }
 

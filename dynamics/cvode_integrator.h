@@ -14,8 +14,10 @@
 
 #include <exception>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace rocketsim::dynamics {
@@ -48,7 +50,6 @@ class CvodeIntegrator {
  public:
   CvodeIntegrator(OdeProblem problem, const IntegratorOptions& options, double t0,
                   const std::vector<double>& y0);
-  ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
@@ -62,7 +63,7 @@ class CvodeIntegrator {
   void Reinitialize(double t, const std::vector<double>& y);
 
   double t() const { return t_; }
-  const double* y() const { return N_VGetArrayPointer(y_); }
+  const double* y() const { return N_VGetArrayPointer(y_.get()); }
   std::size_t size() const { return n_; }
   // roots_found()[i] != 0 when root i triggered the last Root return (sign: direction).
   const std::vector<int>& roots_found() const { return roots_found_; }
@@ -83,13 +84,34 @@ class CvodeIntegrator {
 
   OdeProblem problem_;
   std::size_t n_;
-  SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr;
-  N_Vector abstol_ = nullptr;
-  SUNNonlinearSolver nls_ = nullptr;
-  SUNMatrix A_ = nullptr;
-  SUNLinearSolver ls_ = nullptr;
-  void* mem_ = nullptr;
+  // SUNDIALS handles, each owned (freed by its deleter) from the moment it is created, so
+  // that a constructor that throws part-way frees what it had made. Declared in creation
+  // order: destroyed in reverse (CVODE's memory first, the context last).
+  struct ContextFree {
+    void operator()(SUNContext c) const { SUNContext_Free(&c); }
+  };
+  struct VectorFree {
+    void operator()(N_Vector v) const { N_VDestroy(v); }
+  };
+  struct NonlinearSolverFree {
+    void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
+  };
+  struct MatrixFree {
+    void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+  };
+  struct LinearSolverFree {
+    void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+  };
+  struct CvodeFree {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+  };
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextFree> ctx_;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorFree> y_;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorFree> abstol_;
+  std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverFree> nls_;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixFree> A_;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverFree> ls_;
+  std::unique_ptr<void, CvodeFree> mem_;
   double t_ = 0.0;
   std::vector<int> roots_found_;
   std::exception_ptr stored_;

@@ -22,3 +22,8 @@ rocketsim_test(test_orbit_elements
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_elements.cpp
   LIBS rocketsim_dynamics)
+# The CVODE wrapper: closed forms, roots, error paths, handle ownership (suite CvodeIntegrator).
+rocketsim_test(test_cvode_integrator
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_cvode_integrator.cpp
+  LIBS rocketsim_dynamics)
