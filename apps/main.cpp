@@ -63,11 +63,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Output directory (default: runs/<scenario name>/)");
   bool quiet = false;
   run->add_flag("--quiet", quiet, "Print only the one-line result, not the run digest");
-  std::string outputs;
+  std::vector<std::string> outputs;
   run->add_option("--outputs", outputs,
                   "Files to write besides summary.json, comma-separated: trajectory, events, kml, "
                   "navigation, imu, fdi "
-                  "(sets output.files; default: the scenario's)");
+                  "(sets output.files; default: the scenario's)")
+      ->delimiter(',');
   run->add_option("--seed", seed, "Random seed (overrides the scenario's)")
       ->check(CLI::Range(0LL, 2000000000LL));
   run->add_option("--set", sets, "Override a scenario key: key.path=value (repeatable)")
@@ -234,10 +235,7 @@ int main(int argc, char** argv) {
   if (check->parsed()) return rocketsim::apps::Check(check_scenario, sets, check_print);
   if (!outputs.empty()) {
     std::string list_text;
-    for (std::size_t i = 0, j; i <= outputs.size(); i = j + 1) {
-      j = std::min(outputs.find(',', i), outputs.size());
-      list_text += (list_text.empty() ? "" : ", ") + outputs.substr(i, j - i);
-    }
+    for (const std::string& name : outputs) list_text += (list_text.empty() ? "" : ", ") + name;
     sets.push_back("output.files=[" + list_text + "]");
   }
 
