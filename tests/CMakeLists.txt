@@ -1,7 +1,10 @@
 include(GoogleTest)
 
 # rocketsim_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2)
-# One GoogleTest executable; every TEST becomes a ctest entry.
+# One GoogleTest executable; every TEST becomes a ctest entry labelled `quick`: the unit and
+# small integration tests of the edit-build-test loop (`ctest -L quick`, or
+# `scripts/test.sh --quick`). Tests registered with add_test (the Python, plot, install and
+# MPI tests) carry no label and run with the full suite.
 function(rocketsim_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -10,7 +13,7 @@ function(rocketsim_test name)
     ROCKETSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ROCKETSIM_NESC_DIR="${PROJECT_SOURCE_DIR}/tests/data/nesc"
     ROCKETSIM_BINARY="$<TARGET_FILE:rocketsim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 LABELS quick)
 endfunction()
 
 add_subdirectory(dynamics)
