@@ -6,6 +6,7 @@ packages=(
   libsundials-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libfmt-dev libboost-dev libgtest-dev libbenchmark-dev
   python3-matplotlib python3-jsonschema  # plots; summary.json schema tests
+  clang-format  # the format check of CI (scripts/check_format.sh)
   pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas  # the Python module and its tests
   libopenmpi-dev openmpi-bin  # optional (CMake ROCKETSIM_MPI): mpirun support
 )
