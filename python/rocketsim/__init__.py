@@ -221,8 +221,9 @@ def _read_runs(path):
 class CampaignResult:
     """What a Monte Carlo campaign produced: summary (its summary.json: rates with Wilson
     intervals per FDI configuration, delays, ROC), runs (runs.csv as a Table: one row per run
-    and configuration), table (the text `rocketsim montecarlo` prints), out (the directory,
-    or None when it was temporary)."""
+    and configuration), table (the campaign table `rocketsim montecarlo` and `rocketsim plot`
+    print, each figure one of summary's: docs/montecarlo.md), out (the directory, or None
+    when it was temporary)."""
 
     def __init__(self, summary, runs, table, out):
         self.summary, self.runs, self.table, self.out = summary, runs, table, out
