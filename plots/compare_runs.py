@@ -49,8 +49,8 @@ sys.dont_write_bytecode = True   # importing plot_common leaves no __pycache__ b
 import plot_common  # noqa: E402  (beside this file, or embedded by `rocketsim`)
 from plot_common import (CHANNEL_TITLE, CHANNELS, DRAW_BUCKETS, RunError,  # noqa: E402
                          bucket_median, check_run_ids, envelope, fail, fault_label,
-                         import_plotting, is_num, positive, read_events, read_numeric_csv,
-                         read_summary, warn)
+                         import_plotting, is_num, make_out_dir, positive, read_events,
+                         read_numeric_csv, read_summary, warn)
 
 PROG = "rocketsim compare"
 plot_common.PROG = PROG
@@ -420,10 +420,7 @@ def main(argv=None):
             continue
         rows += table_rows(channel, runs, np)
         if not out_made:
-            try:
-                os.makedirs(out_dir, exist_ok=True)
-            except OSError as e:
-                fail("cannot create output directory %s: %s" % (out_dir, e.strerror or e))
+            make_out_dir(out_dir)
             out_made = True
         try:
             written.append(plot_channel(channel, runs, out_dir, args.raw, args.tmin, args.tmax,

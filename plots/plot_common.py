@@ -38,6 +38,14 @@ def note(msg):
     sys.stderr.write("%s: note: %s\n" % (PROG, " ".join(str(msg).split())))
 
 
+def make_out_dir(path):
+    """Creates the output directory path (and its parents), or exits 2."""
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as e:
+        fail("cannot create output directory %s: %s" % (path, e.strerror or e))
+
+
 def import_plotting():
     """(numpy, pyplot) with the Agg backend, or exit 2 with one line on stderr."""
     try:

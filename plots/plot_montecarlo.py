@@ -63,8 +63,8 @@ import sys
 
 sys.dont_write_bytecode = True   # importing plot_common leaves no __pycache__ beside the scripts
 import plot_common  # noqa: E402  (beside this file, or embedded by `rocketsim`)
-from plot_common import (CHANNEL_TITLE, fail, import_plotting, note,  # noqa: E402
-                         read_summary, warn)
+from plot_common import (CHANNEL_TITLE, fail, import_plotting, make_out_dir,  # noqa: E402
+                         note, read_summary, warn)
 
 PROG = "rocketsim plot-montecarlo"
 plot_common.PROG = PROG
@@ -674,10 +674,7 @@ def main(argv=None):
         note(msg)
 
     out_dir = args.out if args.out is not None else os.path.join(args.dir, "plots")
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-    except OSError as e:
-        fail("cannot create output directory %s: %s" % (out_dir, e.strerror or e))
+    make_out_dir(out_dir)
 
     written = []
     status = 0

@@ -41,7 +41,8 @@ sys.dont_write_bytecode = True   # importing the helpers leaves no __pycache__ b
 # The helper modules: beside this file, or embedded by `rocketsim` (apps/python_scripts.cpp).
 import plot_common  # noqa: E402
 from plot_common import (CHANNELS, RunError, check_run_ids, fail,  # noqa: E402
-                         import_plotting, read_events, read_numeric_csv, read_summary, warn)
+                         import_plotting, make_out_dir, read_events, read_numeric_csv,
+                         read_summary, warn)
 
 PROG = "rocketsim plot"
 plot_common.PROG = PROG
@@ -84,10 +85,7 @@ def main(argv=None):
     np, plt = import_plotting()
 
     out_dir = args.out if args.out is not None else os.path.join(run_dir, "plots")
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-    except OSError as e:
-        fail("cannot create output directory %s: %s" % (out_dir, e.strerror or e))
+    make_out_dir(out_dir)
 
     traj = None
     if has_traj:
