@@ -75,8 +75,7 @@ int Reference() {
     std::cout << scenarios::ScenarioKeyReference();
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "rocketsim: error: the key reference's variants no longer load: " << e.what()
-              << "\n";
+    std::cerr << "rocketsim: error: " << e.what() << "\n";
     return 1;
   }
 }

@@ -17,6 +17,7 @@
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/campaign_windows.h"
 #include "scenarios/loader.h"
+#include "scenarios/schema.h"
 #include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
@@ -25,8 +26,9 @@ using nlohmann::json;
 
 namespace {
 
-std::vector<std::string> Strings(const scenarios::Node& parent, const std::string& key,
-                                 const std::vector<std::string>& allowed) {
+// A list of strings; of the declared choices, if the key has any.
+std::vector<std::string> Strings(const scenarios::Node& parent, const std::string& key) {
+  const std::vector<std::string>& allowed = parent.Declaration(key).choices;
   const scenarios::Node n = parent.Child(key);
   if (!n.IsSequence() || n.size() == 0) n.Fail("must be a non-empty list");
   std::vector<std::string> out;
@@ -44,8 +46,8 @@ std::vector<std::string> Strings(const scenarios::Node& parent, const std::strin
   return out;
 }
 
-UniformRange ReadRange(const scenarios::Node& n, const std::string& key, scenarios::Range r) {
-  const std::vector<double> v = n.Numbers(key, 2, false, r);
+UniformRange ReadRange(const scenarios::Node& n, const std::string& key) {
+  const std::vector<double> v = n.Numbers(key);
   if (v.size() != 2 || v[1] < v[0]) n.Child(key).Fail("must be [low, high] with low <= high");
   return {v[0], v[1]};
 }
@@ -133,45 +135,45 @@ bool IsCampaign(const std::string& path_or_name) {
 
 Campaign ParseCampaign(const std::string& text, const std::string& file, long runs,
                        const std::vector<std::string>& extra_set) {
-  const scenarios::Node root = scenarios::Node::Parse(text, file);
+  const scenarios::Node root = scenarios::Node::Parse(text, file, scenarios::Document::Campaign);
   Campaign c;
   c.document = scenarios::YamlToJson(root.raw());
   c.file = file;
   c.name = root.String("name");
   if (const std::string rule = scenarios::NameRule(c.name); !rule.empty())
     root.Child("name").Fail(rule);
-  c.description = root.StringOr("description", "");
+  c.description = root.String("description");
   c.scenario = root.String("scenario");
-  if (root.Has("set")) c.scenario_set = Strings(root, "set", {});
+  if (root.Has("set")) c.scenario_set = Strings(root, "set");
   // At most a million flights (at 10 flights/s, 28 hours on this machine's two cores; the
   // list of runs to do is made before the first one flies).
   constexpr long kMaxRuns = 1000000;
-  c.runs = root.Integer("runs", scenarios::Range::Closed(1, kMaxRuns));
+  c.runs = root.Integer("runs");
   if (runs > kMaxRuns)
     throw scenarios::InputError("--runs", 0, "runs",
                                 "must be in [1, 1000000], found " + std::to_string(runs));
   if (runs > 0) c.runs = runs;
-  c.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, scenarios::Range::Closed(0, 2e9)));
+  c.seed = static_cast<std::uint64_t>(root.Integer("seed"));
 
   if (auto f = root.OptionalChild("faults")) {
     CampaignFaults& cf = c.faults;
-    cf.probability = f->NumberOr("probability", 0.5, scenarios::Range::Closed(0.0, 1.0));
-    for (const auto& s : Strings(*f, "channels", {"gyro", "accel"})) {
+    cf.probability = f->Number("probability");
+    for (const auto& s : Strings(*f, "channels")) {
       cf.channels.push_back(s == "gyro" ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
     }
-    const std::vector<double> sn = f->Numbers("sensors", 2, false, scenarios::Range::Closed(1, 12));
+    const std::vector<double> sn = f->Numbers("sensors");
     if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) ||
         sn[1] != std::floor(sn[1])) {
       f->Child("sensors").Fail("must be [first, last], whole sensor numbers, first <= last");
     }
     cf.sensor_lo = static_cast<int>(sn[0]);
     cf.sensor_hi = static_cast<int>(sn[1]);
-    for (const auto& s : Strings(*f, "types", {"step", "ramp", "stuck"})) {
+    for (const auto& s : Strings(*f, "types")) {
       cf.types.push_back(s == "step"   ? sensors::FaultType::Step
                          : s == "ramp" ? sensors::FaultType::Ramp
                                        : sensors::FaultType::Stuck);
     }
-    cf.onset_s = ReadRange(*f, "onset_s", scenarios::Range::Closed(0.0, 1e6));
+    cf.onset_s = ReadRange(*f, "onset_s");
     const bool g =
         std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
     const bool a =
@@ -184,8 +186,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
       if (!used) return;
       const scenarios::Node s = f->Child(type);
       // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
-      if (g) *gr = ReadRange(s, gkey, scenarios::Range::Closed(0.0, 1e6));
-      if (a) *ar = ReadRange(s, akey, scenarios::Range::Closed(0.0, 1e6));
+      if (g) *gr = ReadRange(s, gkey);
+      if (a) *ar = ReadRange(s, akey);
       s.Finish();
     };
     sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
@@ -195,23 +197,21 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   }
   if (auto d = root.OptionalChild("dispersions")) {
     dynamics::Dispersions& s = c.dispersion_sigma;
-    const scenarios::Range r = scenarios::Range::Closed(0.0, 0.5);
-    s.thrust_scale = d->NumberOr("thrust_scale", 0.0, r);
-    s.isp_scale = d->NumberOr("isp_scale", 0.0, r);
-    s.dry_mass_scale = d->NumberOr("dry_mass_scale", 0.0, r);
-    s.cg_offset_m =
-        d->Vector3Or("cg_offset_m", Eigen::Vector3d::Zero(), scenarios::Range::Closed(0.0, 1.0));
-    s.aero_axial_scale = d->NumberOr("aero_axial_scale", 0.0, r);
-    s.aero_normal_scale = d->NumberOr("aero_normal_scale", 0.0, r);
-    s.aero_moment_scale = d->NumberOr("aero_moment_scale", 0.0, r);
+    s.thrust_scale = d->Number("thrust_scale");
+    s.isp_scale = d->Number("isp_scale");
+    s.dry_mass_scale = d->Number("dry_mass_scale");
+    s.cg_offset_m = d->Vector3("cg_offset_m");
+    s.aero_axial_scale = d->Number("aero_axial_scale");
+    s.aero_normal_scale = d->Number("aero_normal_scale");
+    s.aero_moment_scale = d->Number("aero_moment_scale");
     d->Finish();
   }
 
   if (auto sw = root.OptionalChild("sweep")) {
     c.sweep.name = sw->String("name");
-    c.sweep.keys = Strings(*sw, "keys", {});
-    c.sweep.base = sw->Numbers("base", 1);
-    c.sweep.values = sw->Numbers("values", 1, true, scenarios::Range::Positive());
+    c.sweep.keys = Strings(*sw, "keys");
+    c.sweep.base = sw->Numbers("base");
+    c.sweep.values = sw->Numbers("values");
     if (c.sweep.base.size() != c.sweep.keys.size())
       sw->Child("base").Fail("needs one base value per key");
     sw->Finish();

@@ -40,10 +40,9 @@ CampaignMission ReadMission(const scenarios::Node& root) {
         "must be a map of insertion tolerances {perigee_alt_km, apogee_alt_km, inclination_deg}");
   // Tolerances on |truth - target|: positive, at most 10,000 km and 180 deg.
   m.enabled = true;
-  m.perigee_alt_m = n->Number("perigee_alt_km", scenarios::Range::OpenClosed(0.0, 1e4)) * 1e3;
-  m.apogee_alt_m = n->Number("apogee_alt_km", scenarios::Range::OpenClosed(0.0, 1e4)) * 1e3;
-  m.inclination_rad =
-      n->Number("inclination_deg", scenarios::Range::OpenClosed(0.0, 180.0)) * dynamics::kDegToRad;
+  m.perigee_alt_m = n->Number("perigee_alt_km") * 1e3;
+  m.apogee_alt_m = n->Number("apogee_alt_km") * 1e3;
+  m.inclination_rad = n->Number("inclination_deg") * dynamics::kDegToRad;
   n->Finish();
   return m;
 }

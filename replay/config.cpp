@@ -89,13 +89,13 @@ ReplayConfig FromScenario(const std::string& path_or_name,
 
 ReplayConfig FromReplayFile(const std::string& text, const std::string& file,
                             const std::vector<std::string>& overrides) {
-  Node root = Node::Parse(text, file);
+  Node root = Node::Parse(text, file, scenarios::Document::Replay);
   if (!root.IsMap()) root.Fail("must be a map with the keys name, samples, imu and fdi");
   YAML::Node doc = root.raw();
   if (!overrides.empty()) {
     doc = YAML::Clone(root.raw());
     for (const auto& o : overrides) scenarios::ApplyOverride(doc, o);
-    root = Node(doc, file, "");
+    root = Node(doc, file, "", scenarios::Document::Replay);
   }
   ReplayConfig c;
   c.file = file;

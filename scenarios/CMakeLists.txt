@@ -84,6 +84,13 @@ add_library(rocketsim_scenarios STATIC
   aero_loader.cpp
   warnings.cpp
   key_reference.cpp
+  schema.cpp
+  schema_top.cpp
+  schema_vehicle.cpp
+  schema_guidance.cpp
+  schema_imu.cpp
+  schema_campaign.cpp
+  schema_json.cpp
   ${_embed_cpp})
 target_include_directories(rocketsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_flight yaml-cpp)

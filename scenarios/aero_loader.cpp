@@ -104,11 +104,11 @@ void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mac
   t3->emplace(mach.values, angle.values, third.values, std::move(values), n.path());
 }
 
-// Angle breakpoints [deg] within `limit_deg`, strictly increasing; {0} when absent.
-Axis ReadAngleAxis(const Node& n, const std::string& key, double limit_deg) {
+// Angle breakpoints [deg], strictly increasing; {0} when absent.
+Axis ReadAngleAxis(const Node& n, const std::string& key) {
   Axis a{key, {0.0}};
   if (n.Has(key)) {
-    a.values = n.Numbers(key, 1, true, Range::Closed(-limit_deg, limit_deg));
+    a.values = n.Numbers(key);
     for (double& x : a.values) x *= kDegToRad;
   }
   return a;
@@ -118,22 +118,18 @@ Axis ReadAngleAxis(const Node& n, const std::string& key, double limit_deg) {
 
 AeroParams ReadAero(const Node& n) {
   AeroParams a;
-  const std::string mode = n.ChoiceOr("angle_mode", "total", {"total", "alpha_beta"});
+  const std::string mode = n.Choice("angle_mode");
   const bool total = mode == "total";
   a.angle_mode = total ? AeroParams::AngleMode::Total : AeroParams::AngleMode::AlphaBeta;
   // Reference area and lengths of a launch vehicle: up to 1,000 m^2 (a 35 m diameter) and 1 km.
-  a.reference_area_m2 = n.Number("reference_area_m2", Range::OpenClosed(0.0, 1000.0));
-  a.reference_length_m = n.NumberOr("reference_length_m", 1.0, Range::OpenClosed(0.0, 1000.0));
-  a.reference_span_m =
-      n.NumberOr("reference_span_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
-  a.reference_chord_m =
-      n.NumberOr("reference_chord_m", a.reference_length_m, Range::OpenClosed(0.0, 1000.0));
-  a.moment_reference_m = n.Vector3Or("moment_reference_m", Vec3::Zero());
+  a.reference_area_m2 = n.Number("reference_area_m2");
+  a.reference_length_m = n.Number("reference_length_m");
+  a.reference_span_m = n.NumberOr("reference_span_m", a.reference_length_m);
+  a.reference_chord_m = n.NumberOr("reference_chord_m", a.reference_length_m);
+  a.moment_reference_m = n.Vector3("moment_reference_m");
   Axis mach{"mach", {0.0}};
-  if (n.Has("mach"))
-    mach.values =
-        n.Numbers("mach", 1, true, Range::Closed(0.0, 50.0));  // beyond orbital speed in air
-  const Axis angle = ReadAngleAxis(n, "angle_deg", 180.0);
+  if (n.Has("mach")) mach.values = n.Numbers("mach");  // Mach up to 50: beyond orbital speed in air
+  const Axis angle = ReadAngleAxis(n, "angle_deg");
   // The third axis: sideslip (asin, so within +-90 deg) in alpha_beta mode, the aerodynamic
   // roll angle (atan2, +-180 deg) in total mode.
   const char* third_key = total ? "roll_angle_deg" : "beta_deg";
@@ -142,7 +138,7 @@ AeroParams ReadAero(const Node& n) {
     n.Child(other_key).Fail(std::string("must be absent with angle_mode ") + mode +
                             " (the third table axis is " + third_key + ")");
   }
-  const Axis third = ReadAngleAxis(n, third_key, total ? 180.0 : 90.0);
+  const Axis third = ReadAngleAxis(n, third_key);
   auto coef = [&](const char* key, std::optional<dynamics::Table2D>* t2,
                   std::optional<dynamics::Table3D>* t3) {
     if (n.Has(key)) ReadCoefficient(n, key, mach, angle, third, t2, t3);
@@ -168,10 +164,10 @@ AeroParams ReadAero(const Node& n) {
     }
   }
   if (auto d = n.OptionalChild("damping")) {
-    a.Clp = d->NumberOr("Clp_per_rad", 0.0);
-    a.Cmq = d->NumberOr("Cmq_per_rad", 0.0);
-    a.Cnr = d->NumberOr("Cnr_per_rad", 0.0);
-    const std::string rates = d->ChoiceOr("rates", "air", {"air", "inertial"});
+    a.Clp = d->Number("Clp_per_rad");
+    a.Cmq = d->Number("Cmq_per_rad");
+    a.Cnr = d->Number("Cnr_per_rad");
+    const std::string rates = d->Choice("rates");
     a.damping_rates =
         rates == "air" ? AeroParams::DampingRates::Air : AeroParams::DampingRates::Inertial;
     d->Finish();

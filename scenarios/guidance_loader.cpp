@@ -13,12 +13,12 @@ using dynamics::kDegToRad;
 
 gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit_ae) {
   gnc::GuidanceParams g;
-  g.enabled = n.ChoiceOr("mode", "program", {"program", "none"}) == "program";
+  g.enabled = n.Choice("mode") == "program";
   if (!g.enabled) {
     n.Finish();
     return g;
   }
-  g.azimuth_rad = n.Number("azimuth_deg", Range::Closed(-360.0, 360.0)) * kDegToRad;
+  g.azimuth_rad = n.Number("azimuth_deg") * kDegToRad;
   const Node phases = n.Child("phases");
   if (!phases.IsSequence() || phases.size() < 1)
     phases.Fail("must be a list of at least one phase");
@@ -26,10 +26,8 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   for (std::size_t i = 0; i < phases.size(); ++i) {
     const Node p = phases.Element(i);
     gnc::GuidancePhase ph;
-    const std::string type =
-        p.Choice("type", {"vertical", "kick", "pitch_rate", "gravity_turn", "table"});
-    ph.end_s =
-        p.Number("end_s", Range::OpenClosed(0.0, 1e6));  // times: within a flight of at most 1e6 s
+    const std::string type = p.Choice("type");
+    ph.end_s = p.Number("end_s");  // times: within a flight of at most 1e6 s
     if (!(ph.end_s > prev_end)) {
       p.Child("end_s").Fail("phase end times must be strictly increasing (previous end " +
                             std::to_string(prev_end) + " s)");
@@ -38,21 +36,20 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
       ph.type = gnc::GuidancePhase::Type::Vertical;
     } else if (type == "kick") {
       ph.type = gnc::GuidancePhase::Type::Kick;
-      const double angle = p.Number("angle_deg", Range::Open(0.0, 90.0)) * kDegToRad;
+      const double angle = p.Number("angle_deg") * kDegToRad;
       ph.pitch_rate_rad_s = -angle / (ph.end_s - prev_end);
     } else if (type == "pitch_rate") {
       ph.type = gnc::GuidancePhase::Type::Kick;
-      ph.pitch_rate_rad_s = p.Number("pitch_rate_deg_s", Range::Closed(-20.0, 20.0)) * kDegToRad;
+      ph.pitch_rate_rad_s = p.Number("pitch_rate_deg_s") * kDegToRad;
     } else if (type == "gravity_turn") {
       ph.type = gnc::GuidancePhase::Type::GravityTurn;
-      ph.blend_time_constant_s =
-          p.NumberOr("blend_time_constant_s", 5.0, Range::OpenClosed(0.0, 1e4));
+      ph.blend_time_constant_s = p.Number("blend_time_constant_s");
     } else {
       ph.type = gnc::GuidancePhase::Type::Table;
-      const auto time = p.Numbers("time_s", 1, true);
+      const auto time = p.Numbers("time_s");
       auto angle_table = [&](const char* key, std::optional<dynamics::Table1D>* out) {
         if (!p.Has(key)) return;
-        auto v = p.Numbers(key, 1, false, Range::Closed(-360.0, 360.0));
+        auto v = p.Numbers(key);
         if (v.size() != time.size()) {
           p.Child(key).Fail("must have as many entries as time_s (" + std::to_string(time.size()) +
                             ")");
@@ -73,10 +70,10 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   }
   if (auto r = n.OptionalChild("roll_program")) {
     gnc::RollProgram rp;
-    rp.start_s = r->Number("start_s", Range::Closed(0.0, 1e6));
-    rp.end_s = r->Number("end_s", Range::OpenClosed(0.0, 1e6));
+    rp.start_s = r->Number("start_s");
+    rp.end_s = r->Number("end_s");
     if (!(rp.end_s > rp.start_s)) r->Child("end_s").Fail("must be > start_s");
-    rp.pad_azimuth_rad = r->Number("pad_azimuth_deg", Range::Closed(-360.0, 360.0)) * kDegToRad;
+    rp.pad_azimuth_rad = r->Number("pad_azimuth_deg") * kDegToRad;
     if (g.phases.front().type != gnc::GuidancePhase::Type::Vertical ||
         rp.end_s > g.phases.front().end_s) {
       r->Fail("the roll programme must end within a first, vertical phase");
@@ -89,15 +86,14 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
     for (std::size_t i = 0; i < w->size(); ++i) {
       const Node e = w->Element(i);
       gnc::Weave wv;
-      const std::string axis = e.Choice("axis", {"roll", "pitch", "yaw"});
+      const std::string axis = e.Choice("axis");
       wv.axis = axis == "roll"    ? gnc::Weave::Axis::Roll
                 : axis == "pitch" ? gnc::Weave::Axis::Pitch
                                   : gnc::Weave::Axis::Yaw;
-      wv.amplitude_rad = e.Number("amplitude_deg", Range::Closed(0.0, 45.0)) * kDegToRad;
-      wv.frequency_hz = e.Number(
-          "frequency_hz", Range::OpenClosed(0.0, 50.0));  // below a 100 Hz loop's Nyquist rate
-      wv.start_s = e.Number("start_s", Range::Closed(0.0, 1e6));
-      wv.end_s = e.Number("end_s", Range::OpenClosed(0.0, 1e6));
+      wv.amplitude_rad = e.Number("amplitude_deg") * kDegToRad;
+      wv.frequency_hz = e.Number("frequency_hz");  // below a 100 Hz loop's Nyquist rate
+      wv.start_s = e.Number("start_s");
+      wv.end_s = e.Number("end_s");
       if (!(wv.end_s > wv.start_s)) e.Child("end_s").Fail("must be > start_s");
       e.Finish();
       g.weaves.push_back(wv);
@@ -107,7 +103,7 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
     gnc::OrbitGuidanceParams op;
     op.enabled = true;
     op.stage = o->String("stage");
-    op.start_delay_s = o->NumberOr("start_delay_s", 2.0, Range::Closed(0.0, 1e4));
+    op.start_delay_s = o->Number("start_delay_s");
     // The target orbit's size and shape: perigee and apogee altitude, or semi-major axis and
     // eccentricity (converted once the reference radius is known: CompleteOrbitGuidance).
     if (o->Has("semi_major_axis_km") || o->Has("eccentricity")) {
@@ -117,27 +113,23 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
               "give either perigee_alt_km and apogee_alt_km or semi_major_axis_km and "
               "eccentricity");
       }
-      orbit_ae->first = o->Number("semi_major_axis_km", Range::Closed(6000.0, 1e6)) * 1e3;
-      orbit_ae->second = o->Number("eccentricity", Range::Closed(0.0, 0.99));
+      orbit_ae->first = o->Number("semi_major_axis_km") * 1e3;
+      orbit_ae->second = o->Number("eccentricity");
     } else {
-      op.target.perigee_alt_m = o->Number("perigee_alt_km", Range::Closed(80.0, 1e5)) * 1e3;
-      op.target.apogee_alt_m = o->Number("apogee_alt_km", Range::Closed(80.0, 1e6)) * 1e3;
+      op.target.perigee_alt_m = o->Number("perigee_alt_km") * 1e3;
+      op.target.apogee_alt_m = o->Number("apogee_alt_km") * 1e3;
       if (op.target.apogee_alt_m < op.target.perigee_alt_m) {
         o->Child("apogee_alt_km").Fail("must be >= perigee_alt_km (insertion is at perigee)");
       }
     }
     if (o->Has("inclination_deg")) {
-      op.target.inclination_rad =
-          o->Number("inclination_deg", Range::Closed(0.0, 180.0)) * kDegToRad;
+      op.target.inclination_rad = o->Number("inclination_deg") * kDegToRad;
     }
-    op.cycle_s = o->NumberOr("cycle_s", 0.5, Range::Closed(0.01, 10.0));
-    op.terminal_s = o->NumberOr("terminal_s", 4.0, Range::Closed(0.1, 60.0));
-    op.max_turn_rate_rad_s =
-        o->NumberOr("max_turn_rate_deg_s", 3.0, Range::OpenClosed(0.0, 90.0)) * kDegToRad;
-    op.thrust_trim_time_constant_s =
-        o->NumberOr("thrust_trim_time_constant_s", 2.0, Range::Closed(0.0, 1e3));
-    op.max_thrust_trim_rad =
-        o->NumberOr("max_thrust_trim_deg", 2.0, Range::Closed(0.0, 10.0)) * kDegToRad;
+    op.cycle_s = o->Number("cycle_s");
+    op.terminal_s = o->Number("terminal_s");
+    op.max_turn_rate_rad_s = o->Number("max_turn_rate_deg_s") * kDegToRad;
+    op.thrust_trim_time_constant_s = o->Number("thrust_trim_time_constant_s");
+    op.max_thrust_trim_rad = o->Number("max_thrust_trim_deg") * kDegToRad;
     o->Finish();
     g.orbit = op;
   }
@@ -184,13 +176,12 @@ void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& or
 
 gnc::AutopilotParams ReadAutopilot(const Node& n) {
   gnc::AutopilotParams a;
-  a.enabled = n.BoolOr("enabled", true);
-  a.rate_feedforward = n.BoolOr("rate_feedforward", true);
+  a.enabled = n.Bool("enabled");
+  a.rate_feedforward = n.Bool("rate_feedforward");
   auto axis = [&](const char* key, gnc::AxisGains* g) {
     if (auto c = n.OptionalChild(key)) {
-      g->natural_frequency_rad_s =
-          c->Number("natural_frequency_rad_s", Range::OpenClosed(0.0, 1000.0));
-      g->damping_ratio = c->Number("damping_ratio", Range::OpenClosed(0.0, 10.0));
+      g->natural_frequency_rad_s = c->Number("natural_frequency_rad_s");
+      g->damping_ratio = c->Number("damping_ratio");
       c->Finish();
     }
   };

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "scenarios/guidance_loader.h"
+#include "scenarios/schema.h"
 #include "scenarios/section_readers.h"
 #include "scenarios/vehicle_loader.h"
 #include "scenarios/yaml_reader.h"
@@ -29,49 +30,44 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
   dynamics::EnvironmentParams env;
   if (auto e = n.OptionalChild("earth")) {
-    const std::string shape = e->ChoiceOr("shape", "wgs84", {"wgs84", "sphere"});
+    const std::string shape = e->Choice("shape");
     env.earth.shape = shape == "wgs84" ? dynamics::EarthParams::Shape::Wgs84
                                        : dynamics::EarthParams::Shape::Sphere;
     if (shape == "sphere") {
       // Bodies from a small moon (100 km) to a gas giant (100,000 km).
-      env.earth.sphere_radius_m =
-          e->NumberOr("radius_m", env.earth.sphere_radius_m, Range::Closed(1e5, 1e8));
+      env.earth.sphere_radius_m = e->Number("radius_m");
     }
-    const bool rotating = e->BoolOr("rotating", true);
-    env.earth.rotation_rate_rad_s =
-        // Up to 14 times the Earth's rate (a 1.7 h day; Jupiter's is 9.9 h).
-        rotating ? e->NumberOr("rotation_rate_rad_s", 7.292115e-5, Range::Closed(0.0, 1e-3)) : 0.0;
+    // Up to 14 times the Earth's rate (a 1.7 h day; Jupiter's is 9.9 h).
+    env.earth.rotation_rate_rad_s = e->Bool("rotating") ? e->Number("rotation_rate_rad_s") : 0.0;
     e->Finish();
   }
   if (auto g = n.OptionalChild("gravity")) {
-    const std::string m =
-        g->ChoiceOr("model", "normal_gravity", {"normal_gravity", "j2", "point_mass", "none"});
+    const std::string m = g->Choice("model");
     env.gravity.model = m == "normal_gravity" ? dynamics::GravityParams::Model::NormalGravity
                         : m == "j2"           ? dynamics::GravityParams::Model::J2
                         : m == "point_mass"   ? dynamics::GravityParams::Model::PointMass
                                               : dynamics::GravityParams::Model::None;
     // From a small moon's (1e9) to beyond Jupiter's (1.27e17) gravitational parameter.
-    env.gravity.gm_m3_s2 = g->NumberOr("gm_m3_s2", env.gravity.gm_m3_s2, Range::Closed(1e9, 1e18));
-    env.gravity.j2 = g->NumberOr("j2", env.gravity.j2, Range::Closed(-0.1, 0.1));
-    env.gravity.reference_radius_m =
-        g->NumberOr("reference_radius_m", env.gravity.reference_radius_m, Range::Closed(1e5, 1e8));
+    env.gravity.gm_m3_s2 = g->Number("gm_m3_s2");
+    env.gravity.j2 = g->Number("j2");
+    env.gravity.reference_radius_m = g->Number("reference_radius_m");
     g->Finish();
   }
-  env.atmosphere = n.ChoiceOr("atmosphere", "us1976", {"us1976", "none"}) == "us1976";
+  env.atmosphere = n.Choice("atmosphere") == "us1976";
   if (auto w = n.OptionalChild("wind")) {
-    const std::string mode = w->Choice("mode", {"none", "constant", "table"});
+    const std::string mode = w->Choice("mode");
     if (mode == "constant") {
       env.wind.mode = dynamics::WindParams::Mode::Constant;
       env.wind.constant_ned_m_s = w->Vector3("ned_m_s");
     } else if (mode == "table") {
       env.wind.mode = dynamics::WindParams::Mode::Table;
-      env.wind.table_alt_m = w->Numbers("alt_m", 1, true);
+      env.wind.table_alt_m = w->Numbers("alt_m");
       const std::size_t k = env.wind.table_alt_m.size();
       std::vector<double> comp[3];
       const char* keys[3] = {"north_m_s", "east_m_s", "down_m_s"};
       for (int c = 0; c < 3; ++c) {
         if (w->Has(keys[c])) {
-          comp[c] = w->Numbers(keys[c], 1);
+          comp[c] = w->Numbers(keys[c]);
           if (comp[c].size() != k) {
             w->Child(keys[c]).Fail("must have as many entries as alt_m (" + std::to_string(k) +
                                    ")");
@@ -91,29 +87,24 @@ dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
 
 dynamics::IntegrationParams ReadIntegrator(const Node& n) {
   dynamics::IntegrationParams p;
-  p.method = n.ChoiceOr("method", "adams", {"adams", "bdf"}) == "adams"
-                 ? dynamics::IntegratorOptions::Method::Adams
-                 : dynamics::IntegratorOptions::Method::Bdf;
+  p.method = n.Choice("method") == "adams" ? dynamics::IntegratorOptions::Method::Adams
+                                           : dynamics::IntegratorOptions::Method::Bdf;
   // Tolerances: below 1e-14 relative the local error test asks for less than double
   // precision resolves in an orbital radius (CVODE then fails or crawls); above 1e-2 the
   // solution is not a trajectory. The absolute tolerances span the same 12 decades around
   // their defaults (they matter where a component passes through zero).
-  p.rel_tol = n.NumberOr("rel_tol", p.rel_tol, Range::Closed(1e-14, 1e-2));
-  p.abs_tol_position_m =
-      n.NumberOr("abs_tol_position_m", p.abs_tol_position_m, Range::Closed(1e-9, 1e3));
-  p.abs_tol_velocity_m_s =
-      n.NumberOr("abs_tol_velocity_m_s", p.abs_tol_velocity_m_s, Range::Closed(1e-12, 1.0));
-  p.abs_tol_attitude =
-      n.NumberOr("abs_tol_attitude", p.abs_tol_attitude, Range::Closed(1e-15, 1e-3));
-  p.abs_tol_rate_rad_s =
-      n.NumberOr("abs_tol_rate_rad_s", p.abs_tol_rate_rad_s, Range::Closed(1e-15, 1e-3));
-  p.abs_tol_mass_kg = n.NumberOr("abs_tol_mass_kg", p.abs_tol_mass_kg, Range::Closed(1e-9, 1e3));
+  p.rel_tol = n.Number("rel_tol");
+  p.abs_tol_position_m = n.Number("abs_tol_position_m");
+  p.abs_tol_velocity_m_s = n.Number("abs_tol_velocity_m_s");
+  p.abs_tol_attitude = n.Number("abs_tol_attitude");
+  p.abs_tol_rate_rad_s = n.Number("abs_tol_rate_rad_s");
+  p.abs_tol_mass_kg = n.Number("abs_tol_mass_kg");
   // 0: no limit; otherwise at least 1 us (a limit below that makes a flight crawl: 0.2 us
   // steps flew 0.5 s in 11 s).
-  p.max_step_s = n.NumberOr("max_step_s", 0.0, Range::Closed(0.0, 1e6));
+  p.max_step_s = n.Number("max_step_s");
   if (p.max_step_s > 0.0 && p.max_step_s < 1e-6)
     n.Child("max_step_s").Fail("must be 0 (no limit) or >= 1e-06");
-  p.max_order = n.IntegerOr("max_order", 0, Range::Closed(0, 12));
+  p.max_order = n.Integer("max_order");
   if (p.method == dynamics::IntegratorOptions::Method::Bdf && p.max_order > 5) {
     n.Child("max_order").Fail("must be <= 5 for bdf");
   }
@@ -123,14 +114,14 @@ dynamics::IntegrationParams ReadIntegrator(const Node& n) {
 
 dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
   dynamics::InitialConditions ic;
-  ic.lat_rad = n.Number("lat_deg", Range::Closed(-90.0, 90.0)) * kDegToRad;
-  ic.lon_rad = n.Number("lon_deg", Range::Closed(-180.0, 360.0)) * kDegToRad;
-  ic.alt_m = n.Number("alt_m", Range::Closed(-1e4, 1e7));
-  ic.v_ned_m_s = n.Vector3Or("velocity_ned_m_s", Vec3::Zero());
+  ic.lat_rad = n.Number("lat_deg") * kDegToRad;
+  ic.lon_rad = n.Number("lon_deg") * kDegToRad;
+  ic.alt_m = n.Number("alt_m");
+  ic.v_ned_m_s = n.Vector3("velocity_ned_m_s");
   if (auto e = n.OptionalChild("euler_deg")) {
-    ic.euler.yaw_rad = e->Number("yaw", Range::Closed(-360.0, 360.0)) * kDegToRad;
-    ic.euler.pitch_rad = e->Number("pitch", Range::Closed(-90.0, 90.0)) * kDegToRad;
-    ic.euler.roll_rad = e->Number("roll", Range::Closed(-360.0, 360.0)) * kDegToRad;
+    ic.euler.yaw_rad = e->Number("yaw") * kDegToRad;
+    ic.euler.pitch_rad = e->Number("pitch") * kDegToRad;
+    ic.euler.roll_rad = e->Number("roll") * kDegToRad;
     e->Finish();
   }
   const bool deg = n.Has("body_rates_deg_s"), rad = n.Has("body_rates_rad_s");
@@ -142,9 +133,8 @@ dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
     n.Child(deg ? "body_rates_deg_s" : "body_rates_rad_s")
         .Fail("each component must be within one turn per second (360 deg/s)");
   }
-  ic.rates_relative_to_earth =
-      n.ChoiceOr("rates_relative_to", "inertial", {"inertial", "earth"}) == "earth";
-  *ground_alt_m = n.NumberOr("ground_alt_m", std::min(0.0, ic.alt_m), Range::Closed(-1e4, 1e5));
+  ic.rates_relative_to_earth = n.Choice("rates_relative_to") == "earth";
+  *ground_alt_m = n.NumberOr("ground_alt_m", std::min(0.0, ic.alt_m));
   if (*ground_alt_m > ic.alt_m) n.Child("ground_alt_m").Fail("must not be above alt_m");
   n.Finish();
   return ic;
@@ -157,7 +147,7 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
   using sensors::kArcsecToRad;
   using sensors::kDegPerHourToRadPerS;
   using sensors::kG0;
-  const std::string model = n.ChoiceOr("model", "table1", {"table1", "ideal"});
+  const std::string model = n.Choice("model");
   sensors::SensorErrorParams p = model == "ideal" ? sensors::SensorErrorParams{}
                                  : gyro           ? sensors::PaperTable1Gyro()
                                                   : sensors::PaperTable1Accel();
@@ -165,23 +155,18 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
   const char* bias_key = gyro ? "bias_1sigma_deg_h" : "bias_1sigma_g";
   const char* noise_key = gyro ? "noise_1sigma_deg_h" : "noise_1sigma_g";
   const char* density_key = gyro ? "arw_deg_sqrt_h" : "vrw_m_s_sqrt_h";
-  // Error sizes up to 1e4 deg/h or 1 g: beyond the worst MEMS sensor (about 1e3 deg/h, 50 mg).
-  const Range error_range = Range::Closed(0.0, gyro ? 1e4 : 1.0);
-  p.bias_sigma = n.NumberOr(bias_key, p.bias_sigma / unit, error_range) * unit;
-  p.scale_factor_sigma =
-      n.NumberOr("scale_factor_3sigma", 3.0 * p.scale_factor_sigma, Range::Closed(0.0, 0.1)) / 3.0;
+  p.bias_sigma = n.NumberOr(bias_key, p.bias_sigma / unit) * unit;
+  p.scale_factor_sigma = n.NumberOr("scale_factor_3sigma", 3.0 * p.scale_factor_sigma) / 3.0;
   p.misalignment_sigma_rad =
-      n.NumberOr("misalignment_3sigma_arcsec", 3.0 * p.misalignment_sigma_rad / kArcsecToRad,
-                 Range::Closed(0.0, 3600.0)) /
+      n.NumberOr("misalignment_3sigma_arcsec", 3.0 * p.misalignment_sigma_rad / kArcsecToRad) /
       3.0 * kArcsecToRad;
   if (n.Has(noise_key) && n.Has(density_key)) {
     n.Child(density_key)
         .Fail(std::string("give at most one of ") + noise_key + " and " + density_key);
   }
-  if (n.Has(noise_key)) p.noise_sigma = n.Number(noise_key, error_range) * unit;
+  if (n.Has(noise_key)) p.noise_sigma = n.Number(noise_key) * unit;
   if (n.Has(density_key)) {
-    const double d =
-        n.Number(density_key, Range::Closed(0.0, gyro ? 100.0 : 10.0));  // deg/sqrt(h), m/s/sqrt(h)
+    const double d = n.Number(density_key);  // deg/sqrt(h), m/s/sqrt(h)
     p.noise_sigma = 0.0;
     p.noise_density_per_sqrt_s = gyro ? sensors::ArwDegPerSqrtHourToRadPerSqrtS(d)
                                       : sensors::VrwMPerSPerSqrtHourToMPerSPerSqrtS(d);
@@ -189,13 +174,13 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
   if (auto f = n.OptionalChild("fixed")) {
     const char* fb = gyro ? "bias_deg_h" : "bias_g";
     if (f->Has(fb)) {
-      const auto v = f->Numbers(fb, 1);
+      const auto v = f->Numbers(fb);
       p.fixed_bias = sensors::VecN(static_cast<Eigen::Index>(v.size()));
       for (std::size_t i = 0; i < v.size(); ++i)
         (*p.fixed_bias)[static_cast<Eigen::Index>(i)] = v[i] * unit;
     }
     if (f->Has("scale_factor")) {
-      const auto v = f->Numbers("scale_factor", 1, false, Range::Open(-1.0, 1.0));
+      const auto v = f->Numbers("scale_factor");
       p.fixed_scale_factor = sensors::VecN(static_cast<Eigen::Index>(v.size()));
       for (std::size_t i = 0; i < v.size(); ++i)
         (*p.fixed_scale_factor)[static_cast<Eigen::Index>(i)] = v[i];
@@ -216,18 +201,13 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
     f->Finish();
   }
   if (auto gm = n.OptionalChild("gauss_markov")) {
-    p.gm_sigma =
-        gm->Number(gyro ? "sigma_deg_h" : "sigma_g", Range::Closed(0.0, gyro ? 1e4 : 1.0)) * unit;
-    p.gm_tau_s = gm->Number("tau_s", Range::OpenClosed(0.0, 1e7));
+    p.gm_sigma = gm->Number(gyro ? "sigma_deg_h" : "sigma_g") * unit;
+    p.gm_tau_s = gm->Number("tau_s");
     gm->Finish();
   }
   // Output quantum: at most 0.1 rad or 0.1 m/s per count (real sensors: 1e-7 to 1e-4).
-  p.quantum = n.NumberOr(gyro ? "quantum_rad" : "quantum_m_s", 0.0, Range::Closed(0.0, 0.1));
-  if (gyro) {
-    p.saturation = n.NumberOr("saturation_deg_s", kInf, Range::Open(0.0, kInf)) * kDegToRad;
-  } else {
-    p.saturation = n.NumberOr("saturation_g", kInf, Range::Positive()) * kG0;
-  }
+  p.quantum = n.Number(gyro ? "quantum_rad" : "quantum_m_s");
+  p.saturation = gyro ? n.Number("saturation_deg_s") * kDegToRad : n.Number("saturation_g") * kG0;
   (void)rate_hz;
   n.Finish();
   return p;
@@ -260,15 +240,14 @@ sensors::MatN3 ReadAxes(const Node& parent, const std::string& key) {
 
 sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   sensors::FaultSpec f;
-  const std::string ch = n.Choice("channel", {"gyro", "accel"});
+  const std::string ch = n.Choice("channel");
   const bool gyro = ch == "gyro";
   f.kind = gyro ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel;
   const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
   f.sensor_index = n.Integer("sensor", Range::Closed(1, count)) - 1;
-  const std::string type =
-      n.Choice("type", {"step", "ramp", "stuck", "zero", "noise", "scale_factor"});
-  f.onset_s = n.Number("onset_s", Range::Closed(0.0, 1e6));
-  f.end_s = n.NumberOr("end_s", kInf, Range::Positive());
+  const std::string type = n.Choice("type");
+  f.onset_s = n.Number("onset_s");
+  f.end_s = n.Number("end_s");
   if (!(f.end_s > f.onset_s)) n.Child("end_s").Fail("must be > onset_s");
   const double g0 = sensors::kG0;
   // Exactly one magnitude key, in the unit its name says.
@@ -279,12 +258,12 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
     std::string all;
     for (const auto& kv : keys) all += (all.empty() ? "" : ", ") + kv.first;
     for (const auto& [k, scale] : keys) {
-      n.Declare(k, "number", "exactly one of " + all + " (" + type + " faults)");
+      n.Declare(k);
       if (!n.Has(k)) continue;
       if (!found.empty())
         n.Child(k).Fail("give only one of the magnitude keys (" + found + " already given)");
       found = k;
-      value = n.Number(k) * scale;
+      value = n.Number(k, Range::Any()) * scale;
       if (!r.Contains(value)) {
         Range shown = r;
         shown.lo /= scale;
@@ -312,8 +291,7 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
              : one_of({{"rate_mg_per_s", 1e-3 * g0}, {"rate_m_s2_per_s", 1.0}}, Range::Any());
   } else if (type == "noise") {
     f.type = sensors::FaultType::NoiseScale;
-    f.magnitude =
-        n.Number("factor", Range::Closed(0.0, 100.0));  // a scale-factor fault of up to 100x
+    f.magnitude = n.Number("factor");  // a noise scale of up to 100x
   } else if (type == "scale_factor") {
     f.type = sensors::FaultType::ScaleFactor;
     f.magnitude = one_of({{"delta", 1.0}, {"delta_ppm", 1e-6}}, Range::Open(-1.0, 1.0));
@@ -328,17 +306,17 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
 
 sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use) {
   sensors::ImuConfig c;
-  c.rate_hz = n.NumberOr("rate_hz", tick_rate_hz, Range::OpenClosed(0.0, 1e5));
+  c.rate_hz = n.NumberOr("rate_hz", tick_rate_hz);
   if (std::fabs(c.rate_hz - tick_rate_hz) > 1e-9 * tick_rate_hz) {
     n.Child("rate_hz").Fail("must equal tick_rate_hz (" + std::to_string(tick_rate_hz) +
                             "): the IMU is sampled once per simulation tick");
   }
-  if (use == ImuSectionUse::Flight) c.position_B_m = n.Vector3Or("position_m", Vec3::Zero());
+  if (use == ImuSectionUse::Flight) c.position_B_m = n.Vector3("position_m");
   if (auto m = n.OptionalChild("mounting_deg")) {
     dynamics::Euler321 e;
-    e.yaw_rad = m->Number("yaw", Range::Closed(-360.0, 360.0)) * kDegToRad;
-    e.pitch_rad = m->Number("pitch", Range::Closed(-90.0, 90.0)) * kDegToRad;
-    e.roll_rad = m->Number("roll", Range::Closed(-360.0, 360.0)) * kDegToRad;
+    e.yaw_rad = m->Number("yaw") * kDegToRad;
+    e.pitch_rad = m->Number("pitch") * kDegToRad;
+    e.roll_rad = m->Number("roll") * kDegToRad;
     m->Finish();
     c.R_BC = dynamics::RotationFromEuler321(e);  // case axes relative to body, 3-2-1
   }
@@ -354,7 +332,7 @@ sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSec
     if (!fl->IsSequence()) fl->Fail("must be a list of faults");
     for (std::size_t i = 0; i < fl->size(); ++i) c.faults.push_back(ReadFault(fl->Element(i), c));
   }
-  if (use == ImuSectionUse::Flight) *csv = n.BoolOr("csv", false);
+  if (use == ImuSectionUse::Flight) *csv = n.Bool("csv");
   const std::string err = c.Validate();
   if (!err.empty()) n.Fail(err);
   n.Finish();
@@ -373,44 +351,41 @@ double EffectiveNoiseSigma(const sensors::SensorErrorParams& p, double rate_hz) 
 flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu,
                                                 bool gyro, double tick_rate_hz) {
   flight::Scenario::FdiChannelSpec spec;
-  spec.enabled = n.BoolOr("enabled", true);
+  spec.enabled = n.Bool("enabled");
   fdi::ChannelConfig& c = spec.config;
   const bool has_pfa = n.Has("pfa"), has_thr = n.Has("threshold");
   if (has_pfa && has_thr) n.Child("threshold").Fail("give at most one of pfa and threshold");
-  c.pfa = n.NumberOr("pfa", 1e-6, Range::Open(0.0, 1.0));
+  c.pfa = n.Number("pfa");
   // A chi-square threshold of up to 1e6 (pfa 1e-15 on 6 sensors is about 90).
-  if (has_thr) c.threshold = n.Number("threshold", Range::OpenClosed(0.0, 1e6));
+  if (has_thr) c.threshold = n.Number("threshold");
   if (auto p = n.OptionalChild("persistence")) {
-    c.persistence_m = p->Integer("m", Range::Closed(1, 64));
-    c.persistence_n = p->Integer("n", Range::Closed(1, 64));
+    c.persistence_m = p->Integer("m");
+    c.persistence_n = p->Integer("n");
     if (c.persistence_m > c.persistence_n) p->Child("m").Fail("must be <= n");
     p->Finish();
   }
-  c.decide = n.ChoiceOr("decide", "compensated", {"compensated", "raw"}) == "raw"
-                 ? fdi::ChannelConfig::Decide::Raw
-                 : fdi::ChannelConfig::Decide::Compensated;
-  const std::string reg = n.ChoiceOr("regressor", "ls", {"ls", "truth", "model"});
+  c.decide = n.Choice("decide") == "raw" ? fdi::ChannelConfig::Decide::Raw
+                                         : fdi::ChannelConfig::Decide::Compensated;
+  const std::string reg = n.Choice("regressor");
   c.regressor = reg == "ls"      ? fdi::ChannelConfig::RegressorSource::Ls
                 : reg == "truth" ? fdi::ChannelConfig::RegressorSource::Truth
                                  : fdi::ChannelConfig::RegressorSource::Model;
-  c.process_noise_a = n.NumberOr("process_noise_a", 0.0, Range::NonNegative());
-  c.process_noise_b = n.NumberOr(gyro ? "process_noise_b_rad2_s2" : "process_noise_b_m2_s4", 0.0,
-                                 Range::NonNegative());
+  c.process_noise_a = n.Number("process_noise_a");
+  c.process_noise_b = n.Number(gyro ? "process_noise_b_rad2_s2" : "process_noise_b_m2_s4");
   if (auto g = n.OptionalChild("absorption_guard")) {
-    c.absorption_guard = g->BoolOr("enabled", true);
+    c.absorption_guard = g->Bool("enabled");
     const bool gp = g->Has("pfa"), gt = g->Has("threshold");
     if (gp && gt) g->Child("threshold").Fail("give at most one of pfa and threshold");
-    c.guard_pfa = g->NumberOr("pfa", 1e-3, Range::Open(0.0, 1.0));
-    if (gt) c.guard_threshold = g->Number("threshold", Range::OpenClosed(0.0, 1e6));
+    c.guard_pfa = g->Number("pfa");
+    if (gt) c.guard_threshold = g->Number("threshold");
     g->Finish();
   }
-  c.reset_on_reconfiguration =
-      n.ChoiceOr("after_isolation", "reset", {"reset", "transform"}) == "reset";
-  c.isolation_enabled = n.BoolOr("isolation", true);
+  c.reset_on_reconfiguration = n.Choice("after_isolation") == "reset";
+  c.isolation_enabled = n.Bool("isolation");
   if (n.Has("exclude")) {
     const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
     const Node ex = n.Child("exclude");
-    for (const double v : n.Numbers("exclude", 1, false, Range::Closed(1, count))) {
+    for (const double v : n.Numbers("exclude", Range::Closed(1, count))) {
       if (v != std::floor(v))
         ex.Fail("must list sensor numbers (integers 1.." + std::to_string(count) + ")");
       const int j = static_cast<int>(v) - 1;
@@ -425,8 +400,7 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::Im
               " sensors (navigation needs 3)");
     }
   }
-  c.settle_ticks = static_cast<int>(
-      std::lround(n.NumberOr("settle_s", 0.0, Range::Closed(0.0, 1e4)) * tick_rate_hz));
+  c.settle_ticks = static_cast<int>(std::lround(n.Number("settle_s") * tick_rate_hz));
   const sensors::SensorErrorParams& e = gyro ? imu.gyro : imu.accel;
   const double sigma = EffectiveNoiseSigma(e, imu.rate_hz);
   if (spec.enabled && !(sigma > 0.0)) {
@@ -454,34 +428,33 @@ namespace {
 
 dynamics::Dispersions ReadDispersions(const Node& n) {
   dynamics::Dispersions d;
-  const Range rel = Range::Open(-1.0, 10.0);
-  d.thrust_scale = n.NumberOr("thrust_scale", 0.0, rel);
-  d.isp_scale = n.NumberOr("isp_scale", 0.0, rel);
-  d.dry_mass_scale = n.NumberOr("dry_mass_scale", 0.0, rel);
-  d.cg_offset_m = n.Vector3Or("cg_offset_m", Vec3::Zero());
-  d.aero_axial_scale = n.NumberOr("aero_axial_scale", 0.0, rel);
-  d.aero_normal_scale = n.NumberOr("aero_normal_scale", 0.0, rel);
-  d.aero_moment_scale = n.NumberOr("aero_moment_scale", 0.0, rel);
+  d.thrust_scale = n.Number("thrust_scale");
+  d.isp_scale = n.Number("isp_scale");
+  d.dry_mass_scale = n.Number("dry_mass_scale");
+  d.cg_offset_m = n.Vector3("cg_offset_m");
+  d.aero_axial_scale = n.Number("aero_axial_scale");
+  d.aero_normal_scale = n.Number("aero_normal_scale");
+  d.aero_moment_scale = n.Number("aero_moment_scale");
   n.Finish();
   return d;
 }
 
 void ReadNavigation(const Node& n, flight::Scenario* s) {
-  const std::string fb = n.ChoiceOr("feedback", "navigation", {"navigation", "truth"});
+  const std::string fb = n.Choice("feedback");
   s->feedback =
       fb == "truth" ? flight::Scenario::Feedback::Truth : flight::Scenario::Feedback::Navigation;
   if (auto a = n.OptionalChild("alignment")) {
-    s->alignment.attitude_rad = a->Vector3Or("attitude_deg", Vec3::Zero()) * dynamics::kDegToRad;
-    s->alignment.position_ned_m = a->Vector3Or("position_ned_m", Vec3::Zero());
-    s->alignment.velocity_ned_m_s = a->Vector3Or("velocity_ned_m_s", Vec3::Zero());
+    s->alignment.attitude_rad = a->Vector3("attitude_deg") * dynamics::kDegToRad;
+    s->alignment.position_ned_m = a->Vector3("position_ned_m");
+    s->alignment.velocity_ned_m_s = a->Vector3("velocity_ned_m_s");
     if (s->alignment.attitude_rad.norm() > 10.0 * dynamics::kDegToRad) {
       a->Child("attitude_deg").Fail("alignment errors are small angles: at most 10 deg in all");
     }
     a->Finish();
   }
-  s->navigation.coning_correction = n.BoolOr("coning_correction", true);
-  s->navigation.sculling_correction = n.BoolOr("sculling_correction", true);
-  s->navigation_csv = n.BoolOr("csv", true);
+  s->navigation.coning_correction = n.Bool("coning_correction");
+  s->navigation.sculling_correction = n.Bool("sculling_correction");
+  s->navigation_csv = n.Bool("csv");
   n.Finish();
 }
 
@@ -567,20 +540,17 @@ YAML::Node ResolveDocument(const Node& root, const std::string& file,
 
 // output.files: exactly the files listed are written (summary.json always is).
 void ReadOutputFiles(const Node& o, flight::Scenario* s) {
-  o.Declare("files", "list of: " + Join(flight::OutputFileNames()),
-            "each at most once; summary.json is always written");
   const Node list = o.Child("files");
+  const std::vector<std::string>& kinds = o.Declaration("files").choices;
   if (!list.IsSequence())
-    list.Fail("must be a list of file kinds (" + Join(flight::OutputFileNames()) +
-              "), e.g. [trajectory, fdi]");
+    list.Fail("must be a list of file kinds (" + Join(kinds) + "), e.g. [trajectory, fdi]");
   std::set<std::string> chosen;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Node e = list.Element(i);
     const std::string name = e.IsScalar() ? e.raw().Scalar() : "";
     bool known = false;
-    for (const auto& k : flight::OutputFileNames()) known = known || k == name;
-    if (!known)
-      e.Fail("must be one of: " + Join(flight::OutputFileNames()) + ", found '" + name + "'");
+    for (const auto& k : kinds) known = known || k == name;
+    if (!known) e.Fail("must be one of: " + Join(kinds) + ", found '" + name + "'");
     if (!chosen.insert(name).second) e.Fail("'" + name + "' is listed twice");
   }
   s->output.trajectory = chosen.count("trajectory") > 0;
@@ -612,19 +582,18 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
   }
   s.name = root.String("name");
   if (const std::string rule = NameRule(s.name); !rule.empty()) root.Child("name").Fail(rule);
-  s.description = root.StringOr("description", "");
-  s.seed = static_cast<std::uint64_t>(root.IntegerOr("seed", 1, Range::Closed(0, 2e9)));
-  s.duration_s = root.Number("duration_s", Range::Open(0.0, 1e6));
-  s.tick_rate_hz = root.NumberOr("tick_rate_hz", 100.0, Range::Closed(1.0, 10000.0));
+  s.description = root.String("description");
+  s.seed = static_cast<std::uint64_t>(root.Integer("seed"));
+  s.duration_s = root.Number("duration_s");
+  s.tick_rate_hz = root.Number("tick_rate_hz");
   const std::optional<Node> output_node = root.OptionalChild("output");
   if (const Node* o = output_node ? &*output_node : nullptr) {
-    s.output.trajectory_rate_hz =
-        o->NumberOr("trajectory_rate_hz", 10.0, Range::OpenClosed(0.0, 1e5));
+    s.output.trajectory_rate_hz = o->Number("trajectory_rate_hz");
     if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
       o->Child("trajectory_rate_hz")
           .Fail("must divide tick_rate_hz (" + std::to_string(s.tick_rate_hz) + ") evenly");
     }
-    s.output.kml = o->BoolOr("kml", true);
+    s.output.kml = o->Bool("kml");
     if (o->Has("orbit_elements_after")) {
       const Node e = o->Child("orbit_elements_after");
       const std::string v = o->String("orbit_elements_after");
@@ -683,17 +652,17 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
   if (auto m = root.OptionalChild("onboard_model")) {
     if (!s.imu)
       m->Fail("the onboard model needs an imu section (it is anchored to the navigation)");
-    s.onboard_model.time_constant_s = m->NumberOr("time_constant_s", 2.0, Range::Closed(0.02, 1e6));
+    s.onboard_model.time_constant_s = m->Number("time_constant_s");
     m->Finish();
   }
   if (auto f = root.OptionalChild("fdi")) {
     if (!s.imu) f->Fail("the fdi section needs an imu section");
-    const bool fdi_on = f->BoolOr("enabled", true);
+    const bool fdi_on = f->Bool("enabled");
     if (auto g = f->OptionalChild("gyro"))
       s.fdi_gyro = ReadFdiChannel(*g, *s.imu, true, s.tick_rate_hz);
     if (auto a = f->OptionalChild("accel"))
       s.fdi_accel = ReadFdiChannel(*a, *s.imu, false, s.tick_rate_hz);
-    s.fdi_csv = f->BoolOr("csv", true);
+    s.fdi_csv = f->Bool("csv");
     if (!fdi_on) s.fdi_gyro.enabled = s.fdi_accel.enabled = false;
     f->Finish();
   }
@@ -713,7 +682,7 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
 
 sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu,
                              const std::string& file) {
-  const Node n = Node::Parse(yaml_map, file);
+  const Node n = Node::Parse(yaml_map, file, Document::Scenario, "imu.faults[]");
   return ReadFault(n, imu);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dynamics/mass_properties.h"
+#include "scenarios/schema.h"
 #include "scenarios/vehicle_loader.h"
 
 namespace rocketsim::scenarios {
@@ -24,10 +25,10 @@ std::string Num(double v) {
 }
 
 // A column of the table, as long as the breakpoints; absent optional columns are zeros.
-std::vector<double> Column(const Node& t, const std::string& key, std::size_t n, bool required,
-                           Range r = Range::Any()) {
-  if (!required && !t.Has(key)) return std::vector<double>(n, 0.0);
-  std::vector<double> c = t.Numbers(key, 1, false, r);
+std::vector<double> Column(const Node& t, const std::string& key, std::size_t n) {
+  if (t.Declaration(key).presence != Presence::Required && !t.Has(key))
+    return std::vector<double>(n, 0.0);
+  std::vector<double> c = t.Numbers(key);
   if (c.size() != n) {
     t.Child(key).Fail("must have as many entries as breakpoints (" + std::to_string(n) +
                       "), found " + std::to_string(c.size()));
@@ -56,15 +57,14 @@ double EnginePropellantUse(const dynamics::EngineParams& e, double burn_time_s) 
 
 dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
                                   double* propellant_mass_kg) {
-  const std::string variable = t.Choice(
-      "variable", {"propellant_fraction", "consumed_propellant_kg", "time_since_ignition_s"});
+  const std::string variable = t.Choice("variable");
   const bool fraction = variable == "propellant_fraction";
   const bool by_time = variable == "time_since_ignition_s";
   if (by_time && engine == nullptr)
     t.Child("variable").Fail("time_since_ignition_s needs an engine on this stage");
   const Node bp_node = t.Child("breakpoints");
   const std::vector<double> bp =
-      t.Numbers("breakpoints", 2, true, fraction ? Range::Closed(0.0, 1.0) : Range::NonNegative());
+      t.Numbers("breakpoints", fraction ? Range::Closed(0.0, 1.0) : Range::NonNegative());
   const std::size_t n = bp.size();
   if (fraction && (bp.front() != 0.0 || bp.back() != 1.0)) {
     bp_node.Fail("propellant fraction breakpoints must span [0, 1] (0 = empty, 1 = full), found [" +
@@ -74,18 +74,17 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
     bp_node.Element(0).Fail("must start at 0 (the full stage at ignition), found " +
                             Num(bp.front()));
   }
-  const std::vector<double> mass =
-      Column(t, "mass_kg", n, true, Range::OpenClosed(0.0, 1e7));  // as stage masses
-  const std::vector<double> cx = Column(t, "cg_x_m", n, true);
-  const std::vector<double> cy = Column(t, "cg_y_m", n, false);
-  const std::vector<double> cz = Column(t, "cg_z_m", n, false);
-  const std::vector<double> ixx = Column(t, "Ixx_kg_m2", n, true, Range::Closed(0.0, 1e12));
-  const std::vector<double> iyy = Column(t, "Iyy_kg_m2", n, true, Range::Closed(0.0, 1e12));
-  const std::vector<double> izz = Column(t, "Izz_kg_m2", n, true, Range::Closed(0.0, 1e12));
-  const std::vector<double> ixy = Column(t, "Ixy_kg_m2", n, false);
-  const std::vector<double> ixz = Column(t, "Ixz_kg_m2", n, false);
-  const std::vector<double> iyz = Column(t, "Iyz_kg_m2", n, false);
-  const bool about_reference = t.Choice("inertia_about", {"cg", "reference"}) == "reference";
+  const std::vector<double> mass = Column(t, "mass_kg", n);
+  const std::vector<double> cx = Column(t, "cg_x_m", n);
+  const std::vector<double> cy = Column(t, "cg_y_m", n);
+  const std::vector<double> cz = Column(t, "cg_z_m", n);
+  const std::vector<double> ixx = Column(t, "Ixx_kg_m2", n);
+  const std::vector<double> iyy = Column(t, "Iyy_kg_m2", n);
+  const std::vector<double> izz = Column(t, "Izz_kg_m2", n);
+  const std::vector<double> ixy = Column(t, "Ixy_kg_m2", n);
+  const std::vector<double> ixz = Column(t, "Ixz_kg_m2", n);
+  const std::vector<double> iyz = Column(t, "Iyz_kg_m2", n);
+  const bool about_reference = t.Choice("inertia_about") == "reference";
   t.Finish();
 
   // Row order from full to empty (a fraction table runs from empty to full).

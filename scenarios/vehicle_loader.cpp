@@ -23,10 +23,8 @@ using dynamics::Vec3;
 Mat3 ReadInertia(const Node& parent, const std::string& key, bool allow_zero) {
   const Node n = parent.Child(key);
   // Up to 1e12 kg m^2 (a Saturn V at lift-off: about 1e10).
-  const double xx = n.Number("xx", Range::Closed(0.0, 1e12));
-  const double yy = n.Number("yy", Range::Closed(0.0, 1e12));
-  const double zz = n.Number("zz", Range::Closed(0.0, 1e12));
-  const double xy = n.NumberOr("xy", 0.0), xz = n.NumberOr("xz", 0.0), yz = n.NumberOr("yz", 0.0);
+  const double xx = n.Number("xx"), yy = n.Number("yy"), zz = n.Number("zz");
+  const double xy = n.Number("xy"), xz = n.Number("xz"), yz = n.Number("yz");
   n.Finish();
   Mat3 J;
   // Products of inertia in the positive-integral convention (Ixy = integral of x y dm).
@@ -57,12 +55,12 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   if (has_const) {
     e.mode = dynamics::EngineParams::ThrustMode::Vacuum;
     // Up to 1 GN (ten times the largest first stage flown).
-    e.thrust_vac_N = n.Number("thrust_vac_N", Range::OpenClosed(0.0, 1e9));
+    e.thrust_vac_N = n.Number("thrust_vac_N");
   } else {
     const Node t = n.Child("thrust_table");
     e.mode = dynamics::EngineParams::ThrustMode::Table;
-    const auto time = t.Numbers("time_s", 2, true, Range::Closed(0.0, 1e5));
-    const auto thrust = t.Numbers("thrust_vac_N", 2, false, Range::Closed(0.0, 1e9));
+    const auto time = t.Numbers("time_s");
+    const auto thrust = t.Numbers("thrust_vac_N");
     if (thrust.size() != time.size()) {
       t.Child("thrust_vac_N")
           .Fail("must have as many entries as time_s (" + std::to_string(time.size()) + ")");
@@ -73,24 +71,20 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   const bool has_isp = n.Has("isp_vac_s"), has_mdot = n.Has("mass_flow_kg_s");
   if (has_isp == has_mdot) n.Fail("give exactly one of isp_vac_s and mass_flow_kg_s");
   // Specific impulse up to 10,000 s (electric propulsion; chemical engines stay below 470 s).
-  if (has_isp) e.isp_vac_s = n.Number("isp_vac_s", Range::OpenClosed(0.0, 1e4));
-  if (has_mdot)
-    e.mass_flow_kg_s =
-        n.Number("mass_flow_kg_s", Range::OpenClosed(0.0, 1e5));  // 8x a Saturn V first stage
-  e.nozzle_exit_area_m2 = n.NumberOr("nozzle_exit_area_m2", 0.0, Range::Closed(0.0, 100.0));
+  if (has_isp) e.isp_vac_s = n.Number("isp_vac_s");
+  if (has_mdot) e.mass_flow_kg_s = n.Number("mass_flow_kg_s");  // up to 8x a Saturn V first stage
+  e.nozzle_exit_area_m2 = n.Number("nozzle_exit_area_m2");
   e.gimbal_point_m = n.Vector3("gimbal_point_m");
   if (n.Has("nozzle_exit_m")) e.nozzle_exit_m = n.Vector3("nozzle_exit_m");
   // Thrust decay after a commanded cut-off (guidance.orbit's engine cut-off); 0: at once.
-  e.tail_off_s = n.NumberOr("tail_off_s", 0.0, Range::Closed(0.0, 60.0));
+  e.tail_off_s = n.Number("tail_off_s");
   const Node ign = n.Child("ignition");
   const bool at = ign.Has("time_s"), after = ign.Has("after_separation_s");
   if (at == after) ign.Fail("give exactly one of time_s and after_separation_s");
-  if (at)
-    stage->ignition_time_s =
-        ign.Number("time_s", Range::Closed(0.0, 1e6));  // a flight lasts at most 1e6 s
+  if (at) stage->ignition_time_s = ign.Number("time_s");  // a flight lasts at most 1e6 s
   if (after) {
     stage->ignition_after_separation = true;
-    stage->ignition_time_s = ign.Number("after_separation_s", Range::Closed(0.0, 1e6));
+    stage->ignition_time_s = ign.Number("after_separation_s");
   }
   ign.Finish();
   n.Finish();
@@ -105,7 +99,7 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
   const bool has_count = n.Has("count"), has_list = n.Has("roll_positions_deg");
   if (has_count == has_list) n.Fail("give exactly one of count and roll_positions_deg");
   if (has_count) {
-    const double c = n.Number("count", Range::Closed(2.0, 6.0));
+    const double c = n.Number("count");
     if (c != std::floor(c)) n.Child("count").Fail("must be a whole number of boosters (2 to 6)");
     const int k = static_cast<int>(c);
     for (int i = 0; i < k; ++i) g.roll_positions_rad.push_back(2.0 * dynamics::kPi * i / k);
@@ -121,7 +115,7 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
       g.roll_positions_rad.push_back(deg[i] * kDegToRad);
     }
   }
-  g.cant_rad = n.NumberOr("cant_deg", 0.0, Range::Closed(-30.0, 30.0)) * kDegToRad;
+  g.cant_rad = n.Number("cant_deg") * kDegToRad;
   n.Finish();
   return g;
 }
@@ -137,13 +131,13 @@ void CheckPosition(const Node& n, const std::string& key, const Eigen::Vector3d&
 void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
   const Node dry = n.Child("dry");
   // Masses up to 1e7 kg (three times a Saturn V).
-  s->dry.mass_kg = dry.Number("mass_kg", Range::OpenClosed(0.0, 1e7));
+  s->dry.mass_kg = dry.Number("mass_kg");
   s->dry.cg_m = dry.Vector3("cg_m");
   CheckPosition(dry, "cg_m", s->dry.cg_m);
   s->dry.inertia_kg_m2 = ReadInertia(dry, "inertia_kg_m2", false);
   dry.Finish();
   if (auto p = n.OptionalChild("propellant")) {
-    s->propellant_mass_kg = p->Number("mass_kg", Range::Closed(0.0, 1e7));
+    s->propellant_mass_kg = p->Number("mass_kg");
     s->propellant_cg_full_m = p->Vector3("cg_full_m");
     CheckPosition(*p, "cg_full_m", s->propellant_cg_full_m);
     s->propellant_cg_empty_m = p->Vector3Or("cg_empty_m", s->propellant_cg_full_m);
@@ -185,10 +179,10 @@ dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
     if (at == after) sep->Fail("give exactly one of time_s and after_burnout_s");
     if (at) {
       s.separation = dynamics::StageParams::Separation::AtTime;
-      s.separation_time_s = sep->Number("time_s", Range::Closed(0.0, 1e6));
+      s.separation_time_s = sep->Number("time_s");
     } else {
       s.separation = dynamics::StageParams::Separation::AtBurnout;
-      s.separation_time_s = sep->Number("after_burnout_s", Range::Closed(0.0, 1e6));
+      s.separation_time_s = sep->Number("after_burnout_s");
       if (!s.engine) sep->Fail("after_burnout_s needs an engine on this stage");
     }
     sep->Finish();
@@ -327,9 +321,9 @@ void CheckThrustToWeight(const Node& stages, const dynamics::VehicleParams& v) {
 
 dynamics::VehicleParams ReadVehicle(const Node& n) {
   dynamics::VehicleParams v;
-  v.name = n.StringOr("name", "vehicle");
-  v.imu_position_m = n.Vector3Or("imu_position_m", Vec3::Zero());
-  if (n.ChoiceOr("variable_mass_terms", "rigid", {"full", "rigid"}) == "full") {
+  v.name = n.String("name");
+  v.imu_position_m = n.Vector3("imu_position_m");
+  if (n.Choice("variable_mass_terms") == "full") {
     v.variable_mass_terms = dynamics::VehicleParams::RotationalTerms::Full;
   }
   const Node stages = n.Child("stages");
@@ -363,14 +357,12 @@ dynamics::VehicleParams ReadVehicle(const Node& n) {
   CheckStagingSequence(stages, v);
   CheckThrustToWeight(stages, v);
   if (auto t = n.OptionalChild("tvc")) {
-    v.tvc.max_gimbal_rad = t->NumberOr("max_gimbal_deg", 5.0, Range::Closed(0.0, 30.0)) * kDegToRad;
-    v.tvc.max_gimbal_rate_rad_s =
-        t->NumberOr("max_gimbal_rate_deg_s", 20.0, Range::OpenClosed(0.0, 1000.0)) *
-        kDegToRad;  // TVC actuators: 5-60 deg/s
-    v.tvc.time_constant_s = t->NumberOr("time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
-    v.tvc.max_roll_torque_Nm = t->NumberOr("max_roll_torque_Nm", 0.0, Range::Closed(0.0, 1e8));
-    v.tvc.roll_time_constant_s =
-        t->NumberOr("roll_time_constant_s", 0.05, Range::OpenClosed(0.0, 100.0));
+    v.tvc.max_gimbal_rad = t->Number("max_gimbal_deg") * kDegToRad;
+    // TVC actuators: 5-60 deg/s.
+    v.tvc.max_gimbal_rate_rad_s = t->Number("max_gimbal_rate_deg_s") * kDegToRad;
+    v.tvc.time_constant_s = t->Number("time_constant_s");
+    v.tvc.max_roll_torque_Nm = t->Number("max_roll_torque_Nm");
+    v.tvc.roll_time_constant_s = t->Number("roll_time_constant_s");
     t->Finish();
   }
   n.Finish();

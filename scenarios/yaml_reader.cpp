@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include "scenarios/schema.h"
+
 namespace rocketsim::scenarios {
 
 namespace {
@@ -118,7 +120,8 @@ void RejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std
 }
 }  // namespace
 
-Node Node::Parse(const std::string& text, const std::string& file) {
+Node Node::Parse(const std::string& text, const std::string& file, Document doc,
+                 const std::string& schema_path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -129,13 +132,19 @@ Node Node::Parse(const std::string& text, const std::string& file) {
   if (!root.IsMap()) throw InputError(file, 1, "", "the document must be a map of keys");
   CheckExpandedSize(root, file, "");
   RejectDuplicateKeys(root, file, "");
-  return Node(root, file, "");
+  return Node(root, file, "", &DocumentSchema(doc), schema_path);
 }
 
-Node::Node(YAML::Node node, std::string file, std::string path)
+Node::Node(YAML::Node node, std::string file, std::string path, Document doc)
+    : Node(std::move(node), std::move(file), path, &DocumentSchema(doc), SchemaPathOf(path)) {}
+
+Node::Node(YAML::Node node, std::string file, std::string path, const Schema* schema,
+           std::string schema_path)
     : node_(std::move(node)),
       file_(std::move(file)),
       path_(std::move(path)),
+      schema_(schema),
+      schema_path_(std::move(schema_path)),
       used_(std::make_shared<Used>()) {}
 
 int Node::line() const {
@@ -153,45 +162,6 @@ std::string Node::KeyPath(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-namespace {
-thread_local KeyRecorder* g_recorder = nullptr;
-
-std::string PathPattern(const std::string& path) {
-  std::string out;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    if (path[i] == '[') {
-      const auto close = path.find(']', i);
-      out += "[i]";
-      i = close;
-    } else {
-      out += path[i];
-    }
-  }
-  return out;
-}
-}  // namespace
-
-KeyRecorder::KeyRecorder() : previous_(g_recorder) { g_recorder = this; }
-KeyRecorder::~KeyRecorder() { g_recorder = previous_; }
-
-void KeyRecorder::Add(KeyRecord r) {
-  for (auto& e : records_) {
-    if (e.path != r.path) continue;
-    // Read in several places: optional if optional anywhere; the more specific type wins.
-    e.optional = e.optional || r.optional;
-    if ((e.type == "section" || e.type == "list") && r.type != "section" && r.type != "list")
-      e.type = r.type;
-    if (e.fallback.empty()) {
-      e.fallback = r.fallback;
-    } else if (!r.fallback.empty() && r.fallback != e.fallback) {
-      e.fallback = KeyRecord::kVaries;
-    }
-    if (e.rule.empty()) e.rule = r.rule;
-    return;
-  }
-  records_.push_back(std::move(r));
-}
-
 std::size_t EditDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -206,17 +176,34 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-void Node::Record(const std::string& key, const std::string& type, const std::string& fallback,
-                  const std::string& rule, bool optional) const {
-  if (g_recorder == nullptr) return;
-  g_recorder->Add(
-      {PathPattern(KeyPath(key)), type, fallback, rule, optional || used_->probed.count(key) > 0});
+const KeyDecl& Node::Declaration(const std::string& key) const {
+  const std::string p = schema_path_.empty() ? key : schema_path_ + "." + key;
+  const KeyDecl* d = schema_->Find(p);
+  if (d == nullptr) {
+    throw std::logic_error("key '" + p +
+                           "' is read but not declared (declare it in scenarios/schema_*.cpp)");
+  }
+  return *d;
 }
 
-void Node::Declare(const std::string& key, const std::string& type, const std::string& rule) const {
-  used_->valid.insert(key);
-  used_->probed.insert(key);
-  if (g_recorder) Record(key, type, "", rule, true);
+const KeyDecl& Node::Expect(const std::string& key, std::initializer_list<int> types) const {
+  const KeyDecl& d = Declaration(key);
+  for (const int t : types) {
+    if (static_cast<int>(d.type) == t) return d;
+  }
+  throw std::logic_error("key '" + d.path + "' is declared as " + TypeText(d) +
+                         " but read as another type");
+}
+
+// An explicit range is for a key whose declaration says the loader checks it itself; any
+// other must be the declared one (so that the reference and the schema say what is checked).
+const KeyDecl& Node::CheckRange(const std::string& key, const KeyDecl& d, const Range& r) const {
+  if (d.range_text.empty() && !(r == d.range)) {
+    throw std::logic_error("key '" + d.path + "' is read with the range '" + r.Describe() +
+                           "' but declared with '" + d.range.Describe() + "'");
+  }
+  (void)key;
+  return d;
 }
 
 bool Node::Present(const std::string& key) const {
@@ -228,8 +215,13 @@ bool Node::Present(const std::string& key) const {
 }
 
 bool Node::Has(const std::string& key) const {
-  used_->probed.insert(key);
+  Declaration(key);
   return Present(key);
+}
+
+void Node::Declare(const std::string& key) const {
+  Declaration(key);
+  used_->valid.insert(key);
 }
 
 Node Node::RequireChild(const std::string& key) const {
@@ -238,23 +230,14 @@ Node Node::RequireChild(const std::string& key) const {
         file_, line(), KeyPath(key),
         "required key is missing" + (path_.empty() ? std::string() : " (in '" + path_ + "')"));
   }
-  return Node(node_[key], file_, KeyPath(key));
+  return Node(node_[key], file_, KeyPath(key), schema_, Declaration(key).path);
 }
 
-Node Node::Child(const std::string& key) const {
-  Node c = RequireChild(key);
-  if (g_recorder) Record(key, c.node_.IsSequence() ? "list" : "section", "", "", false);
-  return c;
-}
+Node Node::Child(const std::string& key) const { return RequireChild(key); }
 
 std::optional<Node> Node::OptionalChild(const std::string& key) const {
-  if (!Has(key)) {
-    if (g_recorder) Record(key, "section", "", "", true);
-    return std::nullopt;
-  }
-  Node c(node_[key], file_, KeyPath(key));
-  if (g_recorder) Record(key, c.node_.IsSequence() ? "list" : "section", "", "", true);
-  return c;
+  if (!Has(key)) return std::nullopt;
+  return RequireChild(key);
 }
 
 double Node::AsNumber(Range r) const {
@@ -270,32 +253,51 @@ double Node::AsNumber(Range r) const {
   return v;
 }
 
-double Node::Number(const std::string& key, Range r) const {
-  if (g_recorder) Record(key, "number", "", r.Describe(), false);
+namespace {
+bool HasDefault(const KeyDecl& d) { return d.presence == Presence::Default; }
+}  // namespace
+
+double Node::ReadNumber(const std::string& key, const KeyDecl& d, const Range& r) const {
+  if (!Present(key) && HasDefault(d)) return d.default_number;
   return RequireChild(key).AsNumber(r);
 }
 
-double Node::NumberOr(const std::string& key, double fallback, Range r) const {
-  if (g_recorder) Record(key, "number", Format(fallback), r.Describe(), true);
-  return Present(key) ? RequireChild(key).AsNumber(r) : fallback;
+double Node::Number(const std::string& key) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Number), int(KeyType::Integer)});
+  return ReadNumber(key, d, d.range);
 }
 
-int Node::Integer(const std::string& key, Range r) const {
-  if (g_recorder) Record(key, "integer", "", r.Describe(), false);
+double Node::Number(const std::string& key, Range r) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Number), int(KeyType::Integer)});
+  return ReadNumber(key, CheckRange(key, d, r), r);
+}
+
+double Node::NumberOr(const std::string& key, double fallback) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Number)});
+  return Present(key) ? RequireChild(key).AsNumber(d.range) : fallback;
+}
+
+int Node::ReadInteger(const std::string& key, const KeyDecl& d, const Range& r) const {
+  if (!Present(key) && HasDefault(d)) return static_cast<int>(d.default_number);
   const Node c = RequireChild(key);
   const double v = c.AsNumber(r);
   if (v != std::floor(v) || std::fabs(v) > 2e9) c.Fail("must be an integer, found " + Format(v));
   return static_cast<int>(v);
 }
 
-int Node::IntegerOr(const std::string& key, int fallback, Range r) const {
-  if (g_recorder) Record(key, "integer", std::to_string(fallback), r.Describe(), true);
-  used_->probed.insert(key);
-  return Present(key) ? Integer(key, r) : fallback;
+int Node::Integer(const std::string& key) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Integer)});
+  return ReadInteger(key, d, d.range);
+}
+
+int Node::Integer(const std::string& key, Range r) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Integer)});
+  return ReadInteger(key, CheckRange(key, d, r), r);
 }
 
 bool Node::Bool(const std::string& key) const {
-  if (g_recorder) Record(key, "boolean", "", "", false);
+  const KeyDecl& d = Expect(key, {int(KeyType::Boolean)});
+  if (!Present(key) && HasDefault(d)) return d.default_text == "true";
   const Node c = RequireChild(key);
   if (c.node_.IsScalar()) {
     const std::string& s = c.node_.Scalar();
@@ -306,9 +308,10 @@ bool Node::Bool(const std::string& key) const {
 }
 
 bool Node::BoolOr(const std::string& key, bool fallback) const {
-  if (g_recorder) Record(key, "boolean", fallback ? "true" : "false", "", true);
-  used_->probed.insert(key);
-  return Present(key) ? Bool(key) : fallback;
+  const KeyDecl& d = Expect(key, {int(KeyType::Boolean)});
+  if (!HasDefault(d) || d.default_text != (fallback ? "true" : "false"))
+    throw std::logic_error("key '" + d.path + "' is read with a default it is not declared with");
+  return Bool(key);
 }
 
 bool IsValidUtf8(const std::string& s) {
@@ -354,8 +357,16 @@ std::string Node::AsString() const {
 }
 
 std::string Node::String(const std::string& key) const {
-  if (g_recorder) Record(key, "string", "", "", false);
+  const KeyDecl& d = Expect(key, {int(KeyType::String)});
+  if (!Present(key) && HasDefault(d)) return d.default_text;
   return RequireChild(key).AsString();
+}
+
+std::string Node::StringOr(const std::string& key, const std::string& fallback) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::String)});
+  if (HasDefault(d) && d.default_text != fallback)
+    throw std::logic_error("key '" + d.path + "' is read with a default it is not declared with");
+  return Present(key) ? RequireChild(key).AsString() : fallback;
 }
 
 std::string NameRule(const std::string& name) {
@@ -370,27 +381,24 @@ std::string NameRule(const std::string& name) {
   return "";
 }
 
-std::string Node::StringOr(const std::string& key, const std::string& fallback) const {
-  if (g_recorder) Record(key, "string", fallback.empty() ? "\"\"" : fallback, "", true);
-  used_->probed.insert(key);
-  return Present(key) ? String(key) : fallback;
-}
-
-std::string Node::Choice(const std::string& key, const std::vector<std::string>& allowed) const {
-  if (g_recorder) Record(key, "one of: " + Join(allowed), "", "", false);
+std::string Node::Choice(const std::string& key) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Choice)});
+  if (!Present(key) && HasDefault(d)) return d.default_text;
   const std::string s = RequireChild(key).AsString();
-  for (const auto& a : allowed) {
+  for (const auto& a : d.choices) {
     if (s == a) return s;
   }
-  Node(node_[key], file_, KeyPath(key))
-      .Fail("must be one of: " + Join(allowed) + ", found '" + s + "'");
+  Node(node_[key], file_, KeyPath(key), schema_, d.path)
+      .Fail("must be one of: " + Join(d.choices) + ", found '" + s + "'");
 }
 
 std::string Node::ChoiceOr(const std::string& key, const std::string& fallback,
                            const std::vector<std::string>& allowed) const {
-  if (g_recorder) Record(key, "one of: " + Join(allowed), fallback, "", true);
-  used_->probed.insert(key);
-  return Present(key) ? Choice(key, allowed) : fallback;
+  const KeyDecl& d = Expect(key, {int(KeyType::Choice)});
+  if (!HasDefault(d) || d.default_text != fallback || d.choices != allowed)
+    throw std::logic_error("key '" + d.path + "' is read with a default or choices it is not " +
+                           "declared with");
+  return Choice(key);
 }
 
 std::vector<double> Node::AsNumbers(std::size_t min_size, bool increasing, Range r) const {
@@ -412,43 +420,41 @@ std::vector<double> Node::AsNumbers(std::size_t min_size, bool increasing, Range
   return out;
 }
 
-std::vector<double> Node::Numbers(const std::string& key, std::size_t min_size, bool increasing,
-                                  Range r) const {
-  if (g_recorder) {
-    Record(key, std::string("list of numbers") + (increasing ? ", strictly increasing" : ""), "",
-           r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), false);
-  }
-  return RequireChild(key).AsNumbers(min_size, increasing, r);
+std::vector<double> Node::ReadNumbers(const std::string& key, const KeyDecl& d,
+                                      const Range& r) const {
+  return RequireChild(key).AsNumbers(d.min_items, d.increasing, r);
 }
 
-Eigen::Vector3d Node::Vector3(const std::string& key, Range r) const {
-  if (g_recorder) {
-    Record(key, "list of 3 numbers", "",
-           r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), false);
-  }
+std::vector<double> Node::Numbers(const std::string& key) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Numbers)});
+  return ReadNumbers(key, d, d.range);
+}
+
+std::vector<double> Node::Numbers(const std::string& key, Range r) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Numbers)});
+  return ReadNumbers(key, CheckRange(key, d, r), r);
+}
+
+Eigen::Vector3d Node::Vector3(const std::string& key) const {
+  const KeyDecl& d = Expect(key, {int(KeyType::Vector3)});
+  if (!Present(key) && HasDefault(d))
+    return {d.default_vector[0], d.default_vector[1], d.default_vector[2]};
   const Node c = RequireChild(key);
   if (!c.node_.IsSequence() || c.node_.size() != 3) {
     c.Fail("must be a list of 3 numbers, found " + ScalarText(c.node_));
   }
-  const std::vector<double> v = c.AsNumbers(3, false, r);
+  const std::vector<double> v = c.AsNumbers(3, false, d.range);
   return {v[0], v[1], v[2]};
 }
 
-Eigen::Vector3d Node::Vector3Or(const std::string& key, const Eigen::Vector3d& fallback,
-                                Range r) const {
-  if (g_recorder) {
-    Record(key, "list of 3 numbers",
-           "[" + Format(fallback.x()) + ", " + Format(fallback.y()) + ", " + Format(fallback.z()) +
-               "]",
-           r.Describe() == "must be a finite number" ? "" : "each " + r.Describe(), true);
-  }
-  used_->probed.insert(key);
-  return Present(key) ? Vector3(key, r) : fallback;
+Eigen::Vector3d Node::Vector3Or(const std::string& key, const Eigen::Vector3d& fallback) const {
+  Expect(key, {int(KeyType::Vector3)});
+  return Present(key) ? Vector3(key) : fallback;
 }
 
 Node Node::Element(std::size_t i) const {
   if (!node_.IsSequence()) Fail("must be a list, found " + ScalarText(node_));
-  return Node(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  return Node(node_[i], file_, path_ + "[" + std::to_string(i) + "]", schema_, schema_path_ + "[]");
 }
 
 void Node::Finish() const {

@@ -1,8 +1,8 @@
 // Strict, line-aware reading of YAML scenario files into plain values.
 //
-// Every read names its key; a missing required key, a value of the wrong type, a value out of
-// range, a non-finite number, non-increasing breakpoints, or a key that nobody read (an
-// unknown key: call Finish() on every map once it has been read) raises InputError whose
+// Every read names its key (declared in schema.h); a missing required key, a value of the wrong
+// type, a value out of range, a non-finite number, non-increasing breakpoints, or a key that nobody
+// read (an unknown key: call Finish() on every map once it has been read) raises InputError whose
 // message names the file, the line, the full key path and the rule broken. Nothing below
 // scenarios/ sees YAML: the loader turns these values into the modules' parameter structs.
 #pragma once
@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -54,14 +55,29 @@ struct Range {
   static Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
   bool Contains(double v) const;
   std::string Describe() const;
+  bool operator==(const Range&) const = default;
 };
 
+// The kinds of input file whose keys are declared (schema.h): a node reads its keys through
+// the declarations of its document.
+enum class Document { Scenario, Campaign, Replay };
+
+class Schema;
+struct KeyDecl;
+
+// A map, list or value of a document. Its keys are read through their declarations
+// (schema.h): the accessors take a key's range, default and choices from the declaration of
+// its path, and reading a key that is not declared throws std::logic_error naming the path (a
+// loader bug, not an input error).
 class Node {
  public:
   // Parses a whole document. `file` is used in messages. Throws InputError on a syntax error.
-  static Node Parse(const std::string& text, const std::string& file);
+  // `schema_path` is the declared path of the document's root ("" for a whole file;
+  // "imu.faults[]" for one fault given on its own).
+  static Node Parse(const std::string& text, const std::string& file,
+                    Document doc = Document::Scenario, const std::string& schema_path = "");
 
-  Node(YAML::Node node, std::string file, std::string path);
+  Node(YAML::Node node, std::string file, std::string path, Document doc = Document::Scenario);
 
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
@@ -74,31 +90,42 @@ class Node {
 
   [[noreturn]] void Fail(const std::string& rule) const;
 
-  // Map access (this node must be a map).
+  // The declaration of a key of this map (std::logic_error when there is none).
+  const KeyDecl& Declaration(const std::string& key) const;
+
+  // Map access (this node must be a map). A key that is absent takes its declared default;
+  // one without a default is a missing required key (InputError).
   bool Has(const std::string& key) const;
   Node Child(const std::string& key) const;  // required
   std::optional<Node> OptionalChild(const std::string& key) const;
-  double Number(const std::string& key, Range r = Range::Any()) const;
-  double NumberOr(const std::string& key, double fallback, Range r = Range::Any()) const;
-  int Integer(const std::string& key, Range r = Range::Any()) const;
-  int IntegerOr(const std::string& key, int fallback, Range r = Range::Any()) const;
+  double Number(const std::string& key) const;
+  int Integer(const std::string& key) const;
   bool Bool(const std::string& key) const;
-  bool BoolOr(const std::string& key, bool fallback) const;
   // Scalar text; must be valid UTF-8 (it reaches JSON and KML outputs).
   std::string String(const std::string& key) const;
+  std::string Choice(const std::string& key) const;
+  Eigen::Vector3d Vector3(const std::string& key) const;
+  std::vector<double> Numbers(const std::string& key) const;
+
+  // Where the rule depends on other values (a sensor number up to the layout's count), or the
+  // loader checks it itself (in SI, across alternative units): the caller's range, for a key
+  // whose declaration says so (or whose declared range it equals).
+  double Number(const std::string& key, Range r) const;
+  int Integer(const std::string& key, Range r) const;
+  std::vector<double> Numbers(const std::string& key, Range r) const;
+  // Defaults derived from other values (declared Derived), or equal to the declared default.
+  double NumberOr(const std::string& key, double fallback) const;
   std::string StringOr(const std::string& key, const std::string& fallback) const;
-  std::string Choice(const std::string& key, const std::vector<std::string>& allowed) const;
+  Eigen::Vector3d Vector3Or(const std::string& key, const Eigen::Vector3d& fallback) const;
+  // As Bool and Choice, with the default and choices given again (they must match the
+  // declaration).
+  bool BoolOr(const std::string& key, bool fallback) const;
   std::string ChoiceOr(const std::string& key, const std::string& fallback,
                        const std::vector<std::string>& allowed) const;
-  Eigen::Vector3d Vector3(const std::string& key, Range r = Range::Any()) const;
-  Eigen::Vector3d Vector3Or(const std::string& key, const Eigen::Vector3d& fallback,
-                            Range r = Range::Any()) const;
-  // A list of numbers; min_size >= 1; `increasing` requires strictly increasing values.
-  std::vector<double> Numbers(const std::string& key, std::size_t min_size = 1,
-                              bool increasing = false, Range r = Range::Any()) const;
-  // For keys read in a way of the caller's own (one of several alternatives, say): records
-  // an optional key for the key reference (KeyRecorder) and accepts it in this map.
-  void Declare(const std::string& key, const std::string& type, const std::string& rule) const;
+
+  // For keys read in a way of the caller's own (one of several alternatives, say): checks the
+  // declaration and accepts the key in this map.
+  void Declare(const std::string& key) const;
   // Every key of this map must have been read; otherwise: unknown key (with the list of
   // keys this map accepts).
   void Finish() const;
@@ -112,47 +139,27 @@ class Node {
 
  private:
   struct Used {
-    std::set<std::string> keys;    // present and read
-    std::set<std::string> valid;   // asked for (present or not): the keys this map accepts
-    std::set<std::string> probed;  // asked for through Has() (so not required)
+    std::set<std::string> keys;   // present and read
+    std::set<std::string> valid;  // asked for (present or not): the keys this map accepts
   };
+  Node(YAML::Node node, std::string file, std::string path, const Schema* schema,
+       std::string schema_path);
   std::string KeyPath(const std::string& key) const;
   Node RequireChild(const std::string& key) const;
-  bool Present(const std::string& key) const;  // Has() without marking the key optional
-  void Record(const std::string& key, const std::string& type, const std::string& fallback,
-              const std::string& rule, bool optional) const;
+  bool Present(const std::string& key) const;
+  // The declaration of `key`, which must be of one of these types.
+  const KeyDecl& Expect(const std::string& key, std::initializer_list<int> types) const;
+  double ReadNumber(const std::string& key, const KeyDecl& d, const Range& r) const;
+  int ReadInteger(const std::string& key, const KeyDecl& d, const Range& r) const;
+  std::vector<double> ReadNumbers(const std::string& key, const KeyDecl& d, const Range& r) const;
+  const KeyDecl& CheckRange(const std::string& key, const KeyDecl& d, const Range& r) const;
 
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  const Schema* schema_;
+  std::string schema_path_;
   std::shared_ptr<Used> used_;
-};
-
-// The loader's key table, as the loader itself reads it: while a KeyRecorder is alive on a
-// thread, every key read through Node on that thread is recorded with its type, default and
-// rule (docs/scenario_reference.md is generated from it: `rocketsim reference`).
-struct KeyRecord {
-  std::string path;  // list indices as [i]: guidance.phases[i].angle_deg
-  std::string type;  // number, integer, boolean, string, one of ..., list of numbers, section, list
-  std::string fallback;  // the default when optional ("" if none or required; kVaries when
-                         // it differs between places or loads: derived from other keys)
-  static constexpr const char* kVaries = "\x01varies";
-  std::string rule;  // "must be in [0, 1]", ...
-  bool optional = true;
-};
-class KeyRecorder {
- public:
-  KeyRecorder();
-  ~KeyRecorder();
-  KeyRecorder(const KeyRecorder&) = delete;
-  KeyRecorder& operator=(const KeyRecorder&) = delete;
-  // By path, in the order first read.
-  const std::vector<KeyRecord>& records() const { return records_; }
-  void Add(KeyRecord r);
-
- private:
-  std::vector<KeyRecord> records_;
-  KeyRecorder* previous_;
 };
 
 // Levenshtein distance (insertions, deletions, substitutions), for "did you mean" hints.

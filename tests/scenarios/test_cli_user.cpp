@@ -174,15 +174,17 @@ TEST(KeyReference, DocsPageIsTheLoadersOwnTable) {
       ReadFile(std::string(ROCKETSIM_SOURCE_DIR) + "/docs/scenario_reference.md");
   const std::string now = rocketsim::scenarios::ScenarioKeyReference();
   EXPECT_TRUE(doc == now)
-      << "docs/scenario_reference.md is not what the loader reads: regenerate it with "
+      << "docs/scenario_reference.md is not what the declarations say: regenerate it with "
          "`build/apps/rocketsim reference > docs/scenario_reference.md` and review the diff";
-  // Keys that only the variants reach are in it, with type, unit, default and rule.
+  // Keys that apply only with some choice are in it, with type, unit, default and rule.
   for (const char* row :
-       {"| `guidance.phases[i].angle_deg` | number | deg | required | must be in (0, 90) |",
-        "| `imu.faults[i].rate_mg_per_s` | number | mg/s | optional |",
-        "| `environment.earth.radius_m` | number | m | 6371008.8 | must be in [100000, 100000000] "
-        "|",
-        "| `fdi.accel.pfa` | number |  | 1e-06 | must be in (0, 1) |",
+       {"| `guidance.phases[].angle_deg` | number | deg | required (where it applies) | must be in "
+        "(0, 90); only with type: kick |",
+        "| `imu.faults[].rate_mg_per_s` | number | mg/s | optional |",
+        "| `environment.earth.radius_m` | number | m | 6371008.8 | must be in [100000, 100000000]; "
+        "only with shape: sphere |",
+        "| `fdi.accel.pfa` | number |  | 1e-06 | must be in (0, 1); at most one of pfa or "
+        "threshold |",
         "| `output.files` | list of: trajectory, events, kml, navigation, imu, fdi |"}) {
     EXPECT_NE(now.find(row), std::string::npos) << row;
   }
