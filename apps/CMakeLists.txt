@@ -12,7 +12,8 @@ while(_scripts)
   list(APPEND _embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_${_name}.cpp)
 endwhile()
 
-add_executable(rocketsim main.cpp check_cmd.cpp fdi_cmd.cpp montecarlo_cmd.cpp python_scripts.cpp stop_signals.cpp ${_embedded})
+add_executable(rocketsim main.cpp check_cmd.cpp fdi_cmd.cpp montecarlo_cmd.cpp python_scripts.cpp stop_signals.cpp
+  schema_cmd.cpp ${_embedded})
 target_link_libraries(rocketsim PRIVATE rocketsim_scenarios rocketsim_montecarlo rocketsim_replay)
 target_include_directories(rocketsim PRIVATE ${PROJECT_SOURCE_DIR})
 if(TARGET CLI11::CLI11)

@@ -21,6 +21,7 @@
 #include "apps/fdi_cmd.h"
 #include "apps/montecarlo_cmd.h"
 #include "apps/python_scripts.h"
+#include "apps/schema_cmd.h"
 #include "apps/stop_signals.h"
 #include "flight/runner.h"
 #include "montecarlo/campaign.h"
@@ -108,6 +109,13 @@ int main(int argc, char** argv) {
   auto* reference = app.add_subcommand(
       "reference",
       "Print the scenario key reference (every key, type, unit, default, rule) as Markdown");
+  auto* schema = app.add_subcommand(
+      "schema",
+      "Print the JSON Schema of scenario files (--campaign: of campaign files) for editors");
+  bool schema_campaign = false;
+  std::string schema_out;
+  schema->add_flag("--campaign", schema_campaign, "The schema of campaign files");
+  schema->add_option("--out", schema_out, "Write it to this file (default: stdout)");
 
   std::string plot_dir, plot_out;
   auto* plot = app.add_subcommand(
@@ -232,6 +240,7 @@ int main(int argc, char** argv) {
   if (fdi_replay->parsed()) return rocketsim::apps::FdiReplay(replay);
   if (list->parsed()) return rocketsim::apps::List();
   if (reference->parsed()) return rocketsim::apps::Reference();
+  if (schema->parsed()) return rocketsim::apps::Schema(schema_campaign, schema_out);
   if (check->parsed()) return rocketsim::apps::Check(check_scenario, sets, check_print);
   if (!outputs.empty()) {
     std::string list_text;
