@@ -50,9 +50,6 @@ struct RunResult {
   std::vector<std::string> removed_files;
 };
 
-// summary.json's imu.faults: the injected faults, 1-based sensors, magnitudes in SI.
-nlohmann::json FaultListJson(const std::vector<sensors::FaultSpec>& faults);
-
 // Runs the flight. Input errors are expected to have been caught by the loader; a runtime
 // failure (CVODE gives up, a non-finite state) stops the run, keeps what was written and
 // marks summary.json "failed" (ok = false). Throws output::OutputError if the run directory

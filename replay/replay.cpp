@@ -6,6 +6,7 @@
 
 #include "flight/closed_loop.h"
 #include "flight/fdi_monitor.h"
+#include "flight/flight_report.h"
 #include "flight/runner.h"
 #include "output/writers.h"
 #include "sensors/imu.h"

@@ -2,12 +2,12 @@
 // error paths, and ownership of its SUNDIALS handles: a constructor that throws after
 // creating them must free them all (the sanitizer build runs these tests under
 // LeakSanitizer, which fails the test executable on any leak).
-#include "dynamics/cvode_integrator.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+
+#include "dynamics/cvode_integrator.h"
 
 namespace rocketsim::dynamics {
 namespace {
