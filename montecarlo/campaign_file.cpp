@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -319,9 +320,45 @@ std::string Short(const nlohmann::json& j) {
   return s;
 }
 
+// A YAML scalar's number, when the whole text is one (0.01, 1.0e-2, 1e-2 and .01 are one).
+std::optional<double> ScalarNumber(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  const char* b = s.data() + (s[0] == '+' ? 1 : 0);
+  double v = 0.0;
+  const auto r = std::from_chars(b, s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+// A YAML scalar's boolean (YAML 1.1 spellings, as yaml-cpp reads them).
+std::optional<bool> ScalarBool(const std::string& s) {
+  static const std::set<std::string> yes = {"true", "True", "TRUE", "yes", "Yes", "YES",
+                                            "on",   "On",   "ON",   "y",   "Y"};
+  static const std::set<std::string> no = {"false", "False", "FALSE", "no", "No", "NO",
+                                           "off",   "Off",   "OFF",   "n",  "N"};
+  if (yes.count(s)) return true;
+  if (no.count(s)) return false;
+  return std::nullopt;
+}
+
+// Two scalars (as YamlToJson writes them, strings) that say the same value: the same text,
+// the same number or boolean however spelt, or two `key=value` overrides of one key whose
+// values are the same.
+bool SameScalar(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  if (const auto x = ScalarNumber(a), y = ScalarNumber(b); x && y) return *x == *y;
+  if (const auto x = ScalarBool(a), y = ScalarBool(b); x && y) return *x == *y;
+  const auto ea = a.find('='), eb = b.find('=');
+  if (ea != std::string::npos && eb != std::string::npos && a.compare(0, ea, b, 0, eb) == 0)
+    return SameScalar(a.substr(ea + 1), b.substr(eb + 1));
+  return false;
+}
+
 void Diff(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
           std::vector<std::string>* out, std::size_t max) {
   if (out->size() >= max || a == b) return;
+  if (a.is_string() && b.is_string() && SameScalar(a.get<std::string>(), b.get<std::string>()))
+    return;
   if (a.is_object() && b.is_object()) {
     std::set<std::string> keys;
     for (const auto& [k, v] : a.items()) keys.insert(k);

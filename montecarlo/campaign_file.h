@@ -29,6 +29,9 @@ bool IsCampaign(const std::string& path_or_name);
 nlohmann::json CampaignIdentity(const Campaign& c, const std::string& program);
 
 // The places where two identities differ, as "key: old -> new" (at most `max` of them).
+// Values are compared as resolved, not as written: scalars that spell the same number
+// (0.01, 1.0e-2) or boolean (true, yes), and `set:` overrides of one key with such values,
+// are the same.
 std::vector<std::string> IdentityDifferences(const nlohmann::json& was, const nlohmann::json& now,
                                              std::size_t max = 8);
 

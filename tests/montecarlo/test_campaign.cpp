@@ -414,6 +414,17 @@ TEST(CampaignResume, RefusesAnotherCampaignOrChangedSettings) {
   // Fewer runs than the directory holds: refused, nothing changed.
   EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 2 --resume --out " + out), 2);
   EXPECT_EQ(Read(out + "/runs.csv"), before);
+  // The same values spelt otherwise (numbers, set: values): the same campaign, accepted.
+  std::string respelt = text;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"onset_s: [8, 30]", "onset_s: [8.0, 3.0e1]"},
+           {"thrust_scale: 0.01", "thrust_scale: 1e-2"},
+           {"\"duration_s=40\"", "\"duration_s=40.0\""}}) {
+    respelt.replace(respelt.find(from), from.size(), to);
+  }
+  EXPECT_EQ(
+      RunCli("montecarlo " + WriteFile("respelt", respelt) + " --runs 4 --resume --out " + out), 0);
+  EXPECT_EQ(Read(out + "/runs.csv"), before);
   // The same campaign extended: accepted.
   EXPECT_EQ(RunCli("montecarlo " + kSmall + " --runs 5 --resume --out " + out), 0);
   EXPECT_EQ(Read(out + "/runs.csv").substr(0, before.size()), before);
