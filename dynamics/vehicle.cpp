@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
+#include <vector>
 
 namespace rocketsim::dynamics {
 
@@ -39,6 +41,50 @@ double VacuumThrust(const EngineParams& e, double burn_time_s) {
 double MassFlow(const EngineParams& e, double burn_time_s) {
   if (e.mass_flow_kg_s > 0.0) return e.mass_flow_kg_s;
   return VacuumThrust(e, burn_time_s) / (e.isp_vac_s * kG0);
+}
+
+double PropellantUsed(const EngineParams& e, double burn_time_s) {
+  if (e.mass_flow_kg_s > 0.0 || e.mode == EngineParams::ThrustMode::Vacuum)
+    return MassFlow(e, 0.0) * burn_time_s;
+  double used = 0.0, t0 = 0.0;
+  for (double x : e.thrust_vac_table->x()) {
+    if (x <= t0) continue;
+    if (x >= burn_time_s) break;
+    used += 0.5 * (MassFlow(e, t0) + MassFlow(e, x)) * (x - t0);
+    t0 = x;
+  }
+  return used + 0.5 * (MassFlow(e, t0) + MassFlow(e, burn_time_s)) * (burn_time_s - t0);
+}
+
+double BurnDuration(const EngineParams& e, double propellant_kg) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (propellant_kg <= 0.0) return 0.0;
+  const bool table = e.mode == EngineParams::ThrustMode::Table;
+  const double table_end = table ? e.thrust_vac_table->x().back() : kInf;
+  if (e.mass_flow_kg_s > 0.0 || !table) {
+    const double mdot = MassFlow(e, 0.0);
+    return mdot > 0.0 ? std::min(propellant_kg / mdot, table_end) : table_end;
+  }
+  // Isp with a thrust table: segment by segment, the mass flow m0 + (m1 - m0) s / h is linear,
+  // so the time at which the remaining propellant is used solves a quadratic.
+  double used = 0.0, t0 = 0.0;
+  std::vector<double> ends;
+  for (double x : e.thrust_vac_table->x()) {
+    if (x > t0) ends.push_back(x);
+  }
+  for (const double t1 : ends) {
+    const double m0 = MassFlow(e, t0), m1 = MassFlow(e, t1), h = t1 - t0;
+    const double segment = 0.5 * (m0 + m1) * h;
+    if (used + segment >= propellant_kg) {
+      const double rest = propellant_kg - used, a = 0.5 * (m1 - m0) / h;
+      // a s^2 + m0 s = rest, in the form that stays accurate when a is small.
+      const double disc = std::sqrt(std::max(0.0, m0 * m0 + 4.0 * a * rest));
+      return m0 + disc > 0.0 ? t0 + 2.0 * rest / (m0 + disc) : t1;
+    }
+    used += segment;
+    t0 = t1;
+  }
+  return table_end;
 }
 
 ThrustOutput ComputeThrust(const EngineParams& e, double burn_time_s, double ambient_pressure_Pa,

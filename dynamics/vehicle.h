@@ -141,5 +141,13 @@ ThrustOutput ComputeThrust(const EngineParams& e, double burn_time_s, double amb
 // Vacuum thrust and mass flow at burn time (no back-pressure, no gimbal).
 double VacuumThrust(const EngineParams& e, double burn_time_s);
 double MassFlow(const EngineParams& e, double burn_time_s);
+// Propellant used from ignition to `burn_time_s` at full thrust [kg]: the mass flow is linear
+// between a thrust table's times (and constant beyond its ends), so trapezoids between them
+// are exact.
+double PropellantUsed(const EngineParams& e, double burn_time_s);
+// How long a burn with `propellant_kg` loaded lasts [s]: until the propellant is used up or a
+// thrust table ends (where the truth simulation burns out), whichever comes first; +inf when
+// neither happens (no mass flow).
+double BurnDuration(const EngineParams& e, double propellant_kg);
 
 }  // namespace rocketsim::dynamics

@@ -38,23 +38,6 @@ std::vector<double> Column(const Node& t, const std::string& key, std::size_t n)
 
 }  // namespace
 
-double EnginePropellantUse(const dynamics::EngineParams& e, double burn_time_s) {
-  using Mode = dynamics::EngineParams::ThrustMode;
-  if (e.mass_flow_kg_s > 0.0 || e.mode == Mode::Vacuum)
-    return dynamics::MassFlow(e, 0.0) * burn_time_s;
-  // Isp with a thrust table: the mass flow is linear between the table's times (and constant
-  // beyond its ends), so trapezoids between those times are exact.
-  double used = 0.0, t0 = 0.0;
-  for (double x : e.thrust_vac_table->x()) {
-    if (x <= t0) continue;
-    if (x >= burn_time_s) break;
-    used += 0.5 * (dynamics::MassFlow(e, t0) + dynamics::MassFlow(e, x)) * (x - t0);
-    t0 = x;
-  }
-  return used + 0.5 * (dynamics::MassFlow(e, t0) + dynamics::MassFlow(e, burn_time_s)) *
-                    (burn_time_s - t0);
-}
-
 dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
                                   double* propellant_mass_kg) {
   const std::string variable = t.Choice("variable");
@@ -113,7 +96,7 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
   for (std::size_t i = 0; i < n; ++i) {
     if (fraction) used[i] = (1.0 - bp[i]) * drop;
     if (variable == "consumed_propellant_kg") used[i] = bp[i];
-    if (by_time) used[i] = EnginePropellantUse(*engine, bp[i]);
+    if (by_time) used[i] = dynamics::PropellantUsed(*engine, bp[i]);
   }
   if (!fraction && std::fabs(used[n - 1] - drop) > tol) {
     const std::string what = by_time ? "the engine's nominal propellant use from 0 to " +

@@ -18,8 +18,4 @@ inline constexpr double kMassTableTolerance = 0.005;
 dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
                                   double* propellant_mass_kg);
 
-// The engine's nominal propellant use [kg] from ignition to `burn_time_s` (vacuum mass flow,
-// integrated exactly: it is constant or piecewise linear in time).
-double EnginePropellantUse(const dynamics::EngineParams& e, double burn_time_s);
-
 }  // namespace rocketsim::scenarios

@@ -209,26 +209,6 @@ dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
   return s;
 }
 
-// Burn duration of a full stage [s]: until the propellant is used or the thrust table ends.
-double BurnDuration(const dynamics::StageParams& s) {
-  const dynamics::EngineParams& e = *s.engine;
-  const double table_end = e.mode == dynamics::EngineParams::ThrustMode::Table
-                               ? e.thrust_vac_table->x().back()
-                               : std::numeric_limits<double>::infinity();
-  if (e.mass_flow_kg_s > 0.0 || e.mode == dynamics::EngineParams::ThrustMode::Vacuum) {
-    return std::min(s.propellant_mass_kg / dynamics::MassFlow(e, 0.0), table_end);
-  }
-  // Table thrust with an Isp: integrate the mass flow over the table (trapezoids, fine steps).
-  double used = 0.0;
-  const double h = std::max(table_end / 20000.0, 1e-4);
-  for (double t = 0.0; t < table_end; t += h) {
-    const double dm = 0.5 * (dynamics::MassFlow(e, t) + dynamics::MassFlow(e, t + h)) * h;
-    if (used + dm >= s.propellant_mass_kg) return t + h * (s.propellant_mass_kg - used) / dm;
-    used += dm;
-  }
-  return table_end;
-}
-
 // The staging sequence, checked before flight from the nominal burn times so that an
 // impossible one is an input error, not a runtime failure: two stages may burn at the same
 // time only where every stage between them (the lower included) is a booster group.
@@ -243,7 +223,7 @@ void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) 
     if (s.engine) {
       ignition[i] =
           s.ignition_after_separation ? prev_separation + s.ignition_time_s : s.ignition_time_s;
-      burnout = ignition[i] + BurnDuration(s);
+      burnout = ignition[i] + dynamics::BurnDuration(*s.engine, s.propellant_mass_kg);
     }
     if (s.separation == dynamics::StageParams::Separation::AtTime)
       separation[i] = s.separation_time_s;

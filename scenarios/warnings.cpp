@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "fdi/glt.h"
+
 namespace rocketsim::scenarios {
 
 namespace {
@@ -15,23 +17,6 @@ std::string Num(double v, const char* fmt = "%.4g") {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
-}
-
-// Nominal burn duration of an engine with `propellant_kg`: constant mass flow, or the
-// thrust table's flow integrated in 0.05 s steps (capped at a day).
-double BurnDuration(const dynamics::EngineParams& e, double propellant_kg) {
-  if (propellant_kg <= 0.0) return 0.0;
-  if (e.mode == dynamics::EngineParams::ThrustMode::Vacuum || e.mass_flow_kg_s > 0.0) {
-    const double mdot = dynamics::MassFlow(e, 0.0);
-    return mdot > 0.0 ? propellant_kg / mdot : std::numeric_limits<double>::infinity();
-  }
-  const double dt = 0.05;
-  double used = 0.0, t = 0.0;
-  while (used < propellant_kg && t < 86400.0) {
-    used += 0.5 * (dynamics::MassFlow(e, t) + dynamics::MassFlow(e, t + dt)) * dt;
-    t += dt;
-  }
-  return used >= propellant_kg ? t : std::numeric_limits<double>::infinity();
 }
 
 void FaultWarnings(const flight::Scenario& s, double t_end, std::vector<Warning>* out) {
@@ -61,8 +46,7 @@ void PfaWarning(const flight::Scenario& s, const flight::Scenario::FdiChannelSpe
   if (dof < 1) return;
   const double samples = std::max(0.0, s.duration_s * s.tick_rate_hz - c.settle_ticks);
   const boost::math::chi_squared chi(dof);
-  const double threshold =
-      c.threshold ? *c.threshold : boost::math::quantile(complement(chi, c.pfa));
+  const double threshold = c.threshold ? *c.threshold : fdi::ChiSquareThreshold(dof, c.pfa);
   const double expected =
       ExpectedFalseAlarms(threshold, dof, c.persistence_m, c.persistence_n, samples);
   if (!(expected > 0.1)) return;
@@ -102,7 +86,7 @@ void BurnWarning(const flight::Scenario& s, double t_end, std::vector<Warning>* 
     const double ign =
         st.ignition_after_separation ? prev_sep + st.ignition_time_s : st.ignition_time_s;
     double burnout = ign;
-    if (st.engine) burnout = ign + BurnDuration(*st.engine, st.propellant_mass_kg);
+    if (st.engine) burnout = ign + dynamics::BurnDuration(*st.engine, st.propellant_mass_kg);
     using Sep = dynamics::StageParams::Separation;
     const double sep = st.separation == Sep::AtTime      ? st.separation_time_s
                        : st.separation == Sep::AtBurnout ? burnout + st.separation_time_s

@@ -7,6 +7,7 @@ rocketsim_test(test_scenarios
     ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_input.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_user.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_burn_time.cpp
   LIBS rocketsim_scenarios)
 add_dependencies(test_scenarios rocketsim)
 
