@@ -197,12 +197,11 @@ const KeyDecl& Node::Expect(const std::string& key, std::initializer_list<int> t
 
 // An explicit range is for a key whose declaration says the loader checks it itself; any
 // other must be the declared one (so that the reference and the schema say what is checked).
-const KeyDecl& Node::CheckRange(const std::string& key, const KeyDecl& d, const Range& r) const {
+const KeyDecl& Node::CheckRange(const KeyDecl& d, const Range& r) {
   if (d.range_text.empty() && !(r == d.range)) {
     throw std::logic_error("key '" + d.path + "' is read with the range '" + r.Describe() +
                            "' but declared with '" + d.range.Describe() + "'");
   }
-  (void)key;
   return d;
 }
 
@@ -269,7 +268,7 @@ double Node::Number(const std::string& key) const {
 
 double Node::Number(const std::string& key, Range r) const {
   const KeyDecl& d = Expect(key, {int(KeyType::Number), int(KeyType::Integer)});
-  return ReadNumber(key, CheckRange(key, d, r), r);
+  return ReadNumber(key, CheckRange(d, r), r);
 }
 
 double Node::NumberOr(const std::string& key, double fallback) const {
@@ -292,7 +291,7 @@ int Node::Integer(const std::string& key) const {
 
 int Node::Integer(const std::string& key, Range r) const {
   const KeyDecl& d = Expect(key, {int(KeyType::Integer)});
-  return ReadInteger(key, CheckRange(key, d, r), r);
+  return ReadInteger(key, CheckRange(d, r), r);
 }
 
 bool Node::Bool(const std::string& key) const {
@@ -432,7 +431,7 @@ std::vector<double> Node::Numbers(const std::string& key) const {
 
 std::vector<double> Node::Numbers(const std::string& key, Range r) const {
   const KeyDecl& d = Expect(key, {int(KeyType::Numbers)});
-  return ReadNumbers(key, CheckRange(key, d, r), r);
+  return ReadNumbers(key, CheckRange(d, r), r);
 }
 
 Eigen::Vector3d Node::Vector3(const std::string& key) const {

@@ -152,7 +152,7 @@ class Node {
   double ReadNumber(const std::string& key, const KeyDecl& d, const Range& r) const;
   int ReadInteger(const std::string& key, const KeyDecl& d, const Range& r) const;
   std::vector<double> ReadNumbers(const std::string& key, const KeyDecl& d, const Range& r) const;
-  const KeyDecl& CheckRange(const std::string& key, const KeyDecl& d, const Range& r) const;
+  static const KeyDecl& CheckRange(const KeyDecl& d, const Range& r);
 
   YAML::Node node_;
   std::string file_;
