@@ -29,20 +29,11 @@ std::string Leaf(const std::string& path) {
   return dot == std::string::npos ? path : path.substr(dot + 1);
 }
 
-std::string Conditions(const std::vector<Condition>& conditions) {
-  std::string out;
-  for (const auto& c : conditions) {
-    out += (out.empty() ? "only with " : " and ") + c.key + ": ";
-    for (std::size_t i = 0; i < c.values.size(); ++i) out += (i ? " or " : "") + c.values[i];
-  }
-  return out;
-}
-
 // The rule column: range, the choice the key applies to, its group, further rules.
 std::string RuleText(const Schema& schema, const KeyDecl& k) {
   std::vector<std::string> parts;
   if (const std::string r = RangeText(k); !r.empty()) parts.push_back(r);
-  if (!k.conditions.empty()) parts.push_back(Conditions(k.conditions));
+  if (!k.conditions.empty()) parts.push_back(ConditionText(k.conditions));
   const std::string section = Parent(k.path), leaf = Leaf(k.path);
   for (const auto& g : schema.groups()) {
     if (g.section != section) continue;
@@ -52,9 +43,10 @@ std::string RuleText(const Schema& schema, const KeyDecl& k) {
     }
     // (A group's condition is said once when it is the key's own.)
     if (member) {
-      const bool own = Conditions(g.conditions) == Conditions(k.conditions);
-      parts.push_back(g.Describe() +
-                      (g.conditions.empty() || own ? "" : " (" + Conditions(g.conditions) + ")"));
+      const bool own = ConditionText(g.conditions) == ConditionText(k.conditions);
+      parts.push_back(g.Describe() + (g.conditions.empty() || own
+                                          ? ""
+                                          : " (" + ConditionText(g.conditions) + ")"));
     }
   }
   if (!k.rule.empty()) parts.push_back(k.rule);

@@ -385,4 +385,13 @@ std::string RangeText(const KeyDecl& k) {
   return r;
 }
 
+std::string ConditionText(const std::vector<Condition>& conditions) {
+  std::string out;
+  for (const auto& c : conditions) {
+    out += (out.empty() ? "only with " : " and ") + c.key + ": ";
+    for (std::size_t i = 0; i < c.values.size(); ++i) out += (i ? " or " : "") + c.values[i];
+  }
+  return out;
+}
+
 }  // namespace rocketsim::scenarios

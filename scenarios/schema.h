@@ -172,5 +172,7 @@ std::string DefaultText(const KeyDecl& k);
 std::string TypeText(const KeyDecl& k);
 // The range rule as the loader words it ("must be in [0, 1]"), or "".
 std::string RangeText(const KeyDecl& k);
+// "only with type: kick" (or "" when there are no conditions).
+std::string ConditionText(const std::vector<Condition>& conditions);
 
 }  // namespace rocketsim::scenarios

@@ -22,10 +22,16 @@ std::string Parent(const std::string& path) {
   return dot == std::string::npos ? "" : path.substr(0, dot);
 }
 
+// A bound as JSON: a whole number as an integer (12, not 12.0).
+json Bound(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return static_cast<long long>(v);
+  return v;
+}
+
 // minimum / exclusiveMinimum / maximum / exclusiveMaximum of a range.
 void AddBounds(const Range& r, json* s) {
-  if (std::isfinite(r.lo)) (*s)[r.lo_open ? "exclusiveMinimum" : "minimum"] = r.lo;
-  if (std::isfinite(r.hi)) (*s)[r.hi_open ? "exclusiveMaximum" : "maximum"] = r.hi;
+  if (std::isfinite(r.lo)) (*s)[r.lo_open ? "exclusiveMinimum" : "minimum"] = Bound(r.lo);
+  if (std::isfinite(r.hi)) (*s)[r.hi_open ? "exclusiveMaximum" : "maximum"] = Bound(r.hi);
 }
 
 json NumberSchema(const Range& r, bool integer) {
@@ -197,12 +203,13 @@ class Generator {
     if (!k.unit.empty() && k.type != KeyType::Section && k.type != KeyType::SectionList)
       text += " [" + k.unit + "]";
     if (k.presence == Presence::Derived) text += "; default: " + k.default_text;
+    if (!k.conditions.empty()) text += "; " + ConditionText(k.conditions);
     if (!k.rule.empty()) text += "; " + k.rule;
     if (!k.range_text.empty()) text += "; " + k.range_text;
     if (!text.empty()) s["description"] = text;
     if (k.presence == Presence::Default) {
       if (k.type == KeyType::Number || k.type == KeyType::Integer) {
-        if (std::isfinite(k.default_number)) s["default"] = k.default_number;
+        if (std::isfinite(k.default_number)) s["default"] = Bound(k.default_number);
       } else if (k.type == KeyType::Boolean) {
         s["default"] = k.default_text == "true";
       } else if (k.type == KeyType::Vector3) {
