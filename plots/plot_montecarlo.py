@@ -28,22 +28,15 @@ writes into OUT (default DIR/plots/):
         over a log range (0.1 .. 1000, widened to cover every peak); k = 1 (the configured
         threshold) marked. Right panel: both rates against k.
 
-and prints to stdout a table, one row per configuration (in campaign order):
-
-    config  runs  faulty  detection  isolation_ok  fa_mission  median_delay_s
-
-- runs: rows with status ok; faulty: those with fault = 1, except faults on a sensor that
-  configuration had already excluded at the onset (excluded_at_onset = 1: nothing left to
-  detect; a file without that column counts every fault). The figures use the same set.
-- detection, isolation_ok: fractions of the faulty runs with detected = 1 and with
-  isolation_correct = 1; fa_mission: fraction of the runs with mission_false_alarm = 1
-  (the fault-free part of every run); median_delay_s: median delay_s of the detected faults.
-  "-" when there is nothing to take the rate or the median of.
-After the table, after one blank line, the paths of the PNGs written, one a line.
+and prints to stdout the paths of the PNGs written, one a line. (`rocketsim plot DIR`
+prints the campaign table before them, the one `rocketsim montecarlo` printed, then a
+blank line: docs/montecarlo.md.) Faulty runs are those with fault = 1, except faults on
+a sensor that configuration had already excluded at the onset (excluded_at_onset = 1:
+nothing left to detect; a file without that column counts every fault).
 
 Rows with status other than ok are ignored (counted in a note on stderr), as are lines with
 the wrong field count and an unterminated last line (a campaign still being written). A
-campaign without faulty runs gets the table only (notes on stderr say which figures were
+campaign without faulty runs gets no detection figure (notes on stderr say which were
 skipped); a configuration without faulty runs is left out of the detection figures.
 Standard library + numpy + matplotlib (Agg) only.
 
@@ -288,26 +281,6 @@ def config_stats(rows):
         "mission_fa": sum(1 for r in rows if r.mission_fa),
         "delays": delays,
     }
-
-
-def rate_cell(k, n):
-    return "%.3f" % (k / n) if n > 0 else "-"
-
-
-def print_table(configs, stats):
-    header = ["config", "runs", "faulty", "detection", "isolation_ok", "fa_mission",
-              "median_delay_s"]
-    cells = []
-    for c in configs:
-        s = stats[c]
-        med = percentile(s["delays"], 50.0)
-        cells.append([c, str(s["runs"]), str(s["faulty"]), rate_cell(s["detected"], s["faulty"]),
-                      rate_cell(s["iso_ok"], s["faulty"]), rate_cell(s["mission_fa"], s["runs"]),
-                      "%.3f" % med if math.isfinite(med) else "-"])
-    widths = [max(len(x[i]) for x in [header] + cells) for i in range(len(header))]
-    for line in [header] + cells:
-        print("  ".join([line[0].ljust(widths[0])]
-                        + [v.rjust(w) for v, w in zip(line[1:], widths[1:])]).rstrip())
 
 
 # --------------------------------------------------------------------------------------
@@ -643,8 +616,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="plot_montecarlo.py",
         description="Plot a rocketsim Monte Carlo campaign (detection probability vs fault "
-                    "size, detection-delay histograms, ROC) and print per-configuration "
-                    "rates.")
+                    "size, detection-delay histograms, ROC, insertion errors).")
     ap.add_argument("dir", metavar="DIR", help="campaign output directory (with runs.csv)")
     ap.add_argument("--out", metavar="OUT", default=None,
                     help="output directory (default DIR/plots)")
@@ -714,8 +686,6 @@ def main(argv=None):
     attempt("mc_insertion_scatter.png", plot_insertion_scatter, out_dir, summary, configs,
             rows_by_config, np, plt, written)
 
-    print_table(configs, stats)
-    print()
     for p in written:
         print(p)
     return status

@@ -6,12 +6,14 @@ Builds synthetic Monte Carlo output directories (runs.csv as docs/montecarlo.md
 specifies it, optionally summary.json) with known rates in a temporary directory, runs the
 plot script as a subprocess with /usr/bin/python3 (as a file, and on stdin the way the
 rocketsim binary runs its embedded scripts) and checks exit codes, stderr, the PNGs written
-and the per-configuration table on stdout.
+and the PNG paths on stdout; the per-configuration figures
+they draw from are checked through the script's own functions.
 Prints a final line "N passed, M failed" and exits non-zero on any failure.
 """
 
 import importlib.util
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -29,8 +31,8 @@ PYTHON = "/usr/bin/python3"
 BINARY = os.environ.get("ROCKETSIM_BINARY", "")   # `rocketsim plot` is checked when set
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_PNG_BYTES = 20000   # a 10x6.5 in, 120 dpi figure with curves and labels is far larger
-TABLE_HEADER = ["config", "runs", "faulty", "detection", "isolation_ok", "fa_mission",
-                "median_delay_s"]
+STATS_KEYS = ["config", "runs", "faulty", "detection", "isolation_ok", "fa_mission",
+              "median_delay_s"]
 COLUMNS = ["run", "config", "seed", "flown", "fault", "fault_channel", "fault_sensor",
            "fault_type", "fault_size", "fault_unit", "onset_s", "detected", "detected_s",
            "delay_s", "isolated_sensor", "isolation_correct", "fa_samples", "samples",
@@ -123,19 +125,30 @@ def run_script(args, env=None, stdin_script=False):
                           stderr=subprocess.PIPE, universal_newlines=True, env=env, timeout=300)
 
 
-def parse_output(stdout):
-    """({config: row dict}, [config order], PNG paths). The table ends at the first blank line."""
-    lines = stdout.splitlines()
-    blank = lines.index("")
-    table, paths = lines[:blank], [x for x in lines[blank + 1:] if x]
-    assert table[0].split() == TABLE_HEADER, table[0]
-    rows, order = {}, []
-    for line in table[1:]:
-        w = line.split()
-        row = dict(zip(TABLE_HEADER, [" ".join(w[:-6])] + w[-6:]))
-        rows[row["config"]] = row
-        order.append(row["config"])
-    return rows, order, paths
+def output_paths(stdout):
+    """The PNG paths the script printed, one a line."""
+    return [x for x in stdout.splitlines() if x]
+
+
+def script_figures(d):
+    """What the figures are drawn from, per configuration, as the script computes it from
+    d's runs.csv and summary.json: ({config: {STATS_KEYS: text}}, [config order]); rates as
+    fractions with three decimals, "-" where there is nothing to take them of."""
+    m = load_module()
+    rows, _, _ = m.read_runs(os.path.join(d, "runs.csv"))
+    rows.sort(key=lambda r: m.run_key(r.run))
+    order = m.config_order(rows, m.read_summary(os.path.join(d, "summary.json")))
+    frac = lambda k, n: "%.3f" % (k / n) if n > 0 else "-"
+    out = {}
+    for c in order:
+        s = m.config_stats([r for r in rows if r.config == c])
+        med = m.percentile(s["delays"], 50.0)
+        out[c] = dict(zip(STATS_KEYS, [c, str(s["runs"]), str(s["faulty"]),
+                                       frac(s["detected"], s["faulty"]),
+                                       frac(s["iso_ok"], s["faulty"]),
+                                       frac(s["mission_fa"], s["runs"]),
+                                       "%.3f" % med if math.isfinite(med) else "-"]))
+    return out, order
 
 
 def load_module():
@@ -211,7 +224,7 @@ class PlotMonteCarloTest(unittest.TestCase):
         d = self.make_dir("excluded", rows, columns=COLUMNS + ["excluded_at_onset"])
         r = run_script([d])
         self.assertEqual(r.returncode, 0, r.stderr)
-        table, _, _ = parse_output(r.stdout)
+        table, _ = script_figures(d)
         self.assertEqual(table["B"], {"config": "B", "runs": "40", "faulty": "10",
                                       "detection": "1.000", "isolation_ok": "0.800",
                                       "fa_mission": "0.000", "median_delay_s": "2.850"})
@@ -246,7 +259,7 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("Traceback", r.stderr)
         self.assert_png(os.path.join(d, "plots", "mc_insertion_scatter.png"))
-        _, _, paths = parse_output(r.stdout)
+        paths = output_paths(r.stdout)
         self.assertIn(os.path.join(d, "plots", "mc_insertion_scatter.png"), paths)
 
     def test_full_campaign_default_out_dir(self):
@@ -262,7 +275,8 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(out)), sorted(expected))
         for name in expected:
             self.assert_png(os.path.join(out, name))
-        rows, order, paths = parse_output(r.stdout)
+        rows, order = script_figures(d)
+        paths = output_paths(r.stdout)
         self.assertEqual(order, ["A", "B", "C"])   # campaign (first-appearance) order
         self.assert_known_rates(rows)
         self.assertEqual(sorted(paths), sorted(os.path.join(out, n) for n in expected))
@@ -313,7 +327,8 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(out)), sorted(expected))
         for name in expected:
             self.assert_png(os.path.join(out, name))
-        table, order, paths = parse_output(r.stdout)
+        table, order = script_figures(d)
+        paths = output_paths(r.stdout)
         self.assertEqual(order, ["C", "B", "A"])   # summary.json's configuration order
         self.assertEqual(len(paths), len(expected))
         self.assert_known_rates(table)   # the rates do not depend on the fault types
@@ -325,7 +340,7 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("warning: cannot read", r.stderr)   # a broken summary.json is ignored
         self.assert_png(os.path.join(d, "plots", "mc_detection_vs_size_gyro_step.png"))
-        self.assert_known_rates(parse_output(r.stdout)[0])
+        self.assert_known_rates(script_figures(d)[0])
         out = os.path.join(self.tmp, "bins_out")
         r = run_script([d, "--bins", "3", "--out", out])
         self.assertEqual(r.returncode, 0, r.stderr)
@@ -341,10 +356,11 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertNotIn("Traceback", r.stderr)
         out = os.path.join(d, "plots")
         self.assertEqual(os.listdir(out), [])   # size, delay and ROC figures all skipped
-        rows, order, paths = parse_output(r.stdout)
+        rows, order = script_figures(d)
+        paths = output_paths(r.stdout)
         self.assertEqual(paths, [])
         self.assertEqual(order, ["A", "B", "C"])
-        self.assertEqual([rows["A"][k] for k in TABLE_HEADER[1:]],
+        self.assertEqual([rows["A"][k] for k in STATS_KEYS[1:]],
                          ["40", "0", "-", "-", "0.100", "-"])
         self.assertEqual(rows["C"]["fa_mission"], "0.050")   # runs 0 and 2 of 40
         self.assertEqual(rows["B"]["fa_mission"], "0.000")
@@ -362,7 +378,7 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("wrong field count", r.stderr)
         self.assert_png(os.path.join(d, "plots", "mc_roc.png"))
-        self.assert_known_rates(parse_output(r.stdout)[0])
+        self.assert_known_rates(script_figures(d)[0])
 
     def test_missing_runs_csv(self):
         d = self.make_dir("no_runs")
