@@ -171,6 +171,7 @@ void DeclareStage(const SchemaTable& v) {
   DeclareInertia(p.In("inertia_full_kg_m2"));
   DeclareMassTable(s);
   s.ExactlyOne({{"dry"}, {"mass_table"}});
+  s.AtMostOne({{"propellant"}, {"mass_table"}});
   DeclareEngine(s);
   s.Key("separation").Map().Optional().Doc("when the stage separates (absent: never)");
   const SchemaTable sep = s.In("separation");
