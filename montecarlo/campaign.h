@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "flight/scenario.h"
+#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
 
@@ -36,7 +37,8 @@ struct CampaignFaults {
 
 struct CampaignConfig {
   std::string name;
-  std::vector<std::string> overrides;  // applied to the base scenario (fdi.<channel>.<key>=...)
+  // Applied to the base scenario (fdi.<channel>.<key>), as the campaign file's nodes.
+  std::vector<scenarios::Override> overrides;
   // The base with them (its fdi specs are this config's), one per sweep value (one without
   // a sweep).
   std::vector<flight::Scenario> scenarios;

@@ -53,30 +53,49 @@ UniformRange ReadRange(const scenarios::Node& n, const std::string& key) {
   return {v[0], v[1]};
 }
 
-std::string Emit(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetMapFormat(YAML::Flow);
-  e.SetSeqFormat(YAML::Flow);
-  e << n;
-  return e.c_str();
-}
-
-// A configuration's overrides: its keys apply to both channels' fdi sections, those under
-// `gyro:` / `accel:` to one.
-std::vector<std::string> ConfigOverrides(const scenarios::Node& n) {
-  std::vector<std::string> out;
+// A configuration's overrides, as the campaign file's own nodes (so that an error in one
+// names the file, line and key where it is written): its keys apply to both channels' fdi
+// sections, those under `gyro:` / `accel:` to one.
+std::vector<scenarios::Override> ConfigOverrides(const scenarios::Node& n,
+                                                 const std::string& file) {
+  std::vector<scenarios::Override> out;
+  const auto add = [&](const std::string& path, const YAML::Node& value, const std::string& key) {
+    const int line = value.Mark().is_null() ? n.line() : value.Mark().line + 1;
+    out.push_back({path, value, {file, line, n.path() + "." + key}});
+  };
   for (const auto& kv : n.raw()) {
     const std::string key = kv.first.as<std::string>();
     if (key == "name") continue;
     if (key == "gyro" || key == "accel") {
       if (!kv.second.IsMap()) n.Child(key).Fail("must be a map of FDI channel keys");
       for (const auto& c : kv.second) {
-        out.push_back("fdi." + key + "." + c.first.as<std::string>() + "=" + Emit(c.second));
+        const std::string k = c.first.as<std::string>();
+        add("fdi." + key + "." + k, c.second, key + "." + k);
       }
       continue;
     }
     for (const char* ch : {"gyro", "accel"})
-      out.push_back(std::string("fdi.") + ch + "." + key + "=" + Emit(kv.second));
+      add(std::string("fdi.") + ch + "." + key, kv.second, key);
+  }
+  return out;
+}
+
+// The campaign's `set:` entries as overrides from the campaign file (line and key set[i]).
+std::vector<scenarios::Override> SetOverrides(const scenarios::Node& root,
+                                              const std::vector<std::string>& set,
+                                              const std::string& file) {
+  std::vector<scenarios::Override> out;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const scenarios::Node e = root.Child("set").Element(i);
+    const std::string key = "set[" + std::to_string(i) + "]";
+    scenarios::Override o;
+    try {
+      o = scenarios::ParseOverride(set[i]);
+    } catch (const scenarios::InputError& err) {
+      throw scenarios::InputError(file, e.line(), key, err.rule());
+    }
+    o.source = {file, e.line(), key + " (" + o.path + ")"};
+    out.push_back(std::move(o));
   }
   return out;
 }
@@ -225,9 +244,24 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   const scenarios::Node cfgs = root.Child("configurations");
   if (!cfgs.IsSequence() || cfgs.size() == 0)
     cfgs.Fail("must be a non-empty list of FDI configurations");
-  std::vector<std::string> base_set = c.scenario_set;
-  base_set.push_back("output.kml=false");
-  base_set.insert(base_set.end(), extra_set.begin(), extra_set.end());
+  // The overrides of configuration i with sweep value v, each load its own nodes: an override
+  // that walks into a map another one set changes that map, which must not reach the next
+  // configuration.
+  const auto overrides = [&](std::size_t i, std::size_t v) {
+    const scenarios::Node again = scenarios::Node::Parse(text, file, scenarios::Document::Campaign);
+    std::vector<scenarios::Override> set = SetOverrides(again, c.scenario_set, file);
+    set.push_back(scenarios::ParseOverride("output.kml=false"));
+    for (auto& o : scenarios::ParseOverrides(extra_set)) set.push_back(std::move(o));
+    for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
+      scenarios::Override o = scenarios::ParseOverride(c.sweep.keys[k] + "=" +
+                                                       Number(c.sweep.base[k] * c.sweep.values[v]));
+      o.source = {file, root.Child("sweep").line(), "sweep"};
+      set.push_back(std::move(o));
+    }
+    for (auto& o : ConfigOverrides(again.Child("configurations").Element(i), file))
+      set.push_back(std::move(o));
+    return set;
+  };
   const std::string scenario_path = ResolveScenario(file, c.scenario);
   for (std::size_t i = 0; i < cfgs.size(); ++i) {
     const scenarios::Node n = cfgs.Element(i);
@@ -241,18 +275,16 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
       if (o.name == cc.name)
         n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
     }
-    cc.overrides = ConfigOverrides(n);
+    cc.overrides = ConfigOverrides(n, file);
     const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
     for (std::size_t v = 0; v < n_values; ++v) {
-      std::vector<std::string> set = base_set;
-      for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
-        set.push_back(c.sweep.keys[k] + "=" + Number(c.sweep.base[k] * c.sweep.values[v]));
-      }
-      set.insert(set.end(), cc.overrides.begin(), cc.overrides.end());
+      const std::vector<scenarios::Override> set = overrides(i, v);
       flight::Scenario sc;
       try {
-        sc = scenarios::LoadScenarioFile(scenario_path, set);
+        sc = scenarios::LoadScenarioFileWithOverrides(scenario_path, set);
       } catch (const scenarios::InputError& e) {
+        // An error in a value of this file, or of --set, already names where it was written.
+        if (e.file() == file || e.file() == "--set") throw;
         throw scenarios::InputError(
             file, n.line(), n.path(),
             "scenario '" + c.scenario + "' with this configuration" +

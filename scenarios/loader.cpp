@@ -528,9 +528,9 @@ void StripNulls(YAML::Node n) {
 // with base: but no name of its own named after itself (its file stem), not after its base
 // (otherwise it would write into the base's runs/<name>/ directory).
 YAML::Node ResolveDocument(const Node& root, const std::string& file,
-                           const std::vector<std::string>& overrides) {
+                           const std::vector<Override>& overrides) {
   bool named_here = root.Has("name") || !root.Has("base") || file.rfind("embedded:", 0) == 0;
-  for (const auto& o : overrides) named_here = named_here || o.rfind("name=", 0) == 0;
+  for (const auto& o : overrides) named_here = named_here || o.path == "name";
   YAML::Node raw = ResolveBase(root, file, 0);
   for (const auto& o : overrides) ApplyOverride(raw, o);
   if (!named_here) raw["name"] = std::filesystem::path(file).stem().string();
@@ -565,11 +565,12 @@ void ReadOutputFiles(const Node& o, flight::Scenario* s) {
 }
 
 flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
-                                       const std::vector<std::string>& overrides) {
+                                       const std::vector<Override>& overrides) {
   Node root = Node::Parse(text, file);
   const YAML::Node raw = ResolveDocument(root, file, overrides);
   // Without base: and overrides the nodes are this file's own, with their lines.
   root = Node(raw, file, "");
+  root.SetOverrides(overrides);
   flight::Scenario s;
   s.source = file;
   {
@@ -686,8 +687,8 @@ sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConf
   return ReadFault(n, imu);
 }
 
-flight::Scenario LoadScenario(const std::string& text, const std::string& file,
-                              const std::vector<std::string>& overrides) {
+flight::Scenario LoadScenarioWithOverrides(const std::string& text, const std::string& file,
+                                           const std::vector<Override>& overrides) {
   try {
     return LoadScenarioUnchecked(text, file, overrides);
   } catch (const std::invalid_argument& e) {
@@ -696,8 +697,8 @@ flight::Scenario LoadScenario(const std::string& text, const std::string& file,
   }
 }
 
-nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
-                                        const std::vector<std::string>& overrides) {
+nlohmann::json ResolvedScenarioDocumentWithOverrides(const std::string& path_or_name,
+                                                     const std::vector<Override>& overrides) {
   std::string text, file = path_or_name;
   if (std::filesystem::is_regular_file(path_or_name)) {
     std::ifstream in(path_or_name);
@@ -716,8 +717,8 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
   return YamlToJson(ResolveDocument(root, file, overrides));
 }
 
-flight::Scenario LoadScenarioFile(const std::string& path_or_name,
-                                  const std::vector<std::string>& overrides) {
+flight::Scenario LoadScenarioFileWithOverrides(const std::string& path_or_name,
+                                               const std::vector<Override>& overrides) {
   // A regular file of that name wins; otherwise a shipped scenario (so a folder called
   // like a scenario, e.g. a previous run's output, does not shadow it).
   std::ifstream in;
@@ -725,7 +726,7 @@ flight::Scenario LoadScenarioFile(const std::string& path_or_name,
   if (in.is_open()) {
     std::stringstream ss;
     ss << in.rdbuf();
-    return LoadScenario(ss.str(), path_or_name, overrides);
+    return LoadScenarioWithOverrides(ss.str(), path_or_name, overrides);
   }
   const std::string text = EmbeddedScenarioText(path_or_name);
   if (text.empty()) {
@@ -736,7 +737,29 @@ flight::Scenario LoadScenarioFile(const std::string& path_or_name,
   }
   std::string name = path_or_name;
   if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
-  return LoadScenario(text, "embedded:" + name + ".yaml", overrides);
+  return LoadScenarioWithOverrides(text, "embedded:" + name + ".yaml", overrides);
+}
+
+std::vector<Override> ParseOverrides(const std::vector<std::string>& assignments) {
+  std::vector<Override> out;
+  out.reserve(assignments.size());
+  for (const auto& a : assignments) out.push_back(ParseOverride(a));
+  return out;
+}
+
+flight::Scenario LoadScenario(const std::string& text, const std::string& file,
+                              const std::vector<std::string>& overrides) {
+  return LoadScenarioWithOverrides(text, file, ParseOverrides(overrides));
+}
+
+nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
+                                        const std::vector<std::string>& overrides) {
+  return ResolvedScenarioDocumentWithOverrides(path_or_name, ParseOverrides(overrides));
+}
+
+flight::Scenario LoadScenarioFile(const std::string& path_or_name,
+                                  const std::vector<std::string>& overrides) {
+  return LoadScenarioFileWithOverrides(path_or_name, ParseOverrides(overrides));
 }
 
 }  // namespace rocketsim::scenarios

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flight/scenario.h"
+#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
 
@@ -25,6 +26,18 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
 // e.g. "ascent_nominal" or "ascent_nominal.yaml") when no such file exists.
 flight::Scenario LoadScenarioFile(const std::string& path_or_name,
                                   const std::vector<std::string>& overrides = {});
+
+// The same with the overrides as YAML nodes with their sources (yaml_reader.h Override): an
+// error in a value one of them sets names the file, line and key where it was written (a
+// campaign configuration's key, say); the forms above read theirs as --set assignments.
+flight::Scenario LoadScenarioWithOverrides(const std::string& text, const std::string& file,
+                                           const std::vector<Override>& overrides);
+nlohmann::json ResolvedScenarioDocumentWithOverrides(const std::string& path_or_name,
+                                                     const std::vector<Override>& overrides);
+flight::Scenario LoadScenarioFileWithOverrides(const std::string& path_or_name,
+                                               const std::vector<Override>& overrides);
+// "key.path=value" assignments as overrides from --set (ParseOverride each).
+std::vector<Override> ParseOverrides(const std::vector<std::string>& assignments);
 
 // One fault as a scenario's imu.faults entry gives it (a YAML map: channel, sensor, type,
 // onset_s, end_s and the magnitude key in its unit), for this IMU. `file` names the source in

@@ -153,9 +153,47 @@ int Node::line() const {
 }
 
 void Node::Fail(const std::string& rule) const {
-  // A node created by --set has no mark: say so instead of giving a line.
-  const int l = line();
-  throw InputError(l > 0 ? file_ : file_ + " (--set or base scenario)", l, path_, rule);
+  const Place p = Locate(path_, node_.Mark(), true);
+  throw InputError(p.file, p.line, p.key, rule);
+}
+
+void Node::SetOverrides(std::vector<Override> overrides) {
+  overrides_ = std::make_shared<const std::vector<Override>>(std::move(overrides));
+}
+
+namespace {
+// Whether `path` is `prefix` or lies under it (a key or element of it).
+bool Under(const std::string& path, const std::string& prefix) {
+  if (path.size() < prefix.size() || path.compare(0, prefix.size(), prefix) != 0) return false;
+  return path.size() == prefix.size() || prefix.empty() || path[prefix.size()] == '.' ||
+         path[prefix.size()] == '[';
+}
+}  // namespace
+
+Node::Place Node::Locate(const std::string& key_path, const YAML::Mark& mark, bool own_mark) const {
+  const int line = mark.is_null() ? 0 : mark.line + 1;
+  if (overrides_) {
+    // The latest override that set this value decides; or, for a map without a line of its
+    // own (one an override made, or a base scenario's), the latest that set a key under it.
+    for (auto it = overrides_->rbegin(); it != overrides_->rend(); ++it) {
+      const bool set_here = Under(key_path, it->path);
+      const bool set_below = !(own_mark && line > 0) && Under(it->path, key_path);
+      if (!set_here && !set_below) continue;
+      const OverrideSource& s = it->source;
+      std::string key = key_path;  // --set keys are the document's paths
+      if (s.file != "--set") key = set_here ? s.key + key_path.substr(it->path.size()) : s.key;
+      return {s.file, set_here && own_mark && line > 0 ? line : s.line, key};
+    }
+  }
+  // A node without a mark that no override set came from a base scenario.
+  if (line == 0) return {file_ + " (base scenario)", 0, key_path};
+  return {file_, line, key_path};
+}
+
+Node Node::Sub(YAML::Node n, std::string path, std::string schema_path) const {
+  Node c(std::move(n), file_, std::move(path), schema_, std::move(schema_path));
+  c.overrides_ = overrides_;
+  return c;
 }
 
 std::string Node::KeyPath(const std::string& key) const {
@@ -225,11 +263,12 @@ void Node::Declare(const std::string& key) const {
 
 Node Node::RequireChild(const std::string& key) const {
   if (!Present(key)) {
+    const Place p = Locate(KeyPath(key), node_.Mark(), false);
     throw InputError(
-        file_, line(), KeyPath(key),
+        p.file, p.line, p.key,
         "required key is missing" + (path_.empty() ? std::string() : " (in '" + path_ + "')"));
   }
-  return Node(node_[key], file_, KeyPath(key), schema_, Declaration(key).path);
+  return Sub(node_[key], KeyPath(key), Declaration(key).path);
 }
 
 Node Node::Child(const std::string& key) const { return RequireChild(key); }
@@ -387,7 +426,7 @@ std::string Node::Choice(const std::string& key) const {
   for (const auto& a : d.choices) {
     if (s == a) return s;
   }
-  Node(node_[key], file_, KeyPath(key), schema_, d.path)
+  Sub(node_[key], KeyPath(key), d.path)
       .Fail("must be one of: " + Join(d.choices) + ", found '" + s + "'");
 }
 
@@ -453,7 +492,7 @@ Eigen::Vector3d Node::Vector3Or(const std::string& key, const Eigen::Vector3d& f
 
 Node Node::Element(std::size_t i) const {
   if (!node_.IsSequence()) Fail("must be a list, found " + ScalarText(node_));
-  return Node(node_[i], file_, path_ + "[" + std::to_string(i) + "]", schema_, schema_path_ + "[]");
+  return Sub(node_[i], path_ + "[" + std::to_string(i) + "]", schema_path_ + "[]");
 }
 
 void Node::Finish() const {
@@ -481,8 +520,8 @@ void Node::Finish() const {
       if (!valid.empty()) rule += " (valid keys here: " + Join(valid) + ")";
       // A key merged over a base has lost its own mark; its value still has one.
       const YAML::Mark m = kv.first.Mark().is_null() ? kv.second.Mark() : kv.first.Mark();
-      throw InputError(m.is_null() ? file_ + " (--set or base scenario)" : file_,
-                       m.is_null() ? 0 : m.line + 1, KeyPath(k), rule);
+      const Place p = Locate(KeyPath(k), m, true);
+      throw InputError(p.file, p.line, p.key, rule);
     }
   }
 }
@@ -521,7 +560,7 @@ void DeepMerge(YAML::Node& base, const YAML::Node& over) {
   }
 }
 
-void ApplyOverride(YAML::Node& root, const std::string& assignment) {
+Override ParseOverride(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw InputError("--set", 0, assignment, "must have the form key.path=value");
@@ -536,6 +575,19 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set", 0, path, "value is not valid YAML: " + e.msg);
   }
+  return {path, value, {"--set", 0, path}};
+}
+
+void ApplyOverride(YAML::Node& root, const std::string& assignment) {
+  ApplyOverride(root, ParseOverride(assignment));
+}
+
+void ApplyOverride(YAML::Node& root, const Override& o) {
+  const std::string& path = o.path;
+  const YAML::Node& value = o.value;
+  const auto fail = [&o](const std::string& rule) {
+    throw InputError(o.source.file, o.source.line, o.source.key, rule);
+  };
   // Split "a.b[2].c" into tokens: map keys and [index] elements.
   struct Token {
     std::string key;
@@ -550,13 +602,13 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
     }
     if (path[i] == '[') {
       const auto close = path.find(']', i);
-      if (close == std::string::npos) throw InputError("--set", 0, path, "unclosed '['");
+      if (close == std::string::npos) fail("unclosed '['");
       const std::string num = path.substr(i + 1, close - i - 1);
       if (num.empty() || num.find_first_not_of("0123456789") != std::string::npos) {
-        throw InputError("--set", 0, path, "index '" + num + "' must be a non-negative integer");
+        fail("index '" + num + "' must be a non-negative integer");
       }
       if (num.size() > 9) {
-        throw InputError("--set", 0, path, "index '" + num + "' must be below 1000000000");
+        fail("index '" + num + "' must be below 1000000000");
       }
       tokens.push_back({"", std::stol(num)});
       i = close + 1;
@@ -566,7 +618,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
     tokens.push_back({path.substr(i, end == std::string::npos ? std::string::npos : end - i), -1});
     i = end == std::string::npos ? path.size() : end;
   }
-  if (tokens.empty()) throw InputError("--set", 0, path, "empty key path");
+  if (tokens.empty()) fail("empty key path");
   // yaml-cpp nodes are handles: walk with copies, assign through the last one.
   std::vector<YAML::Node> chain{root};
   for (std::size_t t = 0; t + 1 < tokens.size(); ++t) {
@@ -574,12 +626,11 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
     const Token& tok = tokens[t];
     if (tok.index >= 0) {
       if (!cur.IsSequence() || static_cast<std::size_t>(tok.index) >= cur.size()) {
-        throw InputError("--set", 0, path, "no list element [" + std::to_string(tok.index) + "]");
+        fail("no list element [" + std::to_string(tok.index) + "]");
       }
       chain.push_back(cur[static_cast<std::size_t>(tok.index)]);
     } else {
-      if (cur.IsScalar())
-        throw InputError("--set", 0, path, "'" + tok.key + "' runs through a scalar");
+      if (cur.IsScalar()) fail("'" + tok.key + "' runs through a scalar");
       if (!cur[tok.key]) cur[tok.key] = YAML::Node(YAML::NodeType::Map);
       chain.push_back(cur[tok.key]);
     }
@@ -588,12 +639,11 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
   const Token& last = tokens.back();
   if (last.index >= 0) {
     if (!parent.IsSequence() || static_cast<std::size_t>(last.index) >= parent.size()) {
-      throw InputError("--set", 0, path, "no list element [" + std::to_string(last.index) + "]");
+      fail("no list element [" + std::to_string(last.index) + "]");
     }
     parent[static_cast<std::size_t>(last.index)] = value;
   } else {
-    if (parent.IsScalar())
-      throw InputError("--set", 0, path, "'" + last.key + "' runs through a scalar");
+    if (parent.IsScalar()) fail("'" + last.key + "' runs through a scalar");
     parent[last.key] = value;
   }
 }

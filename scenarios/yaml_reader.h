@@ -58,6 +58,21 @@ struct Range {
   bool operator==(const Range&) const = default;
 };
 
+// Where a value set over a document came from, for messages that name the place the user
+// wrote it: `--set` on the command line (line 0), or a key of another file (a campaign
+// configuration's key, with its line there).
+struct OverrideSource {
+  std::string file = "--set";
+  int line = 0;     // 0: none
+  std::string key;  // the key as written there ("configurations[1].pfa"); for --set the path
+};
+// One value set over a document at a key path ("fdi.gyro.pfa", "guidance.phases[1].end_s").
+struct Override {
+  std::string path;
+  YAML::Node value;  // with its marks when it comes from a file
+  OverrideSource source;
+};
+
 // The kinds of input file whose keys are declared (schema.h): a node reads its keys through
 // the declarations of its document.
 enum class Document { Scenario, Campaign, Replay };
@@ -89,6 +104,10 @@ class Node {
   const YAML::Node& raw() const { return node_; }
 
   [[noreturn]] void Fail(const std::string& rule) const;
+  // The overrides applied to this node's document, latest last: an error in a value one of
+  // them set (or in a map it changed) names the override's file, line and key, not the
+  // document's. Children read afterwards inherit them.
+  void SetOverrides(std::vector<Override> overrides);
 
   // The declaration of a key of this map (std::logic_error when there is none).
   const KeyDecl& Declaration(const std::string& key) const;
@@ -144,6 +163,15 @@ class Node {
   };
   Node(YAML::Node node, std::string file, std::string path, const Schema* schema,
        std::string schema_path);
+  struct Place {
+    std::string file;
+    int line = 0;
+    std::string key;
+  };
+  // Where an error at key_path is reported: `mark` is the mark of the node the error is
+  // about (own_mark) or of its parent map (a missing key).
+  Place Locate(const std::string& key_path, const YAML::Mark& mark, bool own_mark) const;
+  Node Sub(YAML::Node n, std::string path, std::string schema_path) const;
   std::string KeyPath(const std::string& key) const;
   Node RequireChild(const std::string& key) const;
   bool Present(const std::string& key) const;
@@ -160,15 +188,21 @@ class Node {
   const Schema* schema_;
   std::string schema_path_;
   std::shared_ptr<Used> used_;
+  std::shared_ptr<const std::vector<Override>> overrides_;
 };
 
 // Levenshtein distance (insertions, deletions, substitutions), for "did you mean" hints.
 std::size_t EditDistance(const std::string& a, const std::string& b);
 
-// Applies one "--set key.path=value" override to a document: the path uses '.' between map
-// keys and [i] for sequence elements; the value is parsed as YAML. Intermediate maps are
-// created when missing (so that validation then reports an unknown key). Throws InputError
-// (file "--set") when the assignment is malformed or the path runs through a scalar.
+// One "--set key.path=value" assignment as an override: the path uses '.' between map keys
+// and [i] for sequence elements; the value is parsed as YAML. Throws InputError (file "--set")
+// when the assignment is malformed.
+Override ParseOverride(const std::string& assignment);
+// Applies an override to a document. Intermediate maps are created when missing (so that
+// validation then reports an unknown key). Throws InputError (at the override's source) when
+// the path is malformed or runs through a scalar or past the end of a list.
+void ApplyOverride(YAML::Node& root, const Override& o);
+// ApplyOverride(root, ParseOverride(assignment)).
 void ApplyOverride(YAML::Node& root, const std::string& assignment);
 
 // A deep copy without source marks (errors in it are reported without a line).

@@ -38,7 +38,7 @@ TEST(StagingInput, IgnitionAfterBurnoutIsAccepted) {
 // Boosters (ascent_boosters: group, core, upper stage) burn with the core; any other
 // overlap is still an input error, reported at the key that breaks the rule.
 // in_file: the key broken is one of the file's (reported with its line); otherwise the value
-// came from the --set override and has no line.
+// came from the --set override, which the error names (no line).
 void ExpectRejected(const std::vector<std::string>& overrides, const std::string& key,
                     const std::string& rule_part, bool in_file = false) {
   try {
@@ -47,8 +47,13 @@ void ExpectRejected(const std::vector<std::string>& overrides, const std::string
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), key) << overrides.front();
     EXPECT_NE(e.rule().find(rule_part), std::string::npos) << e.rule();
-    EXPECT_NE(e.file().find("ascent_boosters.yaml"), std::string::npos) << e.file();
-    if (in_file) EXPECT_GT(e.line(), 0) << overrides.front();
+    if (in_file) {
+      EXPECT_NE(e.file().find("ascent_boosters.yaml"), std::string::npos) << e.file();
+      EXPECT_GT(e.line(), 0) << overrides.front();
+    } else {
+      EXPECT_EQ(e.file(), "--set") << e.what();
+      EXPECT_EQ(e.line(), 0) << e.what();
+    }
   }
 }
 

@@ -110,8 +110,9 @@ TEST(CampaignLoad, BadInputNamesFileLineKeyRule) {
       {"types: [step, ramp]", "types: [step, wobble]", "faults.types[1]",
        "must be one of step, ramp"},
       {"seed: 3", "seed: 3\nrunz: 4", "runz", "unknown key"},
-      {"{name: truth, regressor: truth}", "{name: truth, regressor: oracle}", "configurations[2]",
-       "fdi.gyro.regressor"},
+      // A configuration's value: named where it is written, the campaign file's line and key.
+      {"{name: truth, regressor: truth}", "{name: truth, regressor: oracle}",
+       "configurations[2].regressor", "must be one of"},
       {"{name: truth, regressor: truth}", "{name: ls, regressor: truth}", "configurations[2].name",
        "unique"},
   };
@@ -373,6 +374,54 @@ TEST(CampaignRuns, FailedFlightsAreReportedAndTheExitStatusSaysSo) {
 }  // namespace
 
 namespace {
+
+// A configuration's keys and the campaign's set: entries travel as the campaign file's own
+// nodes: an error in one names the campaign file, the line where the value is written and
+// the key there.
+TEST(CampaignLoad, ConfigurationValuesKeepTheirFileAndLine) {
+  const std::string base = Read(kSmall);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = base;
+    t.replace(t.find(from), from.size(), to);
+    return WriteFile("cfg_line", t);
+  };
+  const auto line_of = [](const std::string& text, const std::string& needle) {
+    const auto pos = text.find(needle);
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+  };
+  {
+    const std::string multi = "  - name: truth\n    regressor: truth\n    gyro:\n      pfa: 7\n";
+    const std::string path = with("  - {name: truth, regressor: truth}\n", multi);
+    try {
+      LoadCampaign(path);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path) << e.what();
+      EXPECT_EQ(e.line(), line_of(Read(path), "pfa: 7")) << e.what();
+      EXPECT_EQ(e.key(), "configurations[2].gyro.pfa") << e.what();
+      EXPECT_NE(e.rule().find("must be in (0, 1)"), std::string::npos) << e.what();
+    }
+  }
+  {
+    const std::string path = with("\"fdi.gyro.settle_s=2\"", "\"fdi.gyro.settle_s=-2\"");
+    try {
+      LoadCampaign(path);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path) << e.what();
+      EXPECT_EQ(e.line(), line_of(Read(path), "set: [")) << e.what();
+      EXPECT_EQ(e.key(), "set[3] (fdi.gyro.settle_s)") << e.what();
+    }
+  }
+  // run --campaign --set: the error names --set.
+  try {
+    LoadCampaign(kSmall, 0, {"fdi.accel.pfa=3"});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "--set") << e.what();
+    EXPECT_EQ(e.key(), "fdi.accel.pfa") << e.what();
+  }
+}
 
 // A campaign directory has an identity (campaign.json): --resume refuses another campaign
 // or changed settings with exit 2, says what differs, and leaves runs.csv as it was.

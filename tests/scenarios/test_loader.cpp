@@ -24,8 +24,8 @@ using namespace rocketsim::flight;
 namespace {
 
 constexpr const char* kFile = "test.yaml";
-// Where a value or key created by --set is reported (no line in any file).
-const std::string kSetFile = std::string(kFile) + " (--set or base scenario)";
+// Where a value or key created by --set is reported: --set itself (no line in any file).
+const std::string kSetFile = "--set";
 
 std::string Nominal() {
   const std::string t = EmbeddedScenarioText("ascent_nominal");
@@ -275,6 +275,20 @@ TEST(ScenarioLoaderUnknownKey, InGuidancePhase) {
       Replace(Nominal(), "{type: vertical, end_s: 8}", "{type: vertical, end_s: 8, angle: 3}");
   ExpectError(Reject(t), kFile, LineOf(t, "end_s: 8, angle: 3"), "guidance.phases[0].angle",
               {"unknown key"});
+}
+
+// An error in what --set changed names --set, not a line of the scenario or of its base:
+// a base's list made a map, a required key taken back with null, a value out of range.
+TEST(ScenarioLoaderSet, ErrorsInWhatSetChangedNameSet) {
+  ExpectError(Reject("base: ascent_nominal\n", {"vehicle.stages.x=5"}), kSetFile, 0,
+              "vehicle.stages", {"must be a list"});
+  ExpectError(Reject(Nominal(), {"name=null"}), kSetFile, 0, "name", {"required key is missing"});
+  ExpectError(Reject(Nominal(), {"fdi.gyro.pfa=5"}), kSetFile, 0, "fdi.gyro.pfa",
+              {"must be in (0, 1)"});
+  // A key of the file next to a --set key keeps the file's line.
+  const InputError e = Reject(Nominal() + "\nbogus_key: 1\n", {"duration_s=5"});
+  EXPECT_EQ(e.file(), kFile) << e.what();
+  EXPECT_GT(e.line(), 0) << e.what();
 }
 
 TEST(ScenarioLoaderUnknownKey, CreatedBySet) {
