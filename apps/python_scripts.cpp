@@ -89,6 +89,8 @@ int Plot(const std::string& run_dir, const std::string& out) {
                  "to a python3 with matplotlib)\n";
     return 2;
   }
+  // A campaign's table is the one `rocketsim montecarlo` printed (from summary.json); the
+  // script's output (the PNGs written) follows after a blank line.
   if (campaign && PrintCampaignTable(run_dir)) std::cout << "\n" << std::flush;
   std::string cmd = Quote(python) + " - " + Quote(run_dir);
   if (!out.empty()) cmd += " --out " + Quote(out);
