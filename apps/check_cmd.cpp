@@ -4,12 +4,12 @@
 #include <stdexcept>
 
 #include "dynamics/truth_simulation.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_file.h"
 #include "scenarios/key_reference.h"
 #include "scenarios/warnings.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::apps {
 
@@ -28,8 +28,8 @@ int Check(const std::string& path_or_name, const std::vector<std::string>& sets,
   try {
     if (montecarlo::IsCampaign(path_or_name)) {
       if (print)
-        throw scenarios::InputError(path_or_name, 0, "",
-                                    "--print prints a scenario; this is a campaign");
+        throw input::InputError(path_or_name, 0, "",
+                                "--print prints a scenario; this is a campaign");
       const auto c = montecarlo::LoadCampaign(path_or_name, 0, sets);
       // A campaign often cuts its flights short on purpose: no burn-after-the-end warning.
       const auto run0 = montecarlo::CampaignRunScenario(c, 0);
@@ -52,7 +52,7 @@ int Check(const std::string& path_or_name, const std::vector<std::string>& sets,
       std::cout << s.source << ": ok (scenario '" << s.name << "', " << s.duration_s << " s)\n";
     }
     return 0;
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     std::cerr << "rocketsim: error: " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
     std::cerr << "rocketsim: error: " << path_or_name << ": " << e.what() << "\n";

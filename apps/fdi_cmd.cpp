@@ -9,9 +9,9 @@
 #include <stdexcept>
 
 #include "fdi/design.h"
+#include "input/yaml_reader.h"
 #include "output/writers.h"
 #include "replay/replay.h"
-#include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 
 namespace rocketsim::apps {
@@ -146,7 +146,7 @@ int FdiReplay(const FdiReplayOptions& o) {
   try {
     config = replay::LoadReplayConfig(o.config, o.sets);
     data = replay::ReadReplayData(o.data, config);
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     std::cerr << "rocketsim: error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {  // an IMU the sensor model refuses

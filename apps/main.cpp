@@ -24,12 +24,12 @@
 #include "apps/schema_cmd.h"
 #include "apps/stop_signals.h"
 #include "flight/runner.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_file.h"
 #include "output/writers.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace {
 
@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitInput;
   }
 
-  using rocketsim::scenarios::InputError;
+  using rocketsim::input::InputError;
   if (plot->parsed()) return rocketsim::apps::Plot(plot_dir, plot_out);
   if (montecarlo->parsed()) {
     mc.argc = &argc;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "apps/stop_signals.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_report.h"
@@ -25,7 +26,6 @@
 #include "montecarlo/mpi_runner.h"
 #include "montecarlo/runs_file.h"
 #include "output/writers.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::apps {
 
@@ -92,7 +92,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   std::string error;
   try {
     c = montecarlo::LoadCampaign(o.campaign, o.runs);
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     error = e.what();
   } catch (const std::invalid_argument& e) {
     error = o.campaign + ": " + e.what();

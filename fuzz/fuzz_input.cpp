@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "dynamics/truth_simulation.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using rocketsim::scenarios::InputError;
+  using rocketsim::input::InputError;
   if (size == 0) return 0;
   const int mode = data[0] % 3;
   std::string text(reinterpret_cast<const char*>(data + 1), size - 1);

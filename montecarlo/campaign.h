@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "flight/scenario.h"
-#include "scenarios/yaml_reader.h"
+#include "input/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
 
@@ -38,7 +38,7 @@ struct CampaignFaults {
 struct CampaignConfig {
   std::string name;
   // Applied to the base scenario (fdi.<channel>.<key>), as the campaign file's nodes.
-  std::vector<scenarios::Override> overrides;
+  std::vector<input::Override> overrides;
   // The base with them (its fdi specs are this config's), one per sweep value (one without
   // a sweep).
   std::vector<flight::Scenario> scenarios;

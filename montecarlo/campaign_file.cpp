@@ -14,12 +14,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign_mission.h"
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/campaign_windows.h"
 #include "scenarios/loader.h"
 #include "scenarios/schema.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
 
@@ -28,13 +28,13 @@ using nlohmann::json;
 namespace {
 
 // A list of strings; of the declared choices, if the key has any.
-std::vector<std::string> Strings(const scenarios::Node& parent, const std::string& key) {
+std::vector<std::string> Strings(const input::Node& parent, const std::string& key) {
   const std::vector<std::string>& allowed = parent.Declaration(key).choices;
-  const scenarios::Node n = parent.Child(key);
+  const input::Node n = parent.Child(key);
   if (!n.IsSequence() || n.size() == 0) n.Fail("must be a non-empty list");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const scenarios::Node e = n.Element(i);
+    const input::Node e = n.Element(i);
     if (!e.IsScalar()) e.Fail("must be a string");
     const std::string v = e.raw().Scalar();
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
@@ -47,7 +47,7 @@ std::vector<std::string> Strings(const scenarios::Node& parent, const std::strin
   return out;
 }
 
-UniformRange ReadRange(const scenarios::Node& n, const std::string& key) {
+UniformRange ReadRange(const input::Node& n, const std::string& key) {
   const std::vector<double> v = n.Numbers(key);
   if (v.size() != 2 || v[1] < v[0]) n.Child(key).Fail("must be [low, high] with low <= high");
   return {v[0], v[1]};
@@ -56,9 +56,8 @@ UniformRange ReadRange(const scenarios::Node& n, const std::string& key) {
 // A configuration's overrides, as the campaign file's own nodes (so that an error in one
 // names the file, line and key where it is written): its keys apply to both channels' fdi
 // sections, those under `gyro:` / `accel:` to one.
-std::vector<scenarios::Override> ConfigOverrides(const scenarios::Node& n,
-                                                 const std::string& file) {
-  std::vector<scenarios::Override> out;
+std::vector<input::Override> ConfigOverrides(const input::Node& n, const std::string& file) {
+  std::vector<input::Override> out;
   const auto add = [&](const std::string& path, const YAML::Node& value, const std::string& key) {
     const int line = value.Mark().is_null() ? n.line() : value.Mark().line + 1;
     out.push_back({path, value, {file, line, n.path() + "." + key}});
@@ -81,18 +80,18 @@ std::vector<scenarios::Override> ConfigOverrides(const scenarios::Node& n,
 }
 
 // The campaign's `set:` entries as overrides from the campaign file (line and key set[i]).
-std::vector<scenarios::Override> SetOverrides(const scenarios::Node& root,
-                                              const std::vector<std::string>& set,
-                                              const std::string& file) {
-  std::vector<scenarios::Override> out;
+std::vector<input::Override> SetOverrides(const input::Node& root,
+                                          const std::vector<std::string>& set,
+                                          const std::string& file) {
+  std::vector<input::Override> out;
   for (std::size_t i = 0; i < set.size(); ++i) {
-    const scenarios::Node e = root.Child("set").Element(i);
+    const input::Node e = root.Child("set").Element(i);
     const std::string key = "set[" + std::to_string(i) + "]";
-    scenarios::Override o;
+    input::Override o;
     try {
-      o = scenarios::ParseOverride(set[i]);
-    } catch (const scenarios::InputError& err) {
-      throw scenarios::InputError(file, e.line(), key, err.rule());
+      o = input::ParseOverride(set[i]);
+    } catch (const input::InputError& err) {
+      throw input::InputError(file, e.line(), key, err.rule());
     }
     o.source = {file, e.line(), key + " (" + o.path + ")"};
     out.push_back(std::move(o));
@@ -126,10 +125,10 @@ Campaign LoadCampaign(const std::string& path, long runs,
     if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
     text = scenarios::EmbeddedScenarioText("campaigns/" + name);
     if (text.empty() || name.find('/') != std::string::npos) {
-      throw scenarios::InputError(
+      throw input::InputError(
           path, 0, "",
           "no such campaign file, and no shipped campaign of that name (shipped: " +
-              scenarios::Join(scenarios::EmbeddedCampaignNames()) + ")");
+              input::Join(scenarios::EmbeddedCampaignNames()) + ")");
     }
     file = "embedded:campaigns/" + name + ".yaml";
   }
@@ -155,12 +154,12 @@ bool IsCampaign(const std::string& path_or_name) {
 
 Campaign ParseCampaign(const std::string& text, const std::string& file, long runs,
                        const std::vector<std::string>& extra_set) {
-  const scenarios::Node root = scenarios::Node::Parse(text, file, scenarios::Document::Campaign);
+  const input::Node root = scenarios::ParseDocument(text, file, scenarios::Document::Campaign);
   Campaign c;
-  c.document = scenarios::YamlToJson(root.raw());
+  c.document = input::YamlToJson(root.raw());
   c.file = file;
   c.name = root.String("name");
-  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty())
+  if (const std::string rule = input::NameRule(c.name); !rule.empty())
     root.Child("name").Fail(rule);
   c.description = root.String("description");
   c.scenario = root.String("scenario");
@@ -170,8 +169,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   constexpr long kMaxRuns = 1000000;
   c.runs = root.Integer("runs");
   if (runs > kMaxRuns)
-    throw scenarios::InputError("--runs", 0, "runs",
-                                "must be in [1, 1000000], found " + std::to_string(runs));
+    throw input::InputError("--runs", 0, "runs",
+                            "must be in [1, 1000000], found " + std::to_string(runs));
   if (runs > 0) c.runs = runs;
   c.seed = static_cast<std::uint64_t>(root.Integer("seed"));
 
@@ -204,7 +203,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
                                    std::string(type) == "step" ? sensors::FaultType::Step
                                                                : sensors::FaultType::Ramp) > 0;
       if (!used) return;
-      const scenarios::Node s = f->Child(type);
+      const input::Node s = f->Child(type);
       // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
       if (g) *gr = ReadRange(s, gkey);
       if (a) *ar = ReadRange(s, akey);
@@ -241,20 +240,20 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   const std::string fly = root.String("fly");
   c.fly_each = fly == "each";
 
-  const scenarios::Node cfgs = root.Child("configurations");
+  const input::Node cfgs = root.Child("configurations");
   if (!cfgs.IsSequence() || cfgs.size() == 0)
     cfgs.Fail("must be a non-empty list of FDI configurations");
   // The overrides of configuration i with sweep value v, each load its own nodes: an override
   // that walks into a map another one set changes that map, which must not reach the next
   // configuration.
   const auto overrides = [&](std::size_t i, std::size_t v) {
-    const scenarios::Node again = scenarios::Node::Parse(text, file, scenarios::Document::Campaign);
-    std::vector<scenarios::Override> set = SetOverrides(again, c.scenario_set, file);
-    set.push_back(scenarios::ParseOverride("output.kml=false"));
+    const input::Node again = scenarios::ParseDocument(text, file, scenarios::Document::Campaign);
+    std::vector<input::Override> set = SetOverrides(again, c.scenario_set, file);
+    set.push_back(input::ParseOverride("output.kml=false"));
     for (auto& o : scenarios::ParseOverrides(extra_set)) set.push_back(std::move(o));
     for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
-      scenarios::Override o = scenarios::ParseOverride(c.sweep.keys[k] + "=" +
-                                                       Number(c.sweep.base[k] * c.sweep.values[v]));
+      input::Override o =
+          input::ParseOverride(c.sweep.keys[k] + "=" + Number(c.sweep.base[k] * c.sweep.values[v]));
       o.source = {file, root.Child("sweep").line(), "sweep"};
       set.push_back(std::move(o));
     }
@@ -264,7 +263,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   };
   const std::string scenario_path = ResolveScenario(file, c.scenario);
   for (std::size_t i = 0; i < cfgs.size(); ++i) {
-    const scenarios::Node n = cfgs.Element(i);
+    const input::Node n = cfgs.Element(i);
     if (!n.IsMap()) n.Fail("must be a map with a name and FDI channel keys");
     CampaignConfig cc;
     cc.name = n.String("name");
@@ -278,14 +277,14 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
     cc.overrides = ConfigOverrides(n, file);
     const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
     for (std::size_t v = 0; v < n_values; ++v) {
-      const std::vector<scenarios::Override> set = overrides(i, v);
+      const std::vector<input::Override> set = overrides(i, v);
       flight::Scenario sc;
       try {
         sc = scenarios::LoadScenarioFileWithOverrides(scenario_path, set);
-      } catch (const scenarios::InputError& e) {
+      } catch (const input::InputError& e) {
         // An error in a value of this file, or of --set, already names where it was written.
         if (e.file() == file || e.file() == "--set") throw;
-        throw scenarios::InputError(
+        throw input::InputError(
             file, n.line(), n.path(),
             "scenario '" + c.scenario + "' with this configuration" +
                 (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +

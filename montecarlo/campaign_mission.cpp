@@ -31,7 +31,7 @@ AbsErrorFigures AbsStats(const std::vector<double>& v) {
 
 }  // namespace
 
-CampaignMission ReadMission(const scenarios::Node& root) {
+CampaignMission ReadMission(const input::Node& root) {
   CampaignMission m;
   const auto n = root.OptionalChild("mission");
   if (!n) return m;

@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "flight/orbit_report.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_report.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
 
 // The campaign's optional `mission` section under `root` ({} when absent), validated
 // (InputError naming file, line, key and rule).
-CampaignMission ReadMission(const scenarios::Node& root);
+CampaignMission ReadMission(const input::Node& root);
 
 // Whether a run meets the tolerances: its guided stage's thrust ended (by a commanded
 // cut-off or by depletion) and every insertion error is within its tolerance.

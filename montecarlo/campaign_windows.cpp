@@ -13,7 +13,7 @@ namespace rocketsim::montecarlo {
 namespace {
 
 // Window offsets within a million seconds of the onset (finite).
-const scenarios::Range kOffsetRange = scenarios::Range::Closed(-1e6, 1e6);
+const input::Range kOffsetRange = input::Range::Closed(-1e6, 1e6);
 
 bool ValidName(const std::string& s) {
   if (s.empty() || s.size() > 40) return false;
@@ -38,7 +38,7 @@ constexpr const char* kSuffixes[4] = {"_n_raw", "_k_raw", "_n_comp", "_k_comp"};
 
 }  // namespace
 
-std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root) {
+std::vector<CampaignSampleWindow> ReadSampleWindows(const input::Node& root) {
   std::vector<CampaignSampleWindow> out;
   const auto list = root.OptionalChild("per_sample_windows");
   if (!list) return out;
@@ -50,7 +50,7 @@ std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root)
                std::to_string(list->size()));
   }
   for (std::size_t i = 0; i < list->size(); ++i) {
-    const scenarios::Node e = list->Element(i);
+    const input::Node e = list->Element(i);
     if (!e.IsMap()) e.Fail("must be a map {name, from_onset_s, to_onset_s}");
     CampaignSampleWindow w;
     w.name = e.String("name");

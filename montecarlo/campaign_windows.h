@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "flight/fdi_monitor.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_report.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::montecarlo {
 
@@ -22,7 +22,7 @@ inline constexpr std::size_t kMaxSampleWindows = 8;
 
 // The campaign's optional `per_sample_windows` list under `root` (empty when absent), validated
 // (InputError naming file, line, key and rule).
-std::vector<CampaignSampleWindow> ReadSampleWindows(const scenarios::Node& root);
+std::vector<CampaignSampleWindow> ReadSampleWindows(const input::Node& root);
 
 // The windows in flight time for a run: [onset + from, onset + to) of its drawn onset.
 std::vector<flight::FdiScorer::SampleWindow> SampleWindowTimes(const Campaign& c, const RunDraw& d);

@@ -20,6 +20,7 @@
 #include "flight/closed_loop.h"
 #include "flight/fdi_monitor.h"
 #include "flight/runner.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
@@ -28,7 +29,6 @@
 #include "montecarlo/runs_file.h"
 #include "output/writers.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 #ifndef ROCKETSIM_VERSION
 #define ROCKETSIM_VERSION "unknown"
@@ -338,12 +338,12 @@ PYBIND11_MODULE(_rocketsim, m) {
   m.doc() = "rocketsim's C++ core (use the rocketsim package, which wraps it).";
   m.attr("__version__") = ROCKETSIM_VERSION;
 
-  static py::exception<rocketsim::scenarios::InputError> scenario_error(m, "ScenarioError",
-                                                                        PyExc_ValueError);
+  static py::exception<rocketsim::input::InputError> scenario_error(m, "ScenarioError",
+                                                                    PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const rocketsim::scenarios::InputError& e) {
+    } catch (const rocketsim::input::InputError& e) {
       py::object type = py::reinterpret_borrow<py::object>(scenario_error.ptr());
       py::object err = type(py::str(e.what()));
       err.attr("file") = e.file();

@@ -4,14 +4,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "input/yaml_reader.h"
+#include "scenarios/schema.h"
 #include "scenarios/section_readers.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::replay {
 
-using scenarios::InputError;
-using scenarios::Node;
-using scenarios::Range;
+using input::InputError;
+using input::Node;
+using input::Range;
 
 namespace {
 
@@ -89,20 +90,20 @@ ReplayConfig FromScenario(const std::string& path_or_name,
 
 ReplayConfig FromReplayFile(const std::string& text, const std::string& file,
                             const std::vector<std::string>& overrides) {
-  Node root = Node::Parse(text, file, scenarios::Document::Replay);
+  Node root = scenarios::ParseDocument(text, file, scenarios::Document::Replay);
   if (!root.IsMap()) root.Fail("must be a map with the keys name, samples, imu and fdi");
   YAML::Node doc = root.raw();
   if (!overrides.empty()) {
     doc = YAML::Clone(root.raw());
-    for (const auto& o : overrides) scenarios::ApplyOverride(doc, o);
-    root = Node(doc, file, "", scenarios::Document::Replay);
+    for (const auto& o : overrides) input::ApplyOverride(doc, o);
+    root = Node(doc, file, "", scenarios::DocumentSchema(scenarios::Document::Replay));
   }
   ReplayConfig c;
   c.file = file;
   c.resolved_json =
-      scenarios::YamlToJson(doc).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      input::YamlToJson(doc).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   c.name = root.StringOr("name", std::filesystem::path(file).stem().string());
-  if (const std::string rule = scenarios::NameRule(c.name); !rule.empty())
+  if (const std::string rule = input::NameRule(c.name); !rule.empty())
     root.Child("name").Fail(rule);
   (void)root.StringOr("description", "");
   c.samples = root.ChoiceOr("samples", "rate", {"rate", "increment"}) == "rate"
@@ -147,7 +148,7 @@ ReplayConfig LoadReplayConfig(const std::string& path_or_name,
     return FromScenario(path_or_name, overrides, YAML::Node());
   }
   const std::string text = ReadText(path_or_name);
-  const Node root = Node::Parse(text, path_or_name);
+  const Node root = scenarios::ParseDocument(text, path_or_name);
   if (root.IsMap() && (root.raw()["vehicle"] || root.raw()["base"])) {
     return FromScenario(path_or_name, overrides, root.raw());
   }

@@ -33,7 +33,7 @@ struct ReplayConfig {
 
 // Loads a replay configuration file, or a scenario (a shipped scenario's name, or a file
 // with a top-level `vehicle` or `base` key). `overrides` are "key.path=value" as for a
-// scenario. Throws scenarios::InputError (file, line, key, rule), also for an FDI channel
+// scenario. Throws input::InputError (file, line, key, rule), also for an FDI channel
 // whose regressor needs a flight (truth, model).
 ReplayConfig LoadReplayConfig(const std::string& path_or_name,
                               const std::vector<std::string>& overrides = {});

@@ -8,11 +8,11 @@
 #include <regex>
 #include <string_view>
 
-#include "scenarios/yaml_reader.h"
+#include "input/yaml_reader.h"
 
 namespace rocketsim::replay {
 
-using scenarios::InputError;
+using input::InputError;
 
 namespace {
 

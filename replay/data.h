@@ -35,7 +35,7 @@ struct ReplayData {
   long rows() const { return static_cast<long>(t_s.size()); }
 };
 
-// Reads and checks DATA.csv against the configuration. Throws scenarios::InputError naming
+// Reads and checks DATA.csv against the configuration. Throws input::InputError naming
 // the file, the line, the column and the rule (exit status 2 at the command line).
 ReplayData ReadReplayData(const std::string& path, const ReplayConfig& config);
 

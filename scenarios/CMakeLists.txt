@@ -76,7 +76,6 @@ std::string EmbeddedScenarioText(const std::string& name) {
 configure_file(${_embed_cpp}.in ${_embed_cpp} COPYONLY)
 
 add_library(rocketsim_scenarios STATIC
-  yaml_reader.cpp
   loader.cpp
   guidance_loader.cpp
   vehicle_loader.cpp
@@ -93,7 +92,7 @@ add_library(rocketsim_scenarios STATIC
   schema_json.cpp
   ${_embed_cpp})
 target_include_directories(rocketsim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_flight yaml-cpp)
+target_link_libraries(rocketsim_scenarios PUBLIC rocketsim_flight rocketsim_input)
 target_link_libraries(rocketsim_scenarios PRIVATE Boost::boost)
 
 

@@ -32,7 +32,7 @@ std::string Per(const Axis& a) {
 // Every number of a coefficient's table within +-100: the coefficients of a launch vehicle
 // are of order 1 (a normal-force slope of 2 to 30 per radian, an axial force of 0.1 to 1.5),
 // so 100 bounds any data book's while it catches a unit or sign slip (CD: -1000).
-void CheckCoefficientValues(const Node& n) {
+void CheckCoefficientValues(const input::Node& n) {
   if (n.IsScalar()) {
     const double v = n.AsNumber();
     if (std::abs(v) > 100.0) {
@@ -47,10 +47,10 @@ void CheckCoefficientValues(const Node& n) {
   for (std::size_t i = 0; i < n.size(); ++i) CheckCoefficientValues(n.Element(i));
 }
 
-void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mach,
+void ReadCoefficient(const input::Node& parent, const std::string& key, const Axis& mach,
                      const Axis& angle, const Axis& third, std::optional<dynamics::Table2D>* t2,
                      std::optional<dynamics::Table3D>* t3) {
-  const Node n = parent.Child(key);
+  const input::Node n = parent.Child(key);
   CheckCoefficientValues(n);
   if (n.IsScalar()) {
     const double v = n.AsNumber();
@@ -69,12 +69,12 @@ void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mac
     t2->emplace(mach.values, std::vector<double>{0.0}, z, n.path());
     return;
   }
-  const Node first_row = n.Element(0);
+  const input::Node first_row = n.Element(0);
   const bool three = first_row.size() > 0 && first_row.Element(0).IsSequence();
   if (!three) {
     Eigen::MatrixXd z(static_cast<Eigen::Index>(nm), static_cast<Eigen::Index>(na));
     for (std::size_t i = 0; i < nm; ++i) {
-      const Node row = n.Element(i);
+      const input::Node row = n.Element(i);
       if (!row.IsSequence() || row.size() != na) {
         row.Fail("each row must have one entry per angle breakpoint (" + std::to_string(na) + ")");
       }
@@ -89,12 +89,12 @@ void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mac
   std::vector<double> values;
   values.reserve(nm * na * nt);
   for (std::size_t i = 0; i < nm; ++i) {
-    const Node row = n.Element(i);
+    const input::Node row = n.Element(i);
     if (!row.IsSequence() || row.size() != na) {
       row.Fail("each row of a 3-level table must be a list with " + Per(angle));
     }
     for (std::size_t j = 0; j < na; ++j) {
-      const Node cell = row.Element(j);
+      const input::Node cell = row.Element(j);
       if (!cell.IsSequence() || cell.size() != nt) {
         cell.Fail("each entry of a 3-level table must be a list with " + Per(third));
       }
@@ -105,7 +105,7 @@ void ReadCoefficient(const Node& parent, const std::string& key, const Axis& mac
 }
 
 // Angle breakpoints [deg], strictly increasing; {0} when absent.
-Axis ReadAngleAxis(const Node& n, const std::string& key) {
+Axis ReadAngleAxis(const input::Node& n, const std::string& key) {
   Axis a{key, {0.0}};
   if (n.Has(key)) {
     a.values = n.Numbers(key);
@@ -116,7 +116,7 @@ Axis ReadAngleAxis(const Node& n, const std::string& key) {
 
 }  // namespace
 
-AeroParams ReadAero(const Node& n) {
+AeroParams ReadAero(const input::Node& n) {
   AeroParams a;
   const std::string mode = n.Choice("angle_mode");
   const bool total = mode == "total";

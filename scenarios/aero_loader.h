@@ -3,10 +3,10 @@
 #pragma once
 
 #include "dynamics/aero.h"
-#include "scenarios/yaml_reader.h"
+#include "input/yaml_reader.h"
 
 namespace rocketsim::scenarios {
 
-dynamics::AeroParams ReadAero(const Node& n);
+dynamics::AeroParams ReadAero(const input::Node& n);
 
 }  // namespace rocketsim::scenarios

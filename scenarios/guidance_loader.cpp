@@ -11,7 +11,7 @@ namespace rocketsim::scenarios {
 
 using dynamics::kDegToRad;
 
-gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit_ae) {
+gnc::GuidanceParams ReadGuidance(const input::Node& n, std::pair<double, double>* orbit_ae) {
   gnc::GuidanceParams g;
   g.enabled = n.Choice("mode") == "program";
   if (!g.enabled) {
@@ -19,12 +19,12 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
     return g;
   }
   g.azimuth_rad = n.Number("azimuth_deg") * kDegToRad;
-  const Node phases = n.Child("phases");
+  const input::Node phases = n.Child("phases");
   if (!phases.IsSequence() || phases.size() < 1)
     phases.Fail("must be a list of at least one phase");
   double prev_end = 0.0;
   for (std::size_t i = 0; i < phases.size(); ++i) {
-    const Node p = phases.Element(i);
+    const input::Node p = phases.Element(i);
     gnc::GuidancePhase ph;
     const std::string type = p.Choice("type");
     ph.end_s = p.Number("end_s");  // times: within a flight of at most 1e6 s
@@ -84,7 +84,7 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   if (auto w = n.OptionalChild("weaves")) {
     if (!w->IsSequence()) w->Fail("must be a list");
     for (std::size_t i = 0; i < w->size(); ++i) {
-      const Node e = w->Element(i);
+      const input::Node e = w->Element(i);
       gnc::Weave wv;
       const std::string axis = e.Choice("axis");
       wv.axis = axis == "roll"    ? gnc::Weave::Axis::Roll
@@ -137,18 +137,18 @@ gnc::GuidanceParams ReadGuidance(const Node& n, std::pair<double, double>* orbit
   return g;
 }
 
-void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& orbit_ae,
+void CompleteOrbitGuidance(const input::Node& root, const std::pair<double, double>& orbit_ae,
                            flight::Scenario* s) {
   if (!s->guidance.orbit) return;
   gnc::OrbitGuidanceParams& op = *s->guidance.orbit;
-  const Node o = root.Child("guidance").Child("orbit");
+  const input::Node o = root.Child("guidance").Child("orbit");
   const auto& stages = s->nominal_vehicle.stages;
   const auto it = std::find_if(stages.begin(), stages.end(),
                                [&](const auto& st) { return st.name == op.stage; });
   std::vector<std::string> names;
   for (const auto& st : stages) names.push_back(st.name);
   if (it == stages.end())
-    o.Child("stage").Fail("no stage of that name (stages: " + Join(names) + ")");
+    o.Child("stage").Fail("no stage of that name (stages: " + input::Join(names) + ")");
   if (!it->engine || it->boosters)
     o.Child("stage").Fail("must name a stage with an engine that is not a booster group");
   const dynamics::EngineParams& e = *it->engine;
@@ -174,7 +174,7 @@ void CompleteOrbitGuidance(const Node& root, const std::pair<double, double>& or
     o.Fail("closed-loop guidance needs the autopilot (autopilot.enabled: true)");
 }
 
-gnc::AutopilotParams ReadAutopilot(const Node& n) {
+gnc::AutopilotParams ReadAutopilot(const input::Node& n) {
   gnc::AutopilotParams a;
   a.enabled = n.Bool("enabled");
   a.rate_feedforward = n.Bool("rate_feedforward");

@@ -30,10 +30,10 @@ std::string Leaf(const std::string& path) {
 }
 
 // The rule column: range, the choice the key applies to, its group, further rules.
-std::string RuleText(const Schema& schema, const KeyDecl& k) {
+std::string RuleText(const Schema& schema, const input::KeyDecl& k) {
   std::vector<std::string> parts;
-  if (const std::string r = RangeText(k); !r.empty()) parts.push_back(r);
-  if (!k.conditions.empty()) parts.push_back(ConditionText(k.conditions));
+  if (const std::string r = input::RangeText(k); !r.empty()) parts.push_back(r);
+  if (!k.conditions.empty()) parts.push_back(input::ConditionText(k.conditions));
   const std::string section = Parent(k.path), leaf = Leaf(k.path);
   for (const auto& g : schema.groups()) {
     if (g.section != section) continue;
@@ -43,10 +43,10 @@ std::string RuleText(const Schema& schema, const KeyDecl& k) {
     }
     // (A group's condition is said once when it is the key's own.)
     if (member) {
-      const bool own = ConditionText(g.conditions) == ConditionText(k.conditions);
+      const bool own = input::ConditionText(g.conditions) == input::ConditionText(k.conditions);
       parts.push_back(g.Describe() + (g.conditions.empty() || own
                                           ? ""
-                                          : " (" + ConditionText(g.conditions) + ")"));
+                                          : " (" + input::ConditionText(g.conditions) + ")"));
     }
   }
   if (!k.rule.empty()) parts.push_back(k.rule);
@@ -55,8 +55,8 @@ std::string RuleText(const Schema& schema, const KeyDecl& k) {
   return out;
 }
 
-bool IsSection(const KeyDecl& k) {
-  return k.type == KeyType::Section || k.type == KeyType::SectionList;
+bool IsSection(const input::KeyDecl& k) {
+  return k.type == input::KeyType::Section || k.type == input::KeyType::SectionList;
 }
 
 }  // namespace
@@ -65,7 +65,7 @@ std::string ScenarioKeyReference() {
   const Schema& schema = DocumentSchema(Document::Scenario);
   // Group by top-level section, in the order of the declarations.
   std::vector<std::string> order;
-  std::map<std::string, std::vector<const KeyDecl*>> groups;
+  std::map<std::string, std::vector<const input::KeyDecl*>> groups;
   for (const auto& k : schema.keys()) {
     const std::string top = k.path.substr(0, k.path.find_first_of(".["));
     const std::string group = top == k.path && !IsSection(k) ? "(top level)" : top;
@@ -97,10 +97,10 @@ std::string ScenarioKeyReference() {
   for (const auto& g : order) {
     md << "\n## " << (g == "(top level)" ? "Top level" : "`" + g + "`") << "\n\n"
        << "| key | type | unit | default | rule | meaning |\n|---|---|---|---|---|---|\n";
-    for (const KeyDecl* k : groups[g]) {
-      md << "| `" << Escape(k->path) << "` | " << Escape(TypeText(*k)) << " | "
-         << (IsSection(*k) ? "" : Escape(k->unit)) << " | " << Escape(DefaultText(*k)) << " | "
-         << Escape(RuleText(schema, *k)) << " | " << Escape(k->description) << " |\n";
+    for (const input::KeyDecl* k : groups[g]) {
+      md << "| `" << Escape(k->path) << "` | " << Escape(input::TypeText(*k)) << " | "
+         << (IsSection(*k) ? "" : Escape(k->unit)) << " | " << Escape(input::DefaultText(*k))
+         << " | " << Escape(RuleText(schema, *k)) << " | " << Escape(k->description) << " |\n";
     }
   }
   return md.str();

@@ -10,11 +10,11 @@
 #include <sstream>
 #include <utility>
 
+#include "input/yaml_reader.h"
 #include "scenarios/guidance_loader.h"
 #include "scenarios/schema.h"
 #include "scenarios/section_readers.h"
 #include "scenarios/vehicle_loader.h"
-#include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 
 namespace rocketsim::scenarios {
@@ -27,7 +27,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
+dynamics::EnvironmentParams ReadEnvironment(const input::Node& n) {
   dynamics::EnvironmentParams env;
   if (auto e = n.OptionalChild("earth")) {
     const std::string shape = e->Choice("shape");
@@ -85,7 +85,7 @@ dynamics::EnvironmentParams ReadEnvironment(const Node& n) {
   return env;
 }
 
-dynamics::IntegrationParams ReadIntegrator(const Node& n) {
+dynamics::IntegrationParams ReadIntegrator(const input::Node& n) {
   dynamics::IntegrationParams p;
   p.method = n.Choice("method") == "adams" ? dynamics::IntegratorOptions::Method::Adams
                                            : dynamics::IntegratorOptions::Method::Bdf;
@@ -112,7 +112,7 @@ dynamics::IntegrationParams ReadIntegrator(const Node& n) {
   return p;
 }
 
-dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
+dynamics::InitialConditions ReadInitial(const input::Node& n, double* ground_alt_m) {
   dynamics::InitialConditions ic;
   ic.lat_rad = n.Number("lat_deg") * kDegToRad;
   ic.lon_rad = n.Number("lon_deg") * kDegToRad;
@@ -143,7 +143,7 @@ dynamics::InitialConditions ReadInitial(const Node& n, double* ground_alt_m) {
 // One sensor type's error model. Keys carry their units: gyro values in deg/h (rates),
 // accelerometer values in g (mg for faults) or m/s^2; scale factor and misalignment are
 // given as the paper gives them, 3-sigma.
-sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rate_hz) {
+sensors::SensorErrorParams ReadSensorErrors(const input::Node& n, bool gyro, double rate_hz) {
   using sensors::kArcsecToRad;
   using sensors::kDegPerHourToRadPerS;
   using sensors::kG0;
@@ -190,9 +190,9 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
         m->Fail("must be a list of [d1, d2] pairs, one per sensor");
       sensors::MatN2 a(static_cast<Eigen::Index>(m->size()), 2);
       for (std::size_t i = 0; i < m->size(); ++i) {
-        const Node row = m->Element(i);
+        const input::Node row = m->Element(i);
         if (!row.IsSequence() || row.size() != 2) row.Fail("must be a pair [d1, d2] in arcsec");
-        const auto v = row.AsNumbers(2, false, Range::Closed(-3600.0, 3600.0));
+        const auto v = row.AsNumbers(2, false, input::Range::Closed(-3600.0, 3600.0));
         a(static_cast<Eigen::Index>(i), 0) = v[0] * kArcsecToRad;
         a(static_cast<Eigen::Index>(i), 1) = v[1] * kArcsecToRad;
       }
@@ -213,9 +213,9 @@ sensors::SensorErrorParams ReadSensorErrors(const Node& n, bool gyro, double rat
   return p;
 }
 
-sensors::MatN3 ReadAxes(const Node& parent, const std::string& key) {
+sensors::MatN3 ReadAxes(const input::Node& parent, const std::string& key) {
   if (!parent.Has(key)) return sensors::DodecahedronAxes();
-  const Node n = parent.Child(key);
+  const input::Node n = parent.Child(key);
   if (n.IsScalar()) {
     if (n.raw().Scalar() != "dodecahedron")
       n.Fail("must be 'dodecahedron' or a list of [x, y, z] axes");
@@ -228,7 +228,7 @@ sensors::MatN3 ReadAxes(const Node& parent, const std::string& key) {
   }
   sensors::MatN3 H(static_cast<Eigen::Index>(n.size()), 3);
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const Node row = n.Element(i);
+    const input::Node row = n.Element(i);
     if (!row.IsSequence() || row.size() != 3) row.Fail("each axis must be a list of 3 numbers");
     const auto v = row.AsNumbers(3);
     for (int c = 0; c < 3; ++c) H(static_cast<Eigen::Index>(i), c) = v[static_cast<std::size_t>(c)];
@@ -238,13 +238,13 @@ sensors::MatN3 ReadAxes(const Node& parent, const std::string& key) {
   return sensors::NormalizeRows(H);
 }
 
-sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
+sensors::FaultSpec ReadFault(const input::Node& n, const sensors::ImuConfig& imu) {
   sensors::FaultSpec f;
   const std::string ch = n.Choice("channel");
   const bool gyro = ch == "gyro";
   f.kind = gyro ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel;
   const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
-  f.sensor_index = n.Integer("sensor", Range::Closed(1, count)) - 1;
+  f.sensor_index = n.Integer("sensor", input::Range::Closed(1, count)) - 1;
   const std::string type = n.Choice("type");
   f.onset_s = n.Number("onset_s");
   f.end_s = n.Number("end_s");
@@ -252,7 +252,7 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
   const double g0 = sensors::kG0;
   // Exactly one magnitude key, in the unit its name says.
   // The range applies to the value in SI (after the key's unit scale).
-  auto one_of = [&](const std::vector<std::pair<std::string, double>>& keys, Range r) {
+  auto one_of = [&](const std::vector<std::pair<std::string, double>>& keys, input::Range r) {
     std::string found;
     double value = 0.0;
     std::string all;
@@ -263,9 +263,9 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
       if (!found.empty())
         n.Child(k).Fail("give only one of the magnitude keys (" + found + " already given)");
       found = k;
-      value = n.Number(k, Range::Any()) * scale;
+      value = n.Number(k, input::Range::Any()) * scale;
       if (!r.Contains(value)) {
-        Range shown = r;
+        input::Range shown = r;
         shown.lo /= scale;
         shown.hi /= scale;
         n.Child(k).Fail(shown.Describe() + ", found " + std::to_string(value / scale));
@@ -282,19 +282,20 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
     f.type = sensors::FaultType::Step;
     f.magnitude =
         gyro ? one_of({{"bias_deg_h", sensors::kDegPerHourToRadPerS}, {"bias_deg_s", kDegToRad}},
-                      Range::Any())
-             : one_of({{"bias_mg", 1e-3 * g0}, {"bias_m_s2", 1.0}}, Range::Any());
+                      input::Range::Any())
+             : one_of({{"bias_mg", 1e-3 * g0}, {"bias_m_s2", 1.0}}, input::Range::Any());
   } else if (type == "ramp") {
     f.type = sensors::FaultType::Ramp;
     f.magnitude =
-        gyro ? one_of({{"rate_deg_h_per_s", sensors::kDegPerHourToRadPerS}}, Range::Any())
-             : one_of({{"rate_mg_per_s", 1e-3 * g0}, {"rate_m_s2_per_s", 1.0}}, Range::Any());
+        gyro
+            ? one_of({{"rate_deg_h_per_s", sensors::kDegPerHourToRadPerS}}, input::Range::Any())
+            : one_of({{"rate_mg_per_s", 1e-3 * g0}, {"rate_m_s2_per_s", 1.0}}, input::Range::Any());
   } else if (type == "noise") {
     f.type = sensors::FaultType::NoiseScale;
     f.magnitude = n.Number("factor");  // a noise scale of up to 100x
   } else if (type == "scale_factor") {
     f.type = sensors::FaultType::ScaleFactor;
-    f.magnitude = one_of({{"delta", 1.0}, {"delta_ppm", 1e-6}}, Range::Open(-1.0, 1.0));
+    f.magnitude = one_of({{"delta", 1.0}, {"delta_ppm", 1e-6}}, input::Range::Open(-1.0, 1.0));
   } else {
     f.type = type == "stuck" ? sensors::FaultType::Stuck : sensors::FaultType::Zero;
   }
@@ -304,7 +305,8 @@ sensors::FaultSpec ReadFault(const Node& n, const sensors::ImuConfig& imu) {
 
 }  // namespace
 
-sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use) {
+sensors::ImuConfig ReadImu(const input::Node& n, double tick_rate_hz, bool* csv,
+                           ImuSectionUse use) {
   sensors::ImuConfig c;
   c.rate_hz = n.NumberOr("rate_hz", tick_rate_hz);
   if (std::fabs(c.rate_hz - tick_rate_hz) > 1e-9 * tick_rate_hz) {
@@ -348,7 +350,7 @@ double EffectiveNoiseSigma(const sensors::SensorErrorParams& p, double rate_hz) 
 
 }  // namespace
 
-flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu,
+flight::Scenario::FdiChannelSpec ReadFdiChannel(const input::Node& n, const sensors::ImuConfig& imu,
                                                 bool gyro, double tick_rate_hz) {
   flight::Scenario::FdiChannelSpec spec;
   spec.enabled = n.Bool("enabled");
@@ -384,8 +386,8 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::Im
   c.isolation_enabled = n.Bool("isolation");
   if (n.Has("exclude")) {
     const int count = static_cast<int>(gyro ? imu.gyro_axes.rows() : imu.accel_axes.rows());
-    const Node ex = n.Child("exclude");
-    for (const double v : n.Numbers("exclude", Range::Closed(1, count))) {
+    const input::Node ex = n.Child("exclude");
+    for (const double v : n.Numbers("exclude", input::Range::Closed(1, count))) {
       if (v != std::floor(v))
         ex.Fail("must list sensor numbers (integers 1.." + std::to_string(count) + ")");
       const int j = static_cast<int>(v) - 1;
@@ -426,7 +428,7 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::Im
 
 namespace {
 
-dynamics::Dispersions ReadDispersions(const Node& n) {
+dynamics::Dispersions ReadDispersions(const input::Node& n) {
   dynamics::Dispersions d;
   d.thrust_scale = n.Number("thrust_scale");
   d.isp_scale = n.Number("isp_scale");
@@ -439,7 +441,7 @@ dynamics::Dispersions ReadDispersions(const Node& n) {
   return d;
 }
 
-void ReadNavigation(const Node& n, flight::Scenario* s) {
+void ReadNavigation(const input::Node& n, flight::Scenario* s) {
   const std::string fb = n.Choice("feedback");
   s->feedback =
       fb == "truth" ? flight::Scenario::Feedback::Truth : flight::Scenario::Feedback::Navigation;
@@ -466,8 +468,8 @@ bool DividesEvenly(double rate, double sub_rate) {
 }  // namespace
 
 namespace {
-std::string ReadBaseText(const Node& root, const std::string& file, std::string* base_file) {
-  const Node b = root.Child("base");
+std::string ReadBaseText(const input::Node& root, const std::string& file, std::string* base_file) {
+  const input::Node b = root.Child("base");
   if (!b.IsScalar()) b.Fail("must be the name of a shipped scenario or a path");
   const std::string name = b.raw().Scalar();
   // A path is relative to the scenario file's folder; otherwise a shipped scenario.
@@ -488,20 +490,20 @@ std::string ReadBaseText(const Node& root, const std::string& file, std::string*
 
 // Resolves `base:` (recursively, up to 4 levels): the base document, validated on its own
 // first, with this document merged over it (maps merge key by key; anything else replaces).
-YAML::Node ResolveBase(const Node& root, const std::string& file, int depth) {
+YAML::Node ResolveBase(const input::Node& root, const std::string& file, int depth) {
   if (!root.Has("base")) return root.raw();
   if (depth >= 4) root.Child("base").Fail("base scenarios nest too deeply (more than 4 levels)");
   std::string base_file;
   const std::string base_text = ReadBaseText(root, file, &base_file);
-  const Node base_root = Node::Parse(base_text, base_file);
-  YAML::Node merged = WithoutMarks(ResolveBase(base_root, base_file, depth + 1));
+  const input::Node base_root = ParseDocument(base_text, base_file);
+  YAML::Node merged = input::WithoutMarks(ResolveBase(base_root, base_file, depth + 1));
   // This document's own nodes go in as they are (YAML::Clone would drop their marks, and
   // errors on this file's keys would lose their lines).
   YAML::Node over(YAML::NodeType::Map);
   for (const auto& kv : root.raw()) {
     if (kv.first.Scalar() != "base") over[kv.first] = kv.second;
   }
-  DeepMerge(merged, over);
+  input::DeepMerge(merged, over);
   return merged;
 }
 
@@ -527,30 +529,30 @@ void StripNulls(YAML::Node n) {
 // The document to validate: base: resolved, the overrides applied, nulls removed, and a file
 // with base: but no name of its own named after itself (its file stem), not after its base
 // (otherwise it would write into the base's runs/<name>/ directory).
-YAML::Node ResolveDocument(const Node& root, const std::string& file,
-                           const std::vector<Override>& overrides) {
+YAML::Node ResolveDocument(const input::Node& root, const std::string& file,
+                           const std::vector<input::Override>& overrides) {
   bool named_here = root.Has("name") || !root.Has("base") || file.rfind("embedded:", 0) == 0;
   for (const auto& o : overrides) named_here = named_here || o.path == "name";
   YAML::Node raw = ResolveBase(root, file, 0);
-  for (const auto& o : overrides) ApplyOverride(raw, o);
+  for (const auto& o : overrides) input::ApplyOverride(raw, o);
   if (!named_here) raw["name"] = std::filesystem::path(file).stem().string();
   StripNulls(raw);
   return raw;
 }
 
 // output.files: exactly the files listed are written (summary.json always is).
-void ReadOutputFiles(const Node& o, flight::Scenario* s) {
-  const Node list = o.Child("files");
+void ReadOutputFiles(const input::Node& o, flight::Scenario* s) {
+  const input::Node list = o.Child("files");
   const std::vector<std::string>& kinds = o.Declaration("files").choices;
   if (!list.IsSequence())
-    list.Fail("must be a list of file kinds (" + Join(kinds) + "), e.g. [trajectory, fdi]");
+    list.Fail("must be a list of file kinds (" + input::Join(kinds) + "), e.g. [trajectory, fdi]");
   std::set<std::string> chosen;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const Node e = list.Element(i);
+    const input::Node e = list.Element(i);
     const std::string name = e.IsScalar() ? e.raw().Scalar() : "";
     bool known = false;
     for (const auto& k : kinds) known = known || k == name;
-    if (!known) e.Fail("must be one of: " + Join(kinds) + ", found '" + name + "'");
+    if (!known) e.Fail("must be one of: " + input::Join(kinds) + ", found '" + name + "'");
     if (!chosen.insert(name).second) e.Fail("'" + name + "' is listed twice");
   }
   s->output.trajectory = chosen.count("trajectory") > 0;
@@ -565,11 +567,11 @@ void ReadOutputFiles(const Node& o, flight::Scenario* s) {
 }
 
 flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::string& file,
-                                       const std::vector<Override>& overrides) {
-  Node root = Node::Parse(text, file);
+                                       const std::vector<input::Override>& overrides) {
+  input::Node root = ParseDocument(text, file);
   const YAML::Node raw = ResolveDocument(root, file, overrides);
   // Without base: and overrides the nodes are this file's own, with their lines.
-  root = Node(raw, file, "");
+  root = input::Node(raw, file, "", DocumentSchema(Document::Scenario));
   root.SetOverrides(overrides);
   flight::Scenario s;
   s.source = file;
@@ -579,16 +581,17 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
     s.resolved_yaml = std::string(emit.c_str()) + "\n";
     // Text that is not UTF-8 is refused below (name, description); until then U+FFFD.
     s.resolved_json =
-        YamlToJson(raw).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        input::YamlToJson(raw).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
   s.name = root.String("name");
-  if (const std::string rule = NameRule(s.name); !rule.empty()) root.Child("name").Fail(rule);
+  if (const std::string rule = input::NameRule(s.name); !rule.empty())
+    root.Child("name").Fail(rule);
   s.description = root.String("description");
   s.seed = static_cast<std::uint64_t>(root.Integer("seed"));
   s.duration_s = root.Number("duration_s");
   s.tick_rate_hz = root.Number("tick_rate_hz");
-  const std::optional<Node> output_node = root.OptionalChild("output");
-  if (const Node* o = output_node ? &*output_node : nullptr) {
+  const std::optional<input::Node> output_node = root.OptionalChild("output");
+  if (const input::Node* o = output_node ? &*output_node : nullptr) {
     s.output.trajectory_rate_hz = o->Number("trajectory_rate_hz");
     if (!DividesEvenly(s.tick_rate_hz, s.output.trajectory_rate_hz)) {
       o->Child("trajectory_rate_hz")
@@ -596,7 +599,7 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
     }
     s.output.kml = o->Bool("kml");
     if (o->Has("orbit_elements_after")) {
-      const Node e = o->Child("orbit_elements_after");
+      const input::Node e = o->Child("orbit_elements_after");
       const std::string v = o->String("orbit_elements_after");
       static const std::vector<std::string> types = {"launch",  "ignition",   "cutoff",
                                                      "burnout", "separation", "apogee"};
@@ -604,7 +607,7 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
       s.output.orbit_after_event = v.substr(0, colon);
       s.output.orbit_after_detail = colon == std::string::npos ? "" : v.substr(colon + 1);
       if (std::find(types.begin(), types.end(), s.output.orbit_after_event) == types.end()) {
-        e.Fail("must be launch or <event>[:<stage>] with event one of " + Join(types) +
+        e.Fail("must be launch or <event>[:<stage>] with event one of " + input::Join(types) +
                ", e.g. ignition:stage2; found '" + v + "'");
       }
       if (s.output.orbit_after_event == "launch" && !s.output.orbit_after_detail.empty())
@@ -683,22 +686,22 @@ flight::Scenario LoadScenarioUnchecked(const std::string& text, const std::strin
 
 sensors::FaultSpec LoadFault(const std::string& yaml_map, const sensors::ImuConfig& imu,
                              const std::string& file) {
-  const Node n = Node::Parse(yaml_map, file, Document::Scenario, "imu.faults[]");
+  const input::Node n = ParseDocument(yaml_map, file, Document::Scenario, "imu.faults[]");
   return ReadFault(n, imu);
 }
 
 flight::Scenario LoadScenarioWithOverrides(const std::string& text, const std::string& file,
-                                           const std::vector<Override>& overrides) {
+                                           const std::vector<input::Override>& overrides) {
   try {
     return LoadScenarioUnchecked(text, file, overrides);
   } catch (const std::invalid_argument& e) {
     // Tables and models validate themselves; their messages name the key path.
-    throw InputError(file, 0, "", e.what());
+    throw input::InputError(file, 0, "", e.what());
   }
 }
 
-nlohmann::json ResolvedScenarioDocumentWithOverrides(const std::string& path_or_name,
-                                                     const std::vector<Override>& overrides) {
+nlohmann::json ResolvedScenarioDocumentWithOverrides(
+    const std::string& path_or_name, const std::vector<input::Override>& overrides) {
   std::string text, file = path_or_name;
   if (std::filesystem::is_regular_file(path_or_name)) {
     std::ifstream in(path_or_name);
@@ -711,14 +714,15 @@ nlohmann::json ResolvedScenarioDocumentWithOverrides(const std::string& path_or_
     text = EmbeddedScenarioText(name);
     file = "embedded:" + name + ".yaml";
     if (text.empty())
-      throw InputError(path_or_name, 0, "", "no such file, and no shipped scenario of that name");
+      throw input::InputError(path_or_name, 0, "",
+                              "no such file, and no shipped scenario of that name");
   }
-  const Node root = Node::Parse(text, file);
-  return YamlToJson(ResolveDocument(root, file, overrides));
+  const input::Node root = ParseDocument(text, file);
+  return input::YamlToJson(ResolveDocument(root, file, overrides));
 }
 
 flight::Scenario LoadScenarioFileWithOverrides(const std::string& path_or_name,
-                                               const std::vector<Override>& overrides) {
+                                               const std::vector<input::Override>& overrides) {
   // A regular file of that name wins; otherwise a shipped scenario (so a folder called
   // like a scenario, e.g. a previous run's output, does not shadow it).
   std::ifstream in;
@@ -732,18 +736,19 @@ flight::Scenario LoadScenarioFileWithOverrides(const std::string& path_or_name,
   if (text.empty()) {
     std::string names;
     for (const auto& n : EmbeddedScenarioNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(path_or_name, 0, "",
-                     "no such file, and no shipped scenario of that name (shipped: " + names + ")");
+    throw input::InputError(
+        path_or_name, 0, "",
+        "no such file, and no shipped scenario of that name (shipped: " + names + ")");
   }
   std::string name = path_or_name;
   if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") name.resize(name.size() - 5);
   return LoadScenarioWithOverrides(text, "embedded:" + name + ".yaml", overrides);
 }
 
-std::vector<Override> ParseOverrides(const std::vector<std::string>& assignments) {
-  std::vector<Override> out;
+std::vector<input::Override> ParseOverrides(const std::vector<std::string>& assignments) {
+  std::vector<input::Override> out;
   out.reserve(assignments.size());
-  for (const auto& a : assignments) out.push_back(ParseOverride(a));
+  for (const auto& a : assignments) out.push_back(input::ParseOverride(a));
   return out;
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "flight/scenario.h"
-#include "scenarios/yaml_reader.h"
+#include "input/yaml_reader.h"
 
 namespace rocketsim::scenarios {
 
@@ -31,13 +31,13 @@ flight::Scenario LoadScenarioFile(const std::string& path_or_name,
 // error in a value one of them sets names the file, line and key where it was written (a
 // campaign configuration's key, say); the forms above read theirs as --set assignments.
 flight::Scenario LoadScenarioWithOverrides(const std::string& text, const std::string& file,
-                                           const std::vector<Override>& overrides);
+                                           const std::vector<input::Override>& overrides);
 nlohmann::json ResolvedScenarioDocumentWithOverrides(const std::string& path_or_name,
-                                                     const std::vector<Override>& overrides);
+                                                     const std::vector<input::Override>& overrides);
 flight::Scenario LoadScenarioFileWithOverrides(const std::string& path_or_name,
-                                               const std::vector<Override>& overrides);
+                                               const std::vector<input::Override>& overrides);
 // "key.path=value" assignments as overrides from --set (ParseOverride each).
-std::vector<Override> ParseOverrides(const std::vector<std::string>& assignments);
+std::vector<input::Override> ParseOverrides(const std::vector<std::string>& assignments);
 
 // One fault as a scenario's imu.faults entry gives it (a YAML map: channel, sensor, type,
 // onset_s, end_s and the magnitude key in its unit), for this IMU. `file` names the source in

@@ -25,8 +25,8 @@ std::string Num(double v) {
 }
 
 // A column of the table, as long as the breakpoints; absent optional columns are zeros.
-std::vector<double> Column(const Node& t, const std::string& key, std::size_t n) {
-  if (t.Declaration(key).presence != Presence::Required && !t.Has(key))
+std::vector<double> Column(const input::Node& t, const std::string& key, std::size_t n) {
+  if (t.Declaration(key).presence != input::Presence::Required && !t.Has(key))
     return std::vector<double>(n, 0.0);
   std::vector<double> c = t.Numbers(key);
   if (c.size() != n) {
@@ -38,16 +38,16 @@ std::vector<double> Column(const Node& t, const std::string& key, std::size_t n)
 
 }  // namespace
 
-dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
+dynamics::MassTable ReadMassTable(const input::Node& t, const dynamics::EngineParams* engine,
                                   double* propellant_mass_kg) {
   const std::string variable = t.Choice("variable");
   const bool fraction = variable == "propellant_fraction";
   const bool by_time = variable == "time_since_ignition_s";
   if (by_time && engine == nullptr)
     t.Child("variable").Fail("time_since_ignition_s needs an engine on this stage");
-  const Node bp_node = t.Child("breakpoints");
-  const std::vector<double> bp =
-      t.Numbers("breakpoints", fraction ? Range::Closed(0.0, 1.0) : Range::NonNegative());
+  const input::Node bp_node = t.Child("breakpoints");
+  const std::vector<double> bp = t.Numbers(
+      "breakpoints", fraction ? input::Range::Closed(0.0, 1.0) : input::Range::NonNegative());
   const std::size_t n = bp.size();
   if (fraction && (bp.front() != 0.0 || bp.back() != 1.0)) {
     bp_node.Fail("propellant fraction breakpoints must span [0, 1] (0 = empty, 1 = full), found [" +
@@ -73,7 +73,7 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
   // Row order from full to empty (a fraction table runs from empty to full).
   std::vector<std::size_t> order(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = fraction ? n - 1 - k : k;
-  const Node mass_node = t.Child("mass_kg");
+  const input::Node mass_node = t.Child("mass_kg");
   for (std::size_t k = 1; k < n; ++k) {
     if (mass[order[k]] > mass[order[k - 1]]) {
       mass_node.Element(order[k]).Fail(
@@ -117,7 +117,7 @@ dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* e
   }
 
   dynamics::MassTable table;
-  const Node ixx_node = t.Child("Ixx_kg_m2");
+  const input::Node ixx_node = t.Child("Ixx_kg_m2");
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order[k];
     // The end of the table is burnout exactly: consumed masses scaled by drop / (last one),

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "dynamics/vehicle.h"
-#include "scenarios/yaml_reader.h"
+#include "input/yaml_reader.h"
 
 namespace rocketsim::scenarios {
 
@@ -15,7 +15,7 @@ inline constexpr double kMassTableTolerance = 0.005;
 // The `mass_table` map `t` of a stage whose engine is `engine` (nullptr: no engine). Returns
 // the table against consumed propellant; *propellant_mass_kg receives the mass drop from
 // full to empty (the stage's propellant).
-dynamics::MassTable ReadMassTable(const Node& t, const dynamics::EngineParams* engine,
+dynamics::MassTable ReadMassTable(const input::Node& t, const dynamics::EngineParams* engine,
                                   double* propellant_mass_kg);
 
 }  // namespace rocketsim::scenarios

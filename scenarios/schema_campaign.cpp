@@ -6,7 +6,7 @@
 namespace rocketsim::scenarios {
 
 void DeclareCampaign(Schema* s) {
-  const SchemaTable t(s, "");
+  const input::SchemaTable t(s, "");
   t.Key("name")
       .Str()
       .Required()
@@ -21,26 +21,26 @@ void DeclareCampaign(Schema* s) {
       .Doc("the scenario flown: a shipped scenario's name or a path relative to this file");
   t.Key("set").StrList().Optional().Doc("overrides of the scenario, key.path=value");
   t.Key("runs")
-      .Int(Range::Closed(1, 1000000))
+      .Int(input::Range::Closed(1, 1000000))
       .Required()
       .Doc("flights per configuration (--runs overrides)");
-  t.Key("seed").Int(Range::Closed(0, 2e9)).Def(1).Doc("seed of the campaign's draws");
+  t.Key("seed").Int(input::Range::Closed(0, 2e9)).Def(1).Doc("seed of the campaign's draws");
 
   t.Key("faults").Map().Optional().Doc("one fault drawn per run (absent: no faults)");
-  const SchemaTable f = t.In("faults");
+  const input::SchemaTable f = t.In("faults");
   f.Key("probability")
-      .Num(Range::Closed(0.0, 1.0))
+      .Num(input::Range::Closed(0.0, 1.0))
       .Def(0.5)
       .Doc("probability that a run has a fault");
   f.Key("channels").ChoiceList({"gyro", "accel"}).Required().Doc("channels a fault is drawn on");
   f.Key("sensors")
-      .List(Range::Closed(1, 12), 2)
+      .List(input::Range::Closed(1, 12), 2)
       .Required()
       .Rule("[first, last], whole sensor numbers, first <= last, at most the IMU's sensors")
       .Doc("sensors a fault is drawn on");
   f.Key("types").ChoiceList({"step", "ramp", "stuck"}).Required().Doc("fault types drawn");
   f.Key("onset_s")
-      .List(Range::Closed(0.0, 1e6), 2)
+      .List(input::Range::Closed(0.0, 1e6), 2)
       .Required()
       .Rule("[low, high] with low <= high, inside the flight")
       .Doc("uniform range of the onset");
@@ -50,14 +50,14 @@ void DeclareCampaign(Schema* s) {
       .Optional()
       .Rule("required when types lists step")
       .Doc("uniform ranges of the step sizes");
-  const SchemaTable st = f.In("step");
+  const input::SchemaTable st = f.In("step");
   st.Key("gyro_deg_h")
-      .List(Range::Closed(0.0, 1e6), 2)
+      .List(input::Range::Closed(0.0, 1e6), 2)
       .Optional()
       .Rule(kPair)
       .Doc("gyro bias step (required when channels lists gyro)");
   st.Key("accel_mg")
-      .List(Range::Closed(0.0, 1e6), 2)
+      .List(input::Range::Closed(0.0, 1e6), 2)
       .Optional()
       .Rule(kPair)
       .Doc("accelerometer bias step (required when channels lists accel)");
@@ -66,14 +66,14 @@ void DeclareCampaign(Schema* s) {
       .Optional()
       .Rule("required when types lists ramp")
       .Doc("uniform ranges of the ramp rates");
-  const SchemaTable rp = f.In("ramp");
+  const input::SchemaTable rp = f.In("ramp");
   rp.Key("gyro_deg_h_per_s")
-      .List(Range::Closed(0.0, 1e6), 2)
+      .List(input::Range::Closed(0.0, 1e6), 2)
       .Optional()
       .Rule(kPair)
       .Doc("gyro bias ramp rate (required when channels lists gyro)");
   rp.Key("accel_mg_per_s")
-      .List(Range::Closed(0.0, 1e6), 2)
+      .List(input::Range::Closed(0.0, 1e6), 2)
       .Optional()
       .Rule(kPair)
       .Doc("accelerometer bias ramp rate (required when channels lists accel)");
@@ -82,57 +82,60 @@ void DeclareCampaign(Schema* s) {
       .Map()
       .Optional()
       .Doc("1-sigma Gaussian dispersions drawn per run (the scenario's dispersions keys)");
-  const SchemaTable d = t.In("dispersions");
+  const input::SchemaTable d = t.In("dispersions");
   for (const char* k : {"thrust_scale", "isp_scale", "dry_mass_scale"}) {
-    d.Key(k).Num(Range::Closed(0.0, 0.5)).Def(0.0).Doc("1 sigma of the relative offset");
+    d.Key(k).Num(input::Range::Closed(0.0, 0.5)).Def(0.0).Doc("1 sigma of the relative offset");
   }
   d.Key("cg_offset_m")
-      .Vec3(Range::Closed(0.0, 1.0))
+      .Vec3(input::Range::Closed(0.0, 1.0))
       .DefVec(0, 0, 0)
       .Doc("1 sigma of the dry CG offset per axis");
   for (const char* k : {"aero_axial_scale", "aero_normal_scale", "aero_moment_scale"}) {
-    d.Key(k).Num(Range::Closed(0.0, 0.5)).Def(0.0).Doc("1 sigma of the relative offset");
+    d.Key(k).Num(input::Range::Closed(0.0, 0.5)).Def(0.0).Doc("1 sigma of the relative offset");
   }
 
   t.Key("sweep").Map().Optional().Doc(
       "flies every configuration at each value: keys set to base times the value");
-  const SchemaTable sw = t.In("sweep");
+  const input::SchemaTable sw = t.In("sweep");
   sw.Key("name").Str().Required().Doc("name of the swept quantity (a column of the summary)");
   sw.Key("keys").StrList().Required().Doc("scenario key paths set at each value");
   sw.Key("base").List().Required().Rule("one base value per key").Doc("the keys' values at 1");
-  sw.Key("values").List(Range::Positive(), 1, true).Required().Doc("the factors flown");
+  sw.Key("values").List(input::Range::Positive(), 1, true).Required().Doc("the factors flown");
 
   t.Key("per_sample_windows")
       .Maps()
       .Optional()
       .Rule("at most 8 windows")
       .Doc("windows relative to the onset in which per-sample rates are counted");
-  const SchemaTable w = t.In("per_sample_windows[]");
+  const input::SchemaTable w = t.In("per_sample_windows[]");
   w.Key("name")
       .Str()
       .Required()
       .Rule("1 to 40 characters of a-z, 0-9 and _, unique")
       .Doc("the window's name (columns of runs.csv)");
-  w.Key("from_onset_s").Num(Range::Closed(-1e6, 1e6)).Required().Doc("start, from the onset");
+  w.Key("from_onset_s")
+      .Num(input::Range::Closed(-1e6, 1e6))
+      .Required()
+      .Doc("start, from the onset");
   w.Key("to_onset_s")
-      .Num(Range::Closed(-1e6, 1e6))
+      .Num(input::Range::Closed(-1e6, 1e6))
       .Required()
       .Rule("must be greater than from_onset_s; a window lies wholly before or after the onset")
       .Doc("end, from the onset");
 
   t.Key("mission").Map().Optional().Doc(
       "insertion tolerances a run must meet to count as a mission success");
-  const SchemaTable m = t.In("mission");
+  const input::SchemaTable m = t.In("mission");
   m.Key("perigee_alt_km")
-      .Num(Range::OpenClosed(0.0, 1e4))
+      .Num(input::Range::OpenClosed(0.0, 1e4))
       .Required()
       .Doc("tolerance on the perigee altitude");
   m.Key("apogee_alt_km")
-      .Num(Range::OpenClosed(0.0, 1e4))
+      .Num(input::Range::OpenClosed(0.0, 1e4))
       .Required()
       .Doc("tolerance on the apogee altitude");
   m.Key("inclination_deg")
-      .Num(Range::OpenClosed(0.0, 180.0))
+      .Num(input::Range::OpenClosed(0.0, 180.0))
       .Required()
       .Doc("tolerance on the inclination");
 

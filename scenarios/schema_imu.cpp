@@ -26,11 +26,11 @@ std::string FromModel(double table1) {
   return Format(table1) + " with model table1 (the paper's Table 1), 0 with model ideal";
 }
 
-void DeclareSensorErrors(const SchemaTable& t, bool gyro) {
+void DeclareSensorErrors(const input::SchemaTable& t, bool gyro) {
   const sensors::SensorErrorParams p =
       gyro ? sensors::PaperTable1Gyro() : sensors::PaperTable1Accel();
   const double unit = gyro ? sensors::kDegPerHourToRadPerS : sensors::kG0;
-  const Range error_range = Range::Closed(0.0, gyro ? 1e4 : 1.0);
+  const input::Range error_range = input::Range::Closed(0.0, gyro ? 1e4 : 1.0);
   const std::string g = gyro ? "_deg_h" : "_g";
   t.Key("model")
       .OneOfValues({"table1", "ideal"})
@@ -41,11 +41,11 @@ void DeclareSensorErrors(const SchemaTable& t, bool gyro) {
       .Derived(FromModel(p.bias_sigma / unit))
       .Doc("turn-on bias, 1 sigma, drawn per sensor");
   t.Key("scale_factor_3sigma")
-      .Num(Range::Closed(0.0, 0.1))
+      .Num(input::Range::Closed(0.0, 0.1))
       .Derived(FromModel(3.0 * p.scale_factor_sigma))
       .Doc("scale-factor error, 3 sigma");
   t.Key("misalignment_3sigma_arcsec")
-      .Num(Range::Closed(0.0, 3600.0))
+      .Num(input::Range::Closed(0.0, 3600.0))
       .Derived(FromModel(3.0 * p.misalignment_sigma_rad / sensors::kArcsecToRad))
       .Doc("misalignment of each axis, 3 sigma");
   const std::string noise = "noise_1sigma" + g,
@@ -55,20 +55,20 @@ void DeclareSensorErrors(const SchemaTable& t, bool gyro) {
       .Derived(FromModel(p.noise_sigma / unit))
       .Doc("white noise per sample, 1 sigma");
   t.Key(density)
-      .Num(Range::Closed(0.0, gyro ? 100.0 : 10.0))
+      .Num(input::Range::Closed(0.0, gyro ? 100.0 : 10.0))
       .Optional()
       .Doc(gyro ? "angle random walk (the noise per sample follows from the rate)"
                 : "velocity random walk (the noise per sample follows from the rate)");
   t.AtMostOne({{noise}, {density}});
   t.Key("fixed").Map().Optional().Doc("fixed (not drawn) errors, one entry per sensor");
-  const SchemaTable f = t.In("fixed");
+  const input::SchemaTable f = t.In("fixed");
   f.Key(gyro ? "bias_deg_h" : "bias_g")
       .List()
       .Optional()
       .Rule("one entry per sensor")
       .Doc("bias of each sensor");
   f.Key("scale_factor")
-      .List(Range::Open(-1.0, 1.0))
+      .List(input::Range::Open(-1.0, 1.0))
       .Optional()
       .Rule("one entry per sensor")
       .Doc("scale-factor error of each sensor");
@@ -80,29 +80,29 @@ void DeclareSensorErrors(const SchemaTable& t, bool gyro) {
       .Rule("one pair per sensor, each within [-3600, 3600]")
       .Doc("misalignment of each sensor's axis in its two perpendicular directions");
   t.Key("gauss_markov").Map().Optional().Doc("a first-order Gauss-Markov bias instability");
-  const SchemaTable gm = t.In("gauss_markov");
+  const input::SchemaTable gm = t.In("gauss_markov");
   gm.Key(gyro ? "sigma_deg_h" : "sigma_g").Num(error_range).Required().Doc("steady-state sigma");
-  gm.Key("tau_s").Num(Range::OpenClosed(0.0, 1e7)).Required().Doc("correlation time");
+  gm.Key("tau_s").Num(input::Range::OpenClosed(0.0, 1e7)).Required().Doc("correlation time");
   t.Key(gyro ? "quantum_rad" : "quantum_m_s")
-      .Num(Range::Closed(0.0, 0.1))
+      .Num(input::Range::Closed(0.0, 0.1))
       .Def(0.0, "0 (none)")
       .Doc("output quantum (of the increment per sample)");
   if (gyro) {
     t.Key("saturation_deg_s")
-        .Num(Range::Open(0.0, kInf))
+        .Num(input::Range::Open(0.0, kInf))
         .Def(kInf, "none")
         .Doc("output saturation");
   } else {
-    t.Key("saturation_g").Num(Range::Positive()).Def(kInf, "none").Doc("output saturation");
+    t.Key("saturation_g").Num(input::Range::Positive()).Def(kInf, "none").Doc("output saturation");
   }
 }
 
-void DeclareFaults(const SchemaTable& imu) {
+void DeclareFaults(const input::SchemaTable& imu) {
   imu.Key("faults").Maps().Optional().Doc("sensor faults injected during the flight");
-  const SchemaTable f = imu.In("faults[]");
+  const input::SchemaTable f = imu.In("faults[]");
   f.Key("channel").OneOfValues({"gyro", "accel"}).Required().Doc("the faulty sensor's type");
   f.Key("sensor")
-      .Int(Range::Closed(1, sensors::kMaxSensors))
+      .Int(input::Range::Closed(1, sensors::kMaxSensors))
       .RangeFrom("must be in [1, n], n the channel's sensors (gyro_axes or accel_axes)")
       .Required()
       .Doc("the faulty sensor's number");
@@ -110,9 +110,12 @@ void DeclareFaults(const SchemaTable& imu) {
       .OneOfValues({"step", "ramp", "stuck", "zero", "noise", "scale_factor"})
       .Required()
       .Doc("the kind of fault");
-  f.Key("onset_s").Num(Range::Closed(0.0, 1e6)).Required().Doc("time of flight of the onset");
+  f.Key("onset_s")
+      .Num(input::Range::Closed(0.0, 1e6))
+      .Required()
+      .Doc("time of flight of the onset");
   f.Key("end_s")
-      .Num(Range::Positive())
+      .Num(input::Range::Positive())
       .Def(kInf, "never")
       .Rule("must be > onset_s")
       .Doc("time of flight the fault ends");
@@ -140,18 +143,18 @@ void DeclareFaults(const SchemaTable& imu) {
   f.ExactlyOne({{"rate_mg_per_s"}, {"rate_m_s2_per_s"}},
                {{"channel", {"accel"}}, {"type", {"ramp"}}});
   f.Key("factor")
-      .Num(Range::Closed(0.0, 100.0))
+      .Num(input::Range::Closed(0.0, 100.0))
       .Required()
       .If("type", {"noise"})
       .Doc("factor on the sensor's noise");
   f.Key("delta")
-      .Num(Range::Open(-1.0, 1.0))
+      .Num(input::Range::Open(-1.0, 1.0))
       .RangeFrom("must be in (-1, 1)")
       .Optional()
       .If("type", {"scale_factor"})
       .Doc("scale-factor change");
   f.Key("delta_ppm")
-      .Num(Range::Open(-1e6, 1e6))
+      .Num(input::Range::Open(-1e6, 1e6))
       .RangeFrom("must be in (-1000000, 1000000)")
       .Optional()
       .If("type", {"scale_factor"})
@@ -159,21 +162,25 @@ void DeclareFaults(const SchemaTable& imu) {
   f.ExactlyOne({{"delta"}, {"delta_ppm"}}, {{"type", {"scale_factor"}}});
 }
 
-void DeclareFdiChannel(const SchemaTable& c, bool gyro) {
+void DeclareFdiChannel(const input::SchemaTable& c, bool gyro) {
   c.Key("enabled").Bool().DefStr("true").Doc("whether the channel runs");
   c.Key("pfa")
-      .Num(Range::Open(0.0, 1.0))
+      .Num(input::Range::Open(0.0, 1.0))
       .Def(1e-6)
       .Doc("false-alarm probability per sample of the detection test");
   c.Key("threshold")
-      .Num(Range::OpenClosed(0.0, 1e6))
+      .Num(input::Range::OpenClosed(0.0, 1e6))
       .Optional()
       .Doc("chi-square threshold of the detection test, instead of pfa");
   c.AtMostOne({{"pfa"}, {"threshold"}});
   c.Key("persistence").Map().Optional().Doc("m-of-n persistence of the detection (absent: 1 of 1)");
-  const SchemaTable p = c.In("persistence");
-  p.Key("m").Int(Range::Closed(1, 64)).Required().Rule("must be <= n").Doc("detections needed");
-  p.Key("n").Int(Range::Closed(1, 64)).Required().Doc("in this many samples");
+  const input::SchemaTable p = c.In("persistence");
+  p.Key("m")
+      .Int(input::Range::Closed(1, 64))
+      .Required()
+      .Rule("must be <= n")
+      .Doc("detections needed");
+  p.Key("n").Int(input::Range::Closed(1, 64)).Required().Doc("in this many samples");
   c.Key("decide")
       .OneOfValues({"compensated", "raw"})
       .DefStr("compensated")
@@ -183,22 +190,25 @@ void DeclareFdiChannel(const SchemaTable& c, bool gyro) {
       .DefStr("ls")
       .Doc("the rate or specific force the compensation filter regresses on");
   c.Key("process_noise_a")
-      .Num(Range::NonNegative())
+      .Num(input::Range::NonNegative())
       .Def(0.0)
       .Doc("process noise of the compensation filter's scale-factor states");
   c.Key(gyro ? "process_noise_b_rad2_s2" : "process_noise_b_m2_s4")
-      .Num(Range::NonNegative())
+      .Num(input::Range::NonNegative())
       .Def(0.0)
       .Doc("process noise of the compensation filter's bias states");
   c.Key("absorption_guard")
       .Map()
       .Optional()
       .Doc("stops the compensation filter from absorbing a fault");
-  const SchemaTable g = c.In("absorption_guard");
+  const input::SchemaTable g = c.In("absorption_guard");
   g.Key("enabled").Bool().DefStr("true").Doc("whether the guard acts");
-  g.Key("pfa").Num(Range::Open(0.0, 1.0)).Def(1e-3).Doc("false-alarm probability of the guard");
+  g.Key("pfa")
+      .Num(input::Range::Open(0.0, 1.0))
+      .Def(1e-3)
+      .Doc("false-alarm probability of the guard");
   g.Key("threshold")
-      .Num(Range::OpenClosed(0.0, 1e6))
+      .Num(input::Range::OpenClosed(0.0, 1e6))
       .Optional()
       .Doc("chi-square threshold of the guard, instead of pfa");
   g.AtMostOne({{"pfa"}, {"threshold"}});
@@ -208,13 +218,13 @@ void DeclareFdiChannel(const SchemaTable& c, bool gyro) {
       .Doc("what the compensation filter does once a sensor is isolated");
   c.Key("isolation").Bool().DefStr("true").Doc("isolate (exclude) the faulty sensor");
   c.Key("exclude")
-      .List(Range::Closed(1, sensors::kMaxSensors))
+      .List(input::Range::Closed(1, sensors::kMaxSensors))
       .RangeFrom("each must be in [1, n], n the channel's sensors")
       .Optional()
       .Rule("whole sensor numbers, each at most once, leaving at least 3")
       .Doc("sensors excluded from the start");
   c.Key("settle_s")
-      .Num(Range::Closed(0.0, 1e4))
+      .Num(input::Range::Closed(0.0, 1e4))
       .Def(0.0)
       .Doc("time after the start during which the tests do not decide");
 }
@@ -222,21 +232,21 @@ void DeclareFdiChannel(const SchemaTable& c, bool gyro) {
 }  // namespace
 
 void DeclareImu(Schema* s) {
-  const SchemaTable t(s, "");
+  const input::SchemaTable t(s, "");
   t.Key("imu").Map().Optional().Doc(
       "the redundant IMU (absent: the flight software flies on truth)");
-  const SchemaTable imu = t.In("imu");
+  const input::SchemaTable imu = t.In("imu");
   imu.Key("rate_hz")
-      .Num(Range::OpenClosed(0.0, 1e5))
+      .Num(input::Range::OpenClosed(0.0, 1e5))
       .Derived("tick_rate_hz")
       .Rule("must equal tick_rate_hz")
       .Doc("sample rate");
   imu.Key("position_m").Vec3().DefVec(0, 0, 0).Doc("lever arm of the IMU (body axes)");
   imu.Key("mounting_deg").Map().Optional().Doc("case axes relative to the body, 3-2-1");
-  const SchemaTable m = imu.In("mounting_deg");
-  m.Key("yaw").Num(Range::Closed(-360.0, 360.0)).Required().Doc("yaw");
-  m.Key("pitch").Num(Range::Closed(-90.0, 90.0)).Required().Doc("pitch");
-  m.Key("roll").Num(Range::Closed(-360.0, 360.0)).Required().Doc("roll");
+  const input::SchemaTable m = imu.In("mounting_deg");
+  m.Key("yaw").Num(input::Range::Closed(-360.0, 360.0)).Required().Doc("yaw");
+  m.Key("pitch").Num(input::Range::Closed(-90.0, 90.0)).Required().Doc("pitch");
+  m.Key("roll").Num(input::Range::Closed(-360.0, 360.0)).Required().Doc("roll");
   const std::string n = std::to_string(sensors::kMaxSensors);
   for (const char* k : {"gyro_axes", "accel_axes"}) {
     imu.Key(k)
@@ -261,9 +271,9 @@ void DeclareImu(Schema* s) {
 }
 
 void DeclareFdi(Schema* s) {
-  const SchemaTable t(s, "");
+  const input::SchemaTable t(s, "");
   t.Key("fdi").Map().Optional().Doc("fault detection and isolation (needs an imu section)");
-  const SchemaTable f = t.In("fdi");
+  const input::SchemaTable f = t.In("fdi");
   f.Key("enabled").Bool().DefStr("true").Doc("false: both channels off");
   for (const bool gyro : {true, false}) {
     const char* k = gyro ? "gyro" : "accel";

@@ -29,12 +29,12 @@ json Bound(double v) {
 }
 
 // minimum / exclusiveMinimum / maximum / exclusiveMaximum of a range.
-void AddBounds(const Range& r, json* s) {
+void AddBounds(const input::Range& r, json* s) {
   if (std::isfinite(r.lo)) (*s)[r.lo_open ? "exclusiveMinimum" : "minimum"] = Bound(r.lo);
   if (std::isfinite(r.hi)) (*s)[r.hi_open ? "exclusiveMaximum" : "maximum"] = Bound(r.hi);
 }
 
-json NumberSchema(const Range& r, bool integer) {
+json NumberSchema(const input::Range& r, bool integer) {
   json s = {{"type", integer ? "integer" : "number"}};
   AddBounds(r, &s);
   return s;
@@ -51,11 +51,11 @@ json Nullable(json s) {
 }
 
 // A condition's values as JSON values of the condition key's type.
-json ConditionValues(const Schema& schema, const std::string& section, const Condition& c) {
-  const KeyDecl* k = schema.Find(section.empty() ? c.key : section + "." + c.key);
+json ConditionValues(const Schema& schema, const std::string& section, const input::Condition& c) {
+  const input::KeyDecl* k = schema.Find(section.empty() ? c.key : section + "." + c.key);
   json values = json::array();
   for (const auto& v : c.values) {
-    if (k != nullptr && k->type == KeyType::Boolean) {
+    if (k != nullptr && k->type == input::KeyType::Boolean) {
       values.push_back(v == "true");
     } else {
       values.push_back(v);
@@ -67,14 +67,14 @@ json ConditionValues(const Schema& schema, const std::string& section, const Con
 // "if" of a list of conditions: they match when the condition keys have one of their values
 // (an absent key counts with its default; in a partial document it may come from the base).
 json ConditionSchema(const Schema& schema, const std::string& section,
-                     const std::vector<Condition>& conditions, bool partial) {
+                     const std::vector<input::Condition>& conditions, bool partial) {
   json s = {{"properties", json::object()}};
   json required = json::array();
   for (const auto& c : conditions) {
     s["properties"][c.key] = {{"enum", ConditionValues(schema, section, c)}};
-    const KeyDecl* k = schema.Find(section.empty() ? c.key : section + "." + c.key);
+    const input::KeyDecl* k = schema.Find(section.empty() ? c.key : section + "." + c.key);
     bool default_matches = false;
-    if (k != nullptr && k->presence == Presence::Default) {
+    if (k != nullptr && k->presence == input::Presence::Default) {
       for (const auto& v : c.values) default_matches = default_matches || v == k->default_text;
     }
     if (!partial && !default_matches) required.push_back(c.key);
@@ -91,7 +91,7 @@ json RequiredOf(const std::vector<std::string>& keys) {
 }
 
 // Exactly one (or at most one) of a group's alternatives.
-json GroupSchema(const KeyGroup& g, bool partial) {
+json GroupSchema(const input::KeyGroup& g, bool partial) {
   const auto& alts = g.alternatives;
   if (g.exactly && !partial) {
     json one_of = json::array();
@@ -127,15 +127,16 @@ class Generator {
     json props = json::object();
     json required = json::array();
     json all_of = json::array();
-    for (const KeyDecl* k : schema_.KeysOf(section)) {
+    for (const input::KeyDecl* k : schema_.KeysOf(section)) {
       const std::string leaf = Leaf(k->path);
       props[leaf] = Nullable(Value(*k));
-      if (k->presence == Presence::Required && k->conditions.empty() && !partial_)
+      if (k->presence == input::Presence::Required && k->conditions.empty() && !partial_)
         required.push_back(leaf);
       if (!k->conditions.empty()) {
         json rule = {{"if", ConditionSchema(schema_, section, k->conditions, partial_)},
                      {"else", {{"not", RequiredOf({leaf})}}}};
-        if (k->presence == Presence::Required && !partial_) rule["then"] = RequiredOf({leaf});
+        if (k->presence == input::Presence::Required && !partial_)
+          rule["then"] = RequiredOf({leaf});
         all_of.push_back(rule);
       }
     }
@@ -155,64 +156,65 @@ class Generator {
   }
 
  private:
-  json Value(const KeyDecl& k) const {
+  json Value(const input::KeyDecl& k) const {
     json s;
     switch (k.type) {
-      case KeyType::Number:
-      case KeyType::Integer:
-        s = NumberSchema(k.range, k.type == KeyType::Integer);
+      case input::KeyType::Number:
+      case input::KeyType::Integer:
+        s = NumberSchema(k.range, k.type == input::KeyType::Integer);
         break;
-      case KeyType::Boolean:
+      case input::KeyType::Boolean:
         s = {{"type", "boolean"}};
         break;
-      case KeyType::String:
+      case input::KeyType::String:
         s = {{"type", "string"}};
         break;
-      case KeyType::Choice:
+      case input::KeyType::Choice:
         s = {{"type", "string"}, {"enum", k.choices}};
         break;
-      case KeyType::Numbers:
+      case input::KeyType::Numbers:
         s = {{"type", "array"}, {"items", NumberSchema(k.range, false)}, {"minItems", k.min_items}};
         break;
-      case KeyType::Vector3:
+      case input::KeyType::Vector3:
         s = {{"type", "array"},
              {"items", NumberSchema(k.range, false)},
              {"minItems", 3},
              {"maxItems", 3}};
         break;
-      case KeyType::Choices:
+      case input::KeyType::Choices:
         s = {{"type", "array"},
              {"items", {{"enum", k.choices}}},
              {"uniqueItems", true},
              {"minItems", 1}};
         break;
-      case KeyType::Strings:
+      case input::KeyType::Strings:
         s = {{"type", "array"}, {"items", {{"type", "string"}}}, {"minItems", 1}};
         break;
-      case KeyType::Section:
+      case input::KeyType::Section:
         s = Object(k.path, k.open);
         break;
-      case KeyType::SectionList:
+      case input::KeyType::SectionList:
         s = {{"type", "array"}, {"items", Object(k.path + "[]", k.open)}};
         break;
-      case KeyType::Other:
+      case input::KeyType::Other:
         s = json::parse(k.json);
         break;
     }
     std::string text = k.description;
-    if (!k.unit.empty() && k.type != KeyType::Section && k.type != KeyType::SectionList)
+    if (!k.unit.empty() && k.type != input::KeyType::Section &&
+        k.type != input::KeyType::SectionList)
       text += " [" + k.unit + "]";
-    if (k.presence == Presence::Derived) text += "; default: " + k.default_text;
-    if (!k.conditions.empty()) text += "; " + ConditionText(k.conditions);
+    if (k.presence == input::Presence::Derived) text += "; default: " + k.default_text;
+    if (!k.conditions.empty()) text += "; " + input::ConditionText(k.conditions);
     if (!k.rule.empty()) text += "; " + k.rule;
     if (!k.range_text.empty()) text += "; " + k.range_text;
     if (!text.empty()) s["description"] = text;
-    if (k.presence == Presence::Default) {
-      if (k.type == KeyType::Number || k.type == KeyType::Integer) {
+    if (k.presence == input::Presence::Default) {
+      if (k.type == input::KeyType::Number || k.type == input::KeyType::Integer) {
         if (std::isfinite(k.default_number)) s["default"] = Bound(k.default_number);
-      } else if (k.type == KeyType::Boolean) {
+      } else if (k.type == input::KeyType::Boolean) {
         s["default"] = k.default_text == "true";
-      } else if (k.type == KeyType::Vector3) {
+      } else if (k.type == input::KeyType::Vector3) {
         s["default"] = {k.default_vector[0], k.default_vector[1], k.default_vector[2]};
       } else {
         s["default"] = k.default_text;

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/yaml_reader.h"
+#include "scenarios/schema.h"
 
 namespace rocketsim::scenarios {
 

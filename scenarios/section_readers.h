@@ -3,8 +3,8 @@
 // configuration file as a scenario does, with the same rules and messages.
 #pragma once
 
+#include "input/yaml_reader.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
 
@@ -14,10 +14,10 @@ namespace rocketsim::scenarios {
 enum class ImuSectionUse { Flight, Replay };
 
 // The imu section (sample rate tick_rate_hz unless it gives rate_hz, which must equal it).
-sensors::ImuConfig ReadImu(const Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use);
+sensors::ImuConfig ReadImu(const input::Node& n, double tick_rate_hz, bool* csv, ImuSectionUse use);
 
 // fdi.gyro (gyro true) or fdi.accel of a configuration whose IMU is `imu`.
-flight::Scenario::FdiChannelSpec ReadFdiChannel(const Node& n, const sensors::ImuConfig& imu,
+flight::Scenario::FdiChannelSpec ReadFdiChannel(const input::Node& n, const sensors::ImuConfig& imu,
                                                 bool gyro, double tick_rate_hz);
 
 }  // namespace rocketsim::scenarios

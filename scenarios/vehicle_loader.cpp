@@ -20,8 +20,8 @@ using dynamics::kDegToRad;
 using dynamics::Mat3;
 using dynamics::Vec3;
 
-Mat3 ReadInertia(const Node& parent, const std::string& key, bool allow_zero) {
-  const Node n = parent.Child(key);
+Mat3 ReadInertia(const input::Node& parent, const std::string& key, bool allow_zero) {
+  const input::Node n = parent.Child(key);
   // Up to 1e12 kg m^2 (a Saturn V at lift-off: about 1e10).
   const double xx = n.Number("xx"), yy = n.Number("yy"), zz = n.Number("zz");
   const double xy = n.Number("xy"), xz = n.Number("xz"), yz = n.Number("yz");
@@ -48,7 +48,7 @@ std::string InertiaTensorProblem(const Mat3& J) {
 
 namespace {
 
-dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
+dynamics::EngineParams ReadEngine(const input::Node& n, dynamics::StageParams* stage) {
   dynamics::EngineParams e;
   const bool has_const = n.Has("thrust_vac_N"), has_table = n.Has("thrust_table");
   if (has_const == has_table) n.Fail("give exactly one of thrust_vac_N and thrust_table");
@@ -57,7 +57,7 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
     // Up to 1 GN (ten times the largest first stage flown).
     e.thrust_vac_N = n.Number("thrust_vac_N");
   } else {
-    const Node t = n.Child("thrust_table");
+    const input::Node t = n.Child("thrust_table");
     e.mode = dynamics::EngineParams::ThrustMode::Table;
     const auto time = t.Numbers("time_s");
     const auto thrust = t.Numbers("thrust_vac_N");
@@ -78,7 +78,7 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
   if (n.Has("nozzle_exit_m")) e.nozzle_exit_m = n.Vector3("nozzle_exit_m");
   // Thrust decay after a commanded cut-off (guidance.orbit's engine cut-off); 0: at once.
   e.tail_off_s = n.Number("tail_off_s");
-  const Node ign = n.Child("ignition");
+  const input::Node ign = n.Child("ignition");
   const bool at = ign.Has("time_s"), after = ign.Has("after_separation_s");
   if (at == after) ign.Fail("give exactly one of time_s and after_separation_s");
   if (at) stage->ignition_time_s = ign.Number("time_s");  // a flight lasts at most 1e6 s
@@ -94,7 +94,7 @@ dynamics::EngineParams ReadEngine(const Node& n, dynamics::StageParams* stage) {
 // A group of identical strap-on boosters: `count` of them equally spaced in roll from the
 // first (whose data the stage gives), or their roll positions listed; and the cant of their
 // fixed nozzles toward the vehicle axis.
-dynamics::BoosterGroup ReadBoosters(const Node& n) {
+dynamics::BoosterGroup ReadBoosters(const input::Node& n) {
   dynamics::BoosterGroup g;
   const bool has_count = n.Has("count"), has_list = n.Has("roll_positions_deg");
   if (has_count == has_list) n.Fail("give exactly one of count and roll_positions_deg");
@@ -104,7 +104,7 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
     const int k = static_cast<int>(c);
     for (int i = 0; i < k; ++i) g.roll_positions_rad.push_back(2.0 * dynamics::kPi * i / k);
   } else {
-    const Node l = n.Child("roll_positions_deg");
+    const input::Node l = n.Child("roll_positions_deg");
     if (!l.IsSequence() || l.size() < 2 || l.size() > 6) l.Fail("must list 2 to 6 roll positions");
     const std::vector<double> deg = l.AsNumbers(l.size());
     if (deg[0] != 0.0)
@@ -122,14 +122,14 @@ dynamics::BoosterGroup ReadBoosters(const Node& n) {
 
 // Positions on the vehicle (body axes from its reference point) within 1 km: no launch
 // vehicle is longer than about 120 m, so this catches a unit slip (mm for m, 1e12).
-void CheckPosition(const Node& n, const std::string& key, const Eigen::Vector3d& p) {
+void CheckPosition(const input::Node& n, const std::string& key, const Eigen::Vector3d& p) {
   if (!(p.cwiseAbs().maxCoeff() <= 1000.0))
     n.Child(key).Fail("each component must be within [-1000, 1000] m of the reference point");
 }
 
 // The dry element and the (optional) draining propellant, then the engine.
-void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
-  const Node dry = n.Child("dry");
+void ReadDryAndPropellant(const input::Node& n, dynamics::StageParams* s) {
+  const input::Node dry = n.Child("dry");
   // Masses up to 1e7 kg (three times a Saturn V).
   s->dry.mass_kg = dry.Number("mass_kg");
   s->dry.cg_m = dry.Vector3("cg_m");
@@ -155,14 +155,14 @@ void ReadDryAndPropellant(const Node& n, dynamics::StageParams* s) {
 }
 
 // Mass properties given as a table (after the engine, which a time table needs).
-void ReadTableStage(const Node& n, dynamics::StageParams* s) {
-  const std::optional<Node> e = n.OptionalChild("engine");
+void ReadTableStage(const input::Node& n, dynamics::StageParams* s) {
+  const std::optional<input::Node> e = n.OptionalChild("engine");
   if (e) s->engine = ReadEngine(*e, s);
   s->mass_table = ReadMassTable(n.Child("mass_table"), s->engine ? &*s->engine : nullptr,
                                 &s->propellant_mass_kg);
 }
 
-dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
+dynamics::StageParams ReadStage(const input::Node& n, std::size_t index) {
   dynamics::StageParams s;
   s.name = n.StringOr("name", "stage" + std::to_string(index + 1));
   const bool has_table = n.Has("mass_table");
@@ -212,7 +212,7 @@ dynamics::StageParams ReadStage(const Node& n, std::size_t index) {
 // The staging sequence, checked before flight from the nominal burn times so that an
 // impossible one is an input error, not a runtime failure: two stages may burn at the same
 // time only where every stage between them (the lower included) is a booster group.
-void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) {
+void CheckStagingSequence(const input::Node& stages, const dynamics::VehicleParams& v) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n = v.stages.size();
   std::vector<double> ignition(n, kInf), burn_end(n, -kInf), separation(n, kInf);
@@ -270,7 +270,7 @@ void CheckStagingSequence(const Node& stages, const dynamics::VehicleParams& v) 
 // when it ignites (its stage and those above it, full): at most 100 g. Launch-vehicle
 // stages ignite at 1.2 to 5 g and burn out below 10 g, missiles reach a few tens of g;
 // a thrust of 1e15 N (6.8e8 g) is a unit slip.
-void CheckThrustToWeight(const Node& stages, const dynamics::VehicleParams& v) {
+void CheckThrustToWeight(const input::Node& stages, const dynamics::VehicleParams& v) {
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const dynamics::StageParams& s = v.stages[i];
     if (!s.engine) continue;
@@ -299,14 +299,14 @@ void CheckThrustToWeight(const Node& stages, const dynamics::VehicleParams& v) {
 
 }  // namespace
 
-dynamics::VehicleParams ReadVehicle(const Node& n) {
+dynamics::VehicleParams ReadVehicle(const input::Node& n) {
   dynamics::VehicleParams v;
   v.name = n.String("name");
   v.imu_position_m = n.Vector3("imu_position_m");
   if (n.Choice("variable_mass_terms") == "full") {
     v.variable_mass_terms = dynamics::VehicleParams::RotationalTerms::Full;
   }
-  const Node stages = n.Child("stages");
+  const input::Node stages = n.Child("stages");
   if (!stages.IsSequence() || stages.size() < 1 || stages.size() > dynamics::kMaxStages) {
     stages.Fail("must be a list of 1 to " + std::to_string(dynamics::kMaxStages) + " stages");
   }

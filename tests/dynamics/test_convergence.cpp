@@ -38,6 +38,7 @@
 #include "scenarios/loader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::input;
 using namespace rocketsim::flight;
 namespace {
 

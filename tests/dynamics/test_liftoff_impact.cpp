@@ -20,6 +20,7 @@
 #include "scenarios/loader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::input;
 using namespace rocketsim::flight;
 namespace {
 

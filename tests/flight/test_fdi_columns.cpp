@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "flight/runner.h"
+#include "input/yaml_reader.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace {
 
@@ -96,7 +96,7 @@ TEST(FdiColumns, ExcludeRules) {
   const auto err = [](const std::string& set) {
     try {
       LoadScenarioFile("paper_accel_step", {set});
-    } catch (const rocketsim::scenarios::InputError& e) {
+    } catch (const rocketsim::input::InputError& e) {
       return std::string(e.what());
     }
     return std::string("accepted");

@@ -11,8 +11,8 @@
 #include "dynamics/orbit_elements.h"
 #include "flight/closed_loop.h"
 #include "flight/orbit_report.h"
+#include "input/yaml_reader.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace {
 
@@ -170,7 +170,7 @@ TEST(OrbitInsertion, TargetAsSemiMajorAxisAndEccentricity) {
     try {
       LoadScenarioFile("orbit_insertion", c.sets);
       ADD_FAILURE() << "accepted";
-    } catch (const rocketsim::scenarios::InputError& e) {
+    } catch (const rocketsim::input::InputError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();
       EXPECT_NE(e.rule().find(c.rule), std::string::npos) << e.rule();
     }

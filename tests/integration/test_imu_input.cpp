@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "input/yaml_reader.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace {
 
-using rocketsim::scenarios::InputError;
+using rocketsim::input::InputError;
 using rocketsim::scenarios::LoadScenarioFile;
 
 // Loads ascent_nominal with overrides; returns the error (fails the test if none).

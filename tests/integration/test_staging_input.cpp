@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "dynamics/vehicle.h"
+#include "input/yaml_reader.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace {
 
-using rocketsim::scenarios::InputError;
+using rocketsim::input::InputError;
 using rocketsim::scenarios::LoadScenarioFile;
 
 TEST(StagingInput, OverlappingIgnitionIsRejectedWithTheBurnoutTime) {

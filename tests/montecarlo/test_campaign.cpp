@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "flight/fdi_monitor.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_file.h"
@@ -26,15 +27,14 @@
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/executor.h"
 #include "montecarlo/stats.h"
-#include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using rocketsim::input::InputError;
 using rocketsim::montecarlo::Campaign;
 using rocketsim::montecarlo::LoadCampaign;
-using rocketsim::scenarios::InputError;
 
 const std::string kSmall = std::string(ROCKETSIM_SOURCE_DIR) + "/tests/montecarlo/data/small.yaml";
 

@@ -15,20 +15,20 @@
 #include <vector>
 
 #include "flight/orbit_report.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_mission.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
-#include "scenarios/yaml_reader.h"
 
 namespace {
 
 using rocketsim::flight::Insertion;
+using rocketsim::input::InputError;
 using rocketsim::montecarlo::Campaign;
 using rocketsim::montecarlo::CampaignMission;
 using rocketsim::montecarlo::ParseCampaign;
-using rocketsim::scenarios::InputError;
 
 // A stuck accelerometer 3 at 250 s (in the upper-stage burn, which ends near 360 s) in every
 // run; the compensated GLT and no FDI fly their own vehicles.

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "flight/fdi_monitor.h"
+#include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_file.h"
@@ -25,16 +26,15 @@
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/campaign_windows.h"
 #include "montecarlo/stats.h"
-#include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rocketsim::flight::FdiMonitor;
+using rocketsim::input::InputError;
 using rocketsim::montecarlo::Campaign;
 using rocketsim::montecarlo::LoadCampaign;
-using rocketsim::scenarios::InputError;
 
 const std::string kSmall = std::string(ROCKETSIM_SOURCE_DIR) + "/tests/montecarlo/data/small.yaml";
 const std::string kWindows =

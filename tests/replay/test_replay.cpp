@@ -13,8 +13,8 @@
 
 #include "fdi/design.h"
 #include "flight/runner.h"
+#include "input/yaml_reader.h"
 #include "replay/replay.h"
-#include "scenarios/yaml_reader.h"
 #include "sensors/geometry.h"
 #include "tests/scenarios/cli_support.h"
 
@@ -238,7 +238,7 @@ std::string DataError(const fs::path& cfg, const fs::path& data) {
   try {
     const ReplayConfig c = LoadReplayConfig(cfg.string());
     (void)ReadReplayData(data.string(), c);
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     return e.what();
   }
   return "(no error)";
@@ -315,7 +315,7 @@ TEST_F(Replay, RegressorsThatNeedAFlightAreRefused) {
   try {
     (void)LoadReplayConfig(cfg.string(), {"fdi.accel.regressor=model"});
     ADD_FAILURE() << "model accepted";
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("key 'fdi.accel.regressor': 'model' needs a flight"),
               std::string::npos)
         << e.what();
@@ -326,7 +326,7 @@ TEST_F(Replay, RegressorsThatNeedAFlightAreRefused) {
   try {
     (void)LoadReplayConfig(cfg2.string());
     ADD_FAILURE() << "truth accepted";
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(
                   "truth.yaml:5: key 'fdi.accel.regressor': 'truth' needs a flight"),
               std::string::npos)
@@ -338,7 +338,7 @@ TEST_F(Replay, RegressorsThatNeedAFlightAreRefused) {
   try {
     (void)LoadReplayConfig(cfg3.string());
     ADD_FAILURE() << "position_m accepted";
-  } catch (const scenarios::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.yaml:2: key 'imu.position_m': unknown key"),
               std::string::npos)
         << e.what();

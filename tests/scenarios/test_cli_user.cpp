@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "input/yaml_reader.h"
 #include "scenarios/key_reference.h"
 #include "scenarios/loader.h"
 #include "scenarios/warnings.h"
-#include "scenarios/yaml_reader.h"
 #include "tests/scenarios/cli_support.h"
 
 namespace {
@@ -196,7 +196,7 @@ TEST(NullValue, RemovesAKeyInheritedFromTheBase) {
   try {
     LoadScenario("base: paper_accel_step\nfdi: {accel: {threshold: 40}}\n", "t.yaml");
     ADD_FAILURE() << "pfa and threshold together were accepted";
-  } catch (const rocketsim::scenarios::InputError& e) {
+  } catch (const rocketsim::input::InputError& e) {
     EXPECT_NE(e.rule().find("at most one of pfa and threshold"), std::string::npos) << e.what();
   }
   // ...unless the file takes pfa back with null (or ~, or an empty value), or --set does.
@@ -215,7 +215,7 @@ TEST(NullValue, RemovesAKeyInheritedFromTheBase) {
   try {
     LoadScenario("base: paper_accel_step\nduration_s: null\n", "t.yaml");
     ADD_FAILURE() << "a null duration_s was accepted";
-  } catch (const rocketsim::scenarios::InputError& e) {
+  } catch (const rocketsim::input::InputError& e) {
     EXPECT_EQ(e.key(), "duration_s");
     EXPECT_NE(e.rule().find("required key is missing"), std::string::npos) << e.what();
   }
@@ -226,7 +226,7 @@ TEST(UnknownKey, ListsTheValidKeysAndSuggestsTheNearest) {
   try {
     LoadScenario("base: paper_accel_step\nfdi: {accel: {pfa_per_sample: 1e-6}}\n", "t.yaml");
     ADD_FAILURE() << "accepted";
-  } catch (const rocketsim::scenarios::InputError& e) {
+  } catch (const rocketsim::input::InputError& e) {
     EXPECT_EQ(e.key(), "fdi.accel.pfa_per_sample");
     EXPECT_NE(e.rule().find("unknown key: did you mean 'pfa'?"), std::string::npos) << e.what();
     // The valid keys, present or not (threshold is absent from the file and its base).
@@ -237,7 +237,7 @@ TEST(UnknownKey, ListsTheValidKeysAndSuggestsTheNearest) {
   try {
     LoadScenario("base: ascent_nominal\nduraton_s: 10\n", "t.yaml");
     ADD_FAILURE() << "accepted";
-  } catch (const rocketsim::scenarios::InputError& e) {
+  } catch (const rocketsim::input::InputError& e) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_NE(e.rule().find("did you mean 'duration_s'?"), std::string::npos) << e.what();
   }
@@ -245,12 +245,12 @@ TEST(UnknownKey, ListsTheValidKeysAndSuggestsTheNearest) {
   try {
     LoadScenario("base: ascent_nominal\nzzzz: 1\n", "t.yaml");
     ADD_FAILURE() << "accepted";
-  } catch (const rocketsim::scenarios::InputError& e) {
+  } catch (const rocketsim::input::InputError& e) {
     EXPECT_EQ(e.rule().find("did you mean"), std::string::npos) << e.what();
     EXPECT_NE(e.rule().find("duration_s"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(rocketsim::scenarios::EditDistance("kitten", "sitting"), 3u);
-  EXPECT_EQ(rocketsim::scenarios::EditDistance("", "abc"), 3u);
+  EXPECT_EQ(rocketsim::input::EditDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(rocketsim::input::EditDistance("", "abc"), 3u);
 }
 
 TEST(Warnings, ExpectedFalseAlarmsIsTheBinomialTail) {
@@ -266,7 +266,7 @@ TEST(Warnings, ExpectedFalseAlarmsIsTheBinomialTail) {
 }
 
 TEST(KeyReference, UnitsFollowTheSuffix) {
-  using rocketsim::scenarios::UnitOfKey;
+  using rocketsim::input::UnitOfKey;
   EXPECT_EQ(UnitOfKey("imu.gyro.bias_1sigma_deg_h"), "deg/h");
   EXPECT_EQ(UnitOfKey("imu.faults[i].rate_deg_h_per_s"), "deg/h/s");
   EXPECT_EQ(UnitOfKey("vehicle.stages[i].dry.inertia_kg_m2.xx"), "kg m^2");

@@ -10,6 +10,7 @@
 #include "reject_support.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::input;
 using namespace rocketsim::flight;
 namespace {
 

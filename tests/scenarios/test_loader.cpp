@@ -15,11 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "input/yaml_reader.h"
 #include "reject_support.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::input;
 using namespace rocketsim::flight;
 namespace {
 

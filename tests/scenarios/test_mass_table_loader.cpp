@@ -11,11 +11,12 @@
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/vehicle.h"
+#include "input/yaml_reader.h"
 #include "reject_support.h"
 #include "scenarios/loader.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::input;
 using namespace rocketsim::flight;
 namespace {
 

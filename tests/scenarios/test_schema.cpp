@@ -15,13 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "input/yaml_reader.h"
 #include "scenarios/key_reference.h"
 #include "scenarios/loader.h"
 #include "scenarios/schema.h"
 #include "scenarios/schema_json.h"
-#include "scenarios/yaml_reader.h"
 
 namespace rocketsim::scenarios {
+using namespace rocketsim::input;
 namespace {
 
 // The message of the std::logic_error `f` throws ("" when it throws none).
@@ -36,7 +37,7 @@ std::string LogicError(F f) {
 }
 
 TEST(Schema, ReadingAnUndeclaredKeyFailsLoudlyNamingItsPath) {
-  const Node root = Node::Parse("name: x\nimu:\n  gyro: {colour: red}\n", "t.yaml");
+  const Node root = ParseDocument("name: x\nimu:\n  gyro: {colour: red}\n", "t.yaml");
   std::string what = LogicError([&] { root.Number("no_such_key"); });
   EXPECT_NE(what.find("'no_such_key'"), std::string::npos) << what;
   EXPECT_NE(what.find("not declared"), std::string::npos) << what;
@@ -45,19 +46,19 @@ TEST(Schema, ReadingAnUndeclaredKeyFailsLoudlyNamingItsPath) {
   EXPECT_NE(what.find("'imu.gyro.colour'"), std::string::npos) << what;
   // Has() and Child() too, and list elements by their declared path.
   EXPECT_NE(LogicError([&] { root.Has("colour"); }).find("'colour'"), std::string::npos);
-  const Node fault = Node::Parse("{channel: gyro}", "f.yaml", Document::Scenario, "imu.faults[]");
+  const Node fault = ParseDocument("{channel: gyro}", "f.yaml", Document::Scenario, "imu.faults[]");
   EXPECT_EQ(fault.Choice("channel"), "gyro");
   what = LogicError([&] { fault.Number("shade"); });
   EXPECT_NE(what.find("'imu.faults[].shade'"), std::string::npos) << what;
   // A key of another document is not declared in this one.
-  const Node campaign = Node::Parse("runs: 3\n", "c.yaml", Document::Campaign);
+  const Node campaign = ParseDocument("runs: 3\n", "c.yaml", Document::Campaign);
   EXPECT_EQ(campaign.Integer("runs"), 3);
   EXPECT_NE(LogicError([&] { campaign.Number("duration_s"); }).find("'duration_s'"),
             std::string::npos);
 }
 
 TEST(Schema, ReadingAsAnotherTypeOrRangeOrDefaultFails) {
-  const Node root = Node::Parse("duration_s: 5\nseed: 3\n", "t.yaml");
+  const Node root = ParseDocument("duration_s: 5\nseed: 3\n", "t.yaml");
   EXPECT_NE(LogicError([&] { root.String("duration_s"); }).find("'duration_s'"), std::string::npos);
   EXPECT_NE(LogicError([&] { root.Number("duration_s", Range::Closed(0, 1)); }).find("range"),
             std::string::npos);
@@ -70,7 +71,7 @@ TEST(Schema, ReadingAsAnotherTypeOrRangeOrDefaultFails) {
   EXPECT_EQ(root.Integer("seed"), 3);
   EXPECT_EQ(root.String("description"), "");
   try {
-    Node::Parse("duration_s: 0\n", "t.yaml").Number("duration_s");
+    ParseDocument("duration_s: 0\n", "t.yaml").Number("duration_s");
     ADD_FAILURE() << "duration_s 0 was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.rule(), "must be in (0, 1000000), found 0") << e.what();

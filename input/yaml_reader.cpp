@@ -1,13 +1,13 @@
-#include "scenarios/yaml_reader.h"
+#include "input/yaml_reader.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "scenarios/schema.h"
+#include "input/key_decl.h"
 
-namespace rocketsim::scenarios {
+namespace rocketsim::input {
 
 namespace {
 std::string Format(double v) {
@@ -120,7 +120,7 @@ void RejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std
 }
 }  // namespace
 
-Node Node::Parse(const std::string& text, const std::string& file, Document doc,
+Node Node::Parse(const std::string& text, const std::string& file, const Schema& schema,
                  const std::string& schema_path) {
   YAML::Node root;
   try {
@@ -132,11 +132,11 @@ Node Node::Parse(const std::string& text, const std::string& file, Document doc,
   if (!root.IsMap()) throw InputError(file, 1, "", "the document must be a map of keys");
   CheckExpandedSize(root, file, "");
   RejectDuplicateKeys(root, file, "");
-  return Node(root, file, "", &DocumentSchema(doc), schema_path);
+  return Node(root, file, "", &schema, schema_path);
 }
 
-Node::Node(YAML::Node node, std::string file, std::string path, Document doc)
-    : Node(std::move(node), std::move(file), path, &DocumentSchema(doc), SchemaPathOf(path)) {}
+Node::Node(YAML::Node node, std::string file, std::string path, const Schema& schema)
+    : Node(std::move(node), std::move(file), path, &schema, SchemaPathOf(path)) {}
 
 Node::Node(YAML::Node node, std::string file, std::string path, const Schema* schema,
            std::string schema_path)
@@ -673,4 +673,4 @@ std::string Join(const std::vector<std::string>& v) {
   return out;
 }
 
-}  // namespace rocketsim::scenarios
+}  // namespace rocketsim::input

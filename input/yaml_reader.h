@@ -1,10 +1,11 @@
-// Strict, line-aware reading of YAML scenario files into plain values.
+// Strict, line-aware reading of YAML input files (scenarios, campaigns, replay configurations)
+// into plain values.
 //
-// Every read names its key (declared in schema.h); a missing required key, a value of the wrong
+// Every read names its key (declared in key_decl.h); a missing required key, a value of the wrong
 // type, a value out of range, a non-finite number, non-increasing breakpoints, or a key that nobody
 // read (an unknown key: call Finish() on every map once it has been read) raises InputError whose
 // message names the file, the line, the full key path and the rule broken. Nothing below
-// scenarios/ sees YAML: the loader turns these values into the modules' parameter structs.
+// the loaders sees YAML: they turn these values into the modules' parameter structs.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -20,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace rocketsim::scenarios {
+namespace rocketsim::input {
 
 class InputError : public std::runtime_error {
  public:
@@ -73,10 +74,6 @@ struct Override {
   OverrideSource source;
 };
 
-// The kinds of input file whose keys are declared (schema.h): a node reads its keys through
-// the declarations of its document.
-enum class Document { Scenario, Campaign, Replay };
-
 class Schema;
 struct KeyDecl;
 
@@ -89,10 +86,10 @@ class Node {
   // Parses a whole document. `file` is used in messages. Throws InputError on a syntax error.
   // `schema_path` is the declared path of the document's root ("" for a whole file;
   // "imu.faults[]" for one fault given on its own).
-  static Node Parse(const std::string& text, const std::string& file,
-                    Document doc = Document::Scenario, const std::string& schema_path = "");
+  static Node Parse(const std::string& text, const std::string& file, const Schema& schema,
+                    const std::string& schema_path = "");
 
-  Node(YAML::Node node, std::string file, std::string path, Document doc = Document::Scenario);
+  Node(YAML::Node node, std::string file, std::string path, const Schema& schema);
 
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
@@ -225,4 +222,4 @@ std::string NameRule(const std::string& name);
 // which two documents that say the same compare equal.
 nlohmann::json YamlToJson(const YAML::Node& n);
 
-}  // namespace rocketsim::scenarios
+}  // namespace rocketsim::input
