@@ -1,11 +1,13 @@
-// rocketsim command line.
-//   rocketsim run [SCENARIO] [--out DIR] [--seed N] [--set key.path=value ...] [--outputs LIST]
-//   [--quiet] rocketsim check SCENARIO|CAMPAIGN [--set ...] [--print] rocketsim list rocketsim
-//   reference rocketsim plot RUN_DIR [--out DIR] rocketsim compare RUN_DIR... [--out DIR] [--raw]
-//   [--tmin T] [--tmax T] rocketsim montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR]
-//   [--resume] rocketsim run --campaign CAMPAIGN --index I [--config NAME] [--set ...] [--out DIR]
-//   rocketsim fdi design --noise-sigma S [--axes A] [--pfa P] [--pd D] ...
-//   rocketsim fdi replay DATA.csv --config CONFIG [--set ...] [--out DIR]
+// rocketsim command line (rocketsim --help, rocketsim COMMAND --help; README.md):
+//   run [SCENARIO] [--out DIR] [--seed N] [--set key.path=value ...] [--outputs LIST] [--quiet]
+//   run --campaign CAMPAIGN --index I [--config NAME] [--set ...] [--out DIR]
+//   check SCENARIO|CAMPAIGN [--set ...] [--print]
+//   list | reference | schema [--campaign] [--out FILE]
+//   plot RUN_DIR [--out DIR]
+//   compare RUN_DIR... [--out DIR] [--raw] [--tmin T] [--tmax T]
+//   montecarlo CAMPAIGN [--runs N] [--jobs J] [--out DIR] [--resume]
+//   fdi design --noise-sigma S [--axes A] [--pfa P] [--pd D] ...
+//   fdi replay DATA.csv --config CONFIG [--set ...] [--out DIR]
 // Exit status: 0 ok, 2 bad input (nothing written), 3 runtime failure (outputs kept,
 // summary.json marked failed).
 #include <unistd.h>
