@@ -8,15 +8,6 @@
 
 namespace rocketsim::input {
 
-namespace {
-std::string Format(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-}  // namespace
-
 KeyDecl& KeyDecl::Num(Range r) {
   type = KeyType::Number;
   range = r;
@@ -82,7 +73,7 @@ KeyDecl& KeyDecl::Required() {
 KeyDecl& KeyDecl::Def(double v, std::string shown) {
   presence = Presence::Default;
   default_number = v;
-  default_text = shown.empty() ? Format(v) : std::move(shown);
+  default_text = shown.empty() ? FormatNumber(v) : std::move(shown);
   return *this;
 }
 KeyDecl& KeyDecl::DefStr(const char* v) {
@@ -95,7 +86,7 @@ KeyDecl& KeyDecl::DefVec(double x, double y, double z) {
   default_vector[0] = x;
   default_vector[1] = y;
   default_vector[2] = z;
-  default_text = "[" + Format(x) + ", " + Format(y) + ", " + Format(z) + "]";
+  default_text = "[" + FormatNumber(x) + ", " + FormatNumber(y) + ", " + FormatNumber(z) + "]";
   return *this;
 }
 KeyDecl& KeyDecl::Derived(std::string how) {

@@ -10,12 +10,6 @@
 namespace rocketsim::input {
 
 namespace {
-std::string Format(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 std::string ScalarText(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
@@ -34,6 +28,13 @@ InputError::InputError(const std::string& file, int line, const std::string& key
       key_(key),
       rule_(rule) {}
 
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
 bool Range::Contains(double v) const {
   if (lo_open ? !(v > lo) : !(v >= lo)) return false;
   if (hi_open ? !(v < hi) : !(v <= hi)) return false;
@@ -43,11 +44,11 @@ bool Range::Contains(double v) const {
 std::string Range::Describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return std::string("must be in ") + (lo_open ? "(" : "[") + Format(lo) + ", " + Format(hi) +
-           (hi_open ? ")" : "]");
+    return std::string("must be in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
+           FormatNumber(hi) + (hi_open ? ")" : "]");
   }
-  if (has_lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + Format(lo);
-  if (has_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + Format(hi);
+  if (has_lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
+  if (has_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + FormatNumber(hi);
   return "must be a finite number";
 }
 
@@ -287,7 +288,7 @@ double Node::AsNumber(Range r) const {
     Fail("must be a number, found " + ScalarText(node_));
   }
   if (!std::isfinite(v)) Fail("must be a finite number, found " + ScalarText(node_));
-  if (!r.Contains(v)) Fail(r.Describe() + ", found " + Format(v));
+  if (!r.Contains(v)) Fail(r.Describe() + ", found " + FormatNumber(v));
   return v;
 }
 
@@ -319,7 +320,8 @@ int Node::ReadInteger(const std::string& key, const KeyDecl& d, const Range& r) 
   if (!Present(key) && HasDefault(d)) return static_cast<int>(d.default_number);
   const Node c = RequireChild(key);
   const double v = c.AsNumber(r);
-  if (v != std::floor(v) || std::fabs(v) > 2e9) c.Fail("must be an integer, found " + Format(v));
+  if (v != std::floor(v) || std::fabs(v) > 2e9)
+    c.Fail("must be an integer, found " + FormatNumber(v));
   return static_cast<int>(v);
 }
 
@@ -451,8 +453,8 @@ std::vector<double> Node::AsNumbers(std::size_t min_size, bool increasing, Range
     out.push_back(Element(i).AsNumber(r));
     if (increasing && i > 0 && !(out[i] > out[i - 1])) {
       Element(i).Fail("breakpoints must be strictly increasing: entry " + std::to_string(i) +
-                      " = " + Format(out[i]) + " <= entry " + std::to_string(i - 1) + " = " +
-                      Format(out[i - 1]));
+                      " = " + FormatNumber(out[i]) + " <= entry " + std::to_string(i - 1) + " = " +
+                      FormatNumber(out[i - 1]));
     }
   }
   return out;

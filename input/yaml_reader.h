@@ -40,6 +40,9 @@ class InputError : public std::runtime_error {
   std::string rule_;
 };
 
+// A number as messages show it (10 significant digits, shortest form).
+std::string FormatNumber(double v);
+
 // Inclusive/exclusive numeric range with a readable description.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();

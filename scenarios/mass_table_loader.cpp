@@ -17,13 +17,6 @@ using dynamics::Vec3;
 
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 // A column of the table, as long as the breakpoints; absent optional columns are zeros.
 std::vector<double> Column(const input::Node& t, const std::string& key, std::size_t n) {
   if (t.Declaration(key).presence != input::Presence::Required && !t.Has(key))
@@ -51,11 +44,11 @@ dynamics::MassTable ReadMassTable(const input::Node& t, const dynamics::EnginePa
   const std::size_t n = bp.size();
   if (fraction && (bp.front() != 0.0 || bp.back() != 1.0)) {
     bp_node.Fail("propellant fraction breakpoints must span [0, 1] (0 = empty, 1 = full), found [" +
-                 Num(bp.front()) + ", " + Num(bp.back()) + "]");
+                 input::FormatNumber(bp.front()) + ", " + input::FormatNumber(bp.back()) + "]");
   }
   if (!fraction && bp.front() != 0.0) {
     bp_node.Element(0).Fail("must start at 0 (the full stage at ignition), found " +
-                            Num(bp.front()));
+                            input::FormatNumber(bp.front()));
   }
   const std::vector<double> mass = Column(t, "mass_kg", n);
   const std::vector<double> cx = Column(t, "cg_x_m", n);
@@ -77,9 +70,10 @@ dynamics::MassTable ReadMassTable(const input::Node& t, const dynamics::EnginePa
   for (std::size_t k = 1; k < n; ++k) {
     if (mass[order[k]] > mass[order[k - 1]]) {
       mass_node.Element(order[k]).Fail(
-          "mass must not increase as propellant is consumed: " + Num(mass[order[k]]) +
-          " kg at breakpoint " + Num(bp[order[k]]) + " after " + Num(mass[order[k - 1]]) +
-          " kg at breakpoint " + Num(bp[order[k - 1]]));
+          "mass must not increase as propellant is consumed: " +
+          input::FormatNumber(mass[order[k]]) + " kg at breakpoint " +
+          input::FormatNumber(bp[order[k]]) + " after " + input::FormatNumber(mass[order[k - 1]]) +
+          " kg at breakpoint " + input::FormatNumber(bp[order[k - 1]]));
     }
   }
   const double drop = mass[order.front()] - mass[order.back()];
@@ -99,20 +93,22 @@ dynamics::MassTable ReadMassTable(const input::Node& t, const dynamics::EnginePa
     if (by_time) used[i] = dynamics::PropellantUsed(*engine, bp[i]);
   }
   if (!fraction && std::fabs(used[n - 1] - drop) > tol) {
-    const std::string what = by_time ? "the engine's nominal propellant use from 0 to " +
-                                           Num(bp[n - 1]) + " s (" + Num(used[n - 1]) + " kg)"
-                                     : "the last breakpoint (" + Num(bp[n - 1]) + " kg)";
+    const std::string what =
+        by_time
+            ? "the engine's nominal propellant use from 0 to " + input::FormatNumber(bp[n - 1]) +
+                  " s (" + input::FormatNumber(used[n - 1]) + " kg)"
+            : "the last breakpoint (" + input::FormatNumber(bp[n - 1]) + " kg)";
     bp_node.Element(n - 1).Fail(what + " must equal the table's mass drop from full to empty (" +
-                                Num(drop) + " kg)" + tol_text);
+                                input::FormatNumber(drop) + " kg)" + tol_text);
   }
   // Only propellant leaves the stage: the mass column must fall by the propellant consumed.
   for (std::size_t i = 0; i < n; ++i) {
     const double fallen = mass[order.front()] - mass[i];
     if (std::fabs(fallen - used[i]) > tol) {
-      mass_node.Element(i).Fail("mass must fall by the propellant consumed: at breakpoint " +
-                                Num(bp[i]) + " " + Num(used[i]) +
-                                " kg are consumed but the mass has fallen by " + Num(fallen) +
-                                " kg (tolerance 0.5 % of the mass drop)");
+      mass_node.Element(i).Fail(
+          "mass must fall by the propellant consumed: at breakpoint " + input::FormatNumber(bp[i]) +
+          " " + input::FormatNumber(used[i]) + " kg are consumed but the mass has fallen by " +
+          input::FormatNumber(fallen) + " kg (tolerance 0.5 % of the mass drop)");
     }
   }
 
@@ -133,7 +129,8 @@ dynamics::MassTable ReadMassTable(const input::Node& t, const dynamics::EnginePa
     const std::string problem = InertiaTensorProblem(J);
     if (!problem.empty()) {
       ixx_node.Element(i).Fail(
-          "row " + std::to_string(i) + " (breakpoint " + Num(bp[i]) + "): " + problem +
+          "row " + std::to_string(i) + " (breakpoint " + input::FormatNumber(bp[i]) +
+          "): " + problem +
           (about_reference ? " (about the CG, from the inertia about the reference point)" : ""));
     }
     table.inertia_cg_kg_m2.push_back(J);
