@@ -16,7 +16,7 @@
 #include "input/yaml_reader.h"
 #include "replay/replay.h"
 #include "sensors/geometry.h"
-#include "tests/scenarios/cli_support.h"
+#include "tests/apps/cli_support.h"
 
 namespace rocketsim::replay {
 namespace {

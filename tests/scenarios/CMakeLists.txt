@@ -1,11 +1,10 @@
-# Scenario loader (strict validation of YAML input and --set overrides) and the rocketsim
-# command line (exit statuses, error messages, outputs), run against the real binary.
+# Scenario loaders (strict validation of YAML input and --set overrides through the key
+# declarations) and the declarations themselves.
 rocketsim_test(test_scenarios
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.cpp
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_loader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_aero_loader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_mass_table_loader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_input.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_user.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_burn_time.cpp
   LIBS rocketsim_scenarios)

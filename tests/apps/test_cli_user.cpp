@@ -12,7 +12,7 @@
 #include "scenarios/key_reference.h"
 #include "scenarios/loader.h"
 #include "scenarios/warnings.h"
-#include "tests/scenarios/cli_support.h"
+#include "tests/apps/cli_support.h"
 
 namespace {
 

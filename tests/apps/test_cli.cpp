@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "scenarios/loader.h"
-#include "tests/scenarios/cli_support.h"
+#include "tests/apps/cli_support.h"
 
 namespace {
 
