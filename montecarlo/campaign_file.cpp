@@ -152,6 +152,182 @@ bool IsCampaign(const std::string& path_or_name) {
          scenarios::EmbeddedScenarioText(name).empty();
 }
 
+namespace {
+
+CampaignFaults ReadFaults(const input::Node& f) {
+  CampaignFaults cf;
+  cf.probability = f.Number("probability");
+  for (const auto& s : Strings(f, "channels")) {
+    cf.channels.push_back(s == "gyro" ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
+  }
+  const std::vector<double> sn = f.Numbers("sensors");
+  if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) || sn[1] != std::floor(sn[1])) {
+    f.Child("sensors").Fail("must be [first, last], whole sensor numbers, first <= last");
+  }
+  cf.sensor_lo = static_cast<int>(sn[0]);
+  cf.sensor_hi = static_cast<int>(sn[1]);
+  for (const auto& s : Strings(f, "types")) {
+    cf.types.push_back(s == "step"   ? sensors::FaultType::Step
+                       : s == "ramp" ? sensors::FaultType::Ramp
+                                     : sensors::FaultType::Stuck);
+  }
+  cf.onset_s = ReadRange(f, "onset_s");
+  const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
+  const bool a = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
+  auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr,
+                   UniformRange* ar) {
+    const bool used = std::count(cf.types.begin(), cf.types.end(),
+                                 std::string(type) == "step" ? sensors::FaultType::Step
+                                                             : sensors::FaultType::Ramp) > 0;
+    if (!used) return;
+    const input::Node s = f.Child(type);
+    // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
+    if (g) *gr = ReadRange(s, gkey);
+    if (a) *ar = ReadRange(s, akey);
+    s.Finish();
+  };
+  sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
+  sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s,
+        &cf.ramp_accel_mg_per_s);
+  f.Finish();
+  return cf;
+}
+
+dynamics::Dispersions ReadDispersionSigmas(const input::Node& d) {
+  dynamics::Dispersions s;
+  s.thrust_scale = d.Number("thrust_scale");
+  s.isp_scale = d.Number("isp_scale");
+  s.dry_mass_scale = d.Number("dry_mass_scale");
+  s.cg_offset_m = d.Vector3("cg_offset_m");
+  s.aero_axial_scale = d.Number("aero_axial_scale");
+  s.aero_normal_scale = d.Number("aero_normal_scale");
+  s.aero_moment_scale = d.Number("aero_moment_scale");
+  d.Finish();
+  return s;
+}
+
+CampaignSweep ReadSweep(const input::Node& sw) {
+  CampaignSweep sweep;
+  sweep.name = sw.String("name");
+  sweep.keys = Strings(sw, "keys");
+  sweep.base = sw.Numbers("base");
+  sweep.values = sw.Numbers("values");
+  if (sweep.base.size() != sweep.keys.size()) sw.Child("base").Fail("needs one base value per key");
+  sw.Finish();
+  return sweep;
+}
+
+// What a configuration's scenarios are loaded with: the campaign's text (its nodes are parsed
+// again for each load: an override that walks into a map another one set changes that map,
+// which must not reach the next configuration), its file, the overrides of the command line.
+struct CampaignSource {
+  const std::string& text;
+  const std::string& file;
+  const std::vector<std::string>& extra_set;
+  std::string scenario_path;
+};
+
+// The overrides of configuration i with sweep value v, in the order they apply.
+std::vector<input::Override> RunOverrides(const CampaignSource& src, const Campaign& c,
+                                          const input::Node& root, std::size_t i, std::size_t v) {
+  const input::Node again =
+      scenarios::ParseDocument(src.text, src.file, scenarios::Document::Campaign);
+  std::vector<input::Override> set = SetOverrides(again, c.scenario_set, src.file);
+  set.push_back(input::ParseOverride("output.kml=false"));
+  for (auto& o : scenarios::ParseOverrides(src.extra_set)) set.push_back(std::move(o));
+  for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
+    input::Override o =
+        input::ParseOverride(c.sweep.keys[k] + "=" + Number(c.sweep.base[k] * c.sweep.values[v]));
+    o.source = {src.file, root.Child("sweep").line(), "sweep"};
+    set.push_back(std::move(o));
+  }
+  for (auto& o : ConfigOverrides(again.Child("configurations").Element(i), src.file))
+    set.push_back(std::move(o));
+  return set;
+}
+
+// The scenario configuration n (the i-th) flies with sweep value v, checked against what the
+// campaign asks of it.
+flight::Scenario ConfigScenario(const CampaignSource& src, const Campaign& c,
+                                const input::Node& root, const input::Node& n, std::size_t i,
+                                std::size_t v) {
+  flight::Scenario sc;
+  try {
+    sc = scenarios::LoadScenarioFileWithOverrides(src.scenario_path,
+                                                  RunOverrides(src, c, root, i, v));
+  } catch (const input::InputError& e) {
+    // An error in a value of this file, or of --set, already names where it was written.
+    if (e.file() == src.file || e.file() == "--set") throw;
+    throw input::InputError(
+        src.file, n.line(), n.path(),
+        "scenario '" + c.scenario + "' with this configuration" +
+            (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) + ": " +
+            e.what());
+  }
+  // A monitor needs both channels; a configuration that flies its own vehicle may fly
+  // without FDI (the reference of a mission outcome).
+  if (!sc.imu) n.Fail("the scenario with this configuration must have an imu");
+  if (!c.fly_each && (!sc.fdi_gyro.enabled || !sc.fdi_accel.enabled)) {
+    n.Fail(
+        "the scenario with this configuration must have both FDI channels enabled (only `fly: "
+        "each` lets a configuration fly without FDI)");
+  }
+  if (c.mission.enabled && !(sc.guidance.enabled && sc.guidance.orbit)) {
+    root.Child("mission").Fail(
+        "the campaign's scenario has no closed-loop orbit guidance (guidance.orbit) whose "
+        "insertion it could score");
+  }
+  const int n_g = static_cast<int>(sc.imu->gyro_axes.rows());
+  const int n_a = static_cast<int>(sc.imu->accel_axes.rows());
+  if (c.faults.sensor_hi > std::min(n_g, n_a)) {
+    root.Child("faults").Child("sensors").Fail(
+        "the IMU has only " + std::to_string(std::min(n_g, n_a)) + " sensors of a type");
+  }
+  if (c.faults.onset_s.hi >= sc.duration_s) {
+    root.Child("faults").Child("onset_s").Fail("onsets must fall inside the flight (duration_s " +
+                                               Number(sc.duration_s) + ")");
+  }
+  return sc;
+}
+
+CampaignConfig ReadConfiguration(const CampaignSource& src, const Campaign& c,
+                                 const input::Node& root, std::size_t i) {
+  const input::Node n = root.Child("configurations").Element(i);
+  if (!n.IsMap()) n.Fail("must be a map with a name and FDI channel keys");
+  CampaignConfig cc;
+  cc.name = n.String("name");
+  if (cc.name.empty() || cc.name.find_first_of(",\"\n ") != std::string::npos) {
+    n.Child("name").Fail("must be a non-empty name without spaces, commas or quotes");
+  }
+  for (const auto& o : c.configs) {
+    if (o.name == cc.name)
+      n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
+  }
+  cc.overrides = ConfigOverrides(n, src.file);
+  const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
+  for (std::size_t v = 0; v < n_values; ++v)
+    cc.scenarios.push_back(ConfigScenario(src, c, root, n, i, v));
+  return cc;
+}
+
+// The index of the configuration `fly` names (0 for `each`).
+int FlyingConfiguration(const Campaign& c, const input::Node& root, const std::string& fly) {
+  int index = c.fly_each ? 0 : -1;
+  for (std::size_t i = 0; i < c.configs.size(); ++i) {
+    if (c.configs[i].name == fly) {
+      if (c.fly_each) root.Child("fly").Fail("'each' is ambiguous: a configuration has that name");
+      index = static_cast<int>(i);
+    }
+  }
+  if (index < 0) {
+    root.Child("fly").Fail("must name one of the configurations or be 'each' ('" + fly +
+                           "' is none)");
+  }
+  return index;
+}
+
+}  // namespace
+
 Campaign ParseCampaign(const std::string& text, const std::string& file, long runs,
                        const std::vector<std::string>& extra_set) {
   const input::Node root = scenarios::ParseDocument(text, file, scenarios::Document::Campaign);
@@ -173,68 +349,9 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
                             "must be in [1, 1000000], found " + std::to_string(runs));
   if (runs > 0) c.runs = runs;
   c.seed = static_cast<std::uint64_t>(root.Integer("seed"));
-
-  if (auto f = root.OptionalChild("faults")) {
-    CampaignFaults& cf = c.faults;
-    cf.probability = f->Number("probability");
-    for (const auto& s : Strings(*f, "channels")) {
-      cf.channels.push_back(s == "gyro" ? sensors::SensorKind::Gyro : sensors::SensorKind::Accel);
-    }
-    const std::vector<double> sn = f->Numbers("sensors");
-    if (sn.size() != 2 || sn[1] < sn[0] || sn[0] != std::floor(sn[0]) ||
-        sn[1] != std::floor(sn[1])) {
-      f->Child("sensors").Fail("must be [first, last], whole sensor numbers, first <= last");
-    }
-    cf.sensor_lo = static_cast<int>(sn[0]);
-    cf.sensor_hi = static_cast<int>(sn[1]);
-    for (const auto& s : Strings(*f, "types")) {
-      cf.types.push_back(s == "step"   ? sensors::FaultType::Step
-                         : s == "ramp" ? sensors::FaultType::Ramp
-                                       : sensors::FaultType::Stuck);
-    }
-    cf.onset_s = ReadRange(*f, "onset_s");
-    const bool g =
-        std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
-    const bool a =
-        std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
-    auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr,
-                     UniformRange* ar) {
-      const bool used = std::count(cf.types.begin(), cf.types.end(),
-                                   std::string(type) == "step" ? sensors::FaultType::Step
-                                                               : sensors::FaultType::Ramp) > 0;
-      if (!used) return;
-      const input::Node s = f->Child(type);
-      // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
-      if (g) *gr = ReadRange(s, gkey);
-      if (a) *ar = ReadRange(s, akey);
-      s.Finish();
-    };
-    sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
-    sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s,
-          &cf.ramp_accel_mg_per_s);
-    f->Finish();
-  }
-  if (auto d = root.OptionalChild("dispersions")) {
-    dynamics::Dispersions& s = c.dispersion_sigma;
-    s.thrust_scale = d->Number("thrust_scale");
-    s.isp_scale = d->Number("isp_scale");
-    s.dry_mass_scale = d->Number("dry_mass_scale");
-    s.cg_offset_m = d->Vector3("cg_offset_m");
-    s.aero_axial_scale = d->Number("aero_axial_scale");
-    s.aero_normal_scale = d->Number("aero_normal_scale");
-    s.aero_moment_scale = d->Number("aero_moment_scale");
-    d->Finish();
-  }
-
-  if (auto sw = root.OptionalChild("sweep")) {
-    c.sweep.name = sw->String("name");
-    c.sweep.keys = Strings(*sw, "keys");
-    c.sweep.base = sw->Numbers("base");
-    c.sweep.values = sw->Numbers("values");
-    if (c.sweep.base.size() != c.sweep.keys.size())
-      sw->Child("base").Fail("needs one base value per key");
-    sw->Finish();
-  }
+  if (auto f = root.OptionalChild("faults")) c.faults = ReadFaults(*f);
+  if (auto d = root.OptionalChild("dispersions")) c.dispersion_sigma = ReadDispersionSigmas(*d);
+  if (auto sw = root.OptionalChild("sweep")) c.sweep = ReadSweep(*sw);
   c.sample_windows = ReadSampleWindows(root);
   c.mission = ReadMission(root);
   const std::string fly = root.String("fly");
@@ -243,92 +360,10 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   const input::Node cfgs = root.Child("configurations");
   if (!cfgs.IsSequence() || cfgs.size() == 0)
     cfgs.Fail("must be a non-empty list of FDI configurations");
-  // The overrides of configuration i with sweep value v, each load its own nodes: an override
-  // that walks into a map another one set changes that map, which must not reach the next
-  // configuration.
-  const auto overrides = [&](std::size_t i, std::size_t v) {
-    const input::Node again = scenarios::ParseDocument(text, file, scenarios::Document::Campaign);
-    std::vector<input::Override> set = SetOverrides(again, c.scenario_set, file);
-    set.push_back(input::ParseOverride("output.kml=false"));
-    for (auto& o : scenarios::ParseOverrides(extra_set)) set.push_back(std::move(o));
-    for (std::size_t k = 0; k < c.sweep.keys.size(); ++k) {
-      input::Override o =
-          input::ParseOverride(c.sweep.keys[k] + "=" + Number(c.sweep.base[k] * c.sweep.values[v]));
-      o.source = {file, root.Child("sweep").line(), "sweep"};
-      set.push_back(std::move(o));
-    }
-    for (auto& o : ConfigOverrides(again.Child("configurations").Element(i), file))
-      set.push_back(std::move(o));
-    return set;
-  };
-  const std::string scenario_path = ResolveScenario(file, c.scenario);
-  for (std::size_t i = 0; i < cfgs.size(); ++i) {
-    const input::Node n = cfgs.Element(i);
-    if (!n.IsMap()) n.Fail("must be a map with a name and FDI channel keys");
-    CampaignConfig cc;
-    cc.name = n.String("name");
-    if (cc.name.empty() || cc.name.find_first_of(",\"\n ") != std::string::npos) {
-      n.Child("name").Fail("must be a non-empty name without spaces, commas or quotes");
-    }
-    for (const auto& o : c.configs) {
-      if (o.name == cc.name)
-        n.Child("name").Fail("configuration names must be unique: '" + cc.name + "' repeats");
-    }
-    cc.overrides = ConfigOverrides(n, file);
-    const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
-    for (std::size_t v = 0; v < n_values; ++v) {
-      const std::vector<input::Override> set = overrides(i, v);
-      flight::Scenario sc;
-      try {
-        sc = scenarios::LoadScenarioFileWithOverrides(scenario_path, set);
-      } catch (const input::InputError& e) {
-        // An error in a value of this file, or of --set, already names where it was written.
-        if (e.file() == file || e.file() == "--set") throw;
-        throw input::InputError(
-            file, n.line(), n.path(),
-            "scenario '" + c.scenario + "' with this configuration" +
-                (c.sweep.values.empty() ? "" : " and sweep value " + Number(c.sweep.values[v])) +
-                ": " + e.what());
-      }
-      // A monitor needs both channels; a configuration that flies its own vehicle may fly
-      // without FDI (the reference of a mission outcome).
-      if (!sc.imu) n.Fail("the scenario with this configuration must have an imu");
-      if (!c.fly_each && (!sc.fdi_gyro.enabled || !sc.fdi_accel.enabled)) {
-        n.Fail(
-            "the scenario with this configuration must have both FDI channels enabled (only `fly: "
-            "each` "
-            "lets a configuration fly without FDI)");
-      }
-      if (c.mission.enabled && !(sc.guidance.enabled && sc.guidance.orbit)) {
-        root.Child("mission").Fail(
-            "the campaign's scenario has no closed-loop orbit guidance (guidance.orbit) whose "
-            "insertion it could score");
-      }
-      const int n_g = static_cast<int>(sc.imu->gyro_axes.rows());
-      const int n_a = static_cast<int>(sc.imu->accel_axes.rows());
-      if (c.faults.sensor_hi > std::min(n_g, n_a)) {
-        root.Child("faults").Child("sensors").Fail(
-            "the IMU has only " + std::to_string(std::min(n_g, n_a)) + " sensors of a type");
-      }
-      if (c.faults.onset_s.hi >= sc.duration_s) {
-        root.Child("faults").Child("onset_s").Fail(
-            "onsets must fall inside the flight (duration_s " + Number(sc.duration_s) + ")");
-      }
-      cc.scenarios.push_back(std::move(sc));
-    }
-    c.configs.push_back(std::move(cc));
-  }
-  c.fly = c.fly_each ? 0 : -1;
-  for (std::size_t i = 0; i < c.configs.size(); ++i) {
-    if (c.configs[i].name == fly) {
-      if (c.fly_each) root.Child("fly").Fail("'each' is ambiguous: a configuration has that name");
-      c.fly = static_cast<int>(i);
-    }
-  }
-  if (c.fly < 0) {
-    root.Child("fly").Fail("must name one of the configurations or be 'each' ('" + fly +
-                           "' is none)");
-  }
+  const CampaignSource src{text, file, extra_set, ResolveScenario(file, c.scenario)};
+  for (std::size_t i = 0; i < cfgs.size(); ++i)
+    c.configs.push_back(ReadConfiguration(src, c, root, i));
+  c.fly = FlyingConfiguration(c, root, fly);
   root.Finish();
   return c;
 }
