@@ -83,10 +83,121 @@ class Progress {
 
 namespace {
 
+// Whether the directory may take this campaign's runs: a new directory, or one (--resume)
+// whose campaign.json says it holds this campaign. Returns the exit status (0: yes).
+int CheckIdentity(const MonteCarloOptions& o, const std::string& dir, bool have_runs,
+                  const nlohmann::json& identity, std::string* error) {
+  const std::filesystem::path runs_csv = std::filesystem::path(dir) / "runs.csv";
+  if (!o.resume && have_runs) {
+    *error = runs_csv.string() +
+             " exists: finish it with --resume, or choose another --out (nothing was changed)";
+    return 2;
+  }
+  if (!have_runs) return 0;
+  std::ifstream in(std::filesystem::path(dir) / "campaign.json");
+  nlohmann::json was;
+  try {
+    if (in) in >> was;
+  } catch (const nlohmann::json::exception&) {
+    was = nullptr;
+  }
+  if (was.is_null()) {
+    *error = dir +
+             " has runs.csv but no readable campaign.json (made by an older rocketsim, or not a "
+             "campaign directory): cannot tell which campaign it holds, so it is not resumed "
+             "(nothing was changed)";
+    return 2;
+  }
+  if (const auto diffs = montecarlo::IdentityDifferences(was, identity); !diffs.empty()) {
+    *error = dir +
+             " holds another campaign, or this one with other settings, so it is not resumed "
+             "(nothing was changed); it differs at:";
+    for (const auto& d : diffs) *error += "\n  " + d;
+    return 2;
+  }
+  return 0;
+}
+
+// Rank 0's preparation of the output directory: its identity checked or written, runs.csv
+// made or resumed; the runs still to fly (as text, for the other ranks) and how many are done.
+// Returns the exit status (0: fly).
+int PrepareDirectory(const MonteCarloOptions& o, const montecarlo::Campaign& c,
+                     const std::string& dir, std::string* error, std::string* todo_text,
+                     long* already) {
+  namespace fs = std::filesystem;
+  const fs::path runs_csv = fs::path(dir) / "runs.csv";
+  std::error_code ec;
+  // The directory's identity: what the campaign and its scenario say, and the program.
+  nlohmann::json identity;
+  try {
+    identity =
+        montecarlo::CampaignIdentity(c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 2;
+  }
+  const bool have_runs = fs::exists(runs_csv, ec);
+  if (const int st = CheckIdentity(o, dir, have_runs, identity, error); st != 0) return st;
+  std::set<long> done;
+  try {
+    output::CreateDirectories(dir);
+    if (!have_runs) output::WriteJsonFile((fs::path(dir) / "campaign.json").string(), identity);
+    done = montecarlo::PrepareRunsFile(runs_csv, montecarlo::CampaignRunsHeader(c),
+                                       static_cast<int>(c.configs.size()));
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return o.resume ? 2 : 3;
+  }
+  if (!done.empty() && *done.rbegin() >= c.runs) {
+    *error = dir + " already holds runs up to index " + std::to_string(*done.rbegin()) + "; " +
+             std::to_string(c.runs) +
+             " runs would leave some of them out of the summary (give --runs " +
+             std::to_string(*done.rbegin() + 1) + " or more; nothing was changed)";
+    return 2;
+  }
+  for (long i = 0; i < c.runs; ++i) {
+    if (done.count(i))
+      ++*already;
+    else
+      *todo_text += std::to_string(i) + " ";
+  }
+  return 0;
+}
+
+// Rank 0, after the flights: summary.json and the table from runs.csv. Returns the exit
+// status (128 + signal when interrupted, 3 when flights failed).
+int Summarize(const montecarlo::Campaign& c, const std::string& dir) {
+  const std::filesystem::path runs_csv = std::filesystem::path(dir) / "runs.csv";
+  try {
+    const montecarlo::CampaignReport report = montecarlo::SummarizeCampaign(c, runs_csv.string());
+    output::WriteJsonFile((std::filesystem::path(dir) / "summary.json").string(),
+                          montecarlo::ReportJson(report));
+    std::cout << montecarlo::CampaignTable(report);
+    std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
+    if (StopRequested().load()) {
+      std::cerr << "rocketsim: interrupted after " << report.runs_completed << " of " << c.runs
+                << " runs (runs.csv is whole; --resume continues)\n";
+      return 128 + StopSignal();
+    }
+    // Runs whose flight failed are kept (status column) but count in no rate: a campaign
+    // with any of them did not measure what it was asked to.
+    const long failed =
+        report.configurations.empty() ? 0 : report.configurations.front().failed_runs;
+    if (failed > 0) {
+      std::cerr << "rocketsim: " << failed << " of " << report.runs_completed
+                << " flights failed (status in runs.csv); their rates are left out\n";
+      return 3;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "rocketsim: error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
 // The whole command on one rank; MPI (when launched under mpirun) splits the runs and rank 0
 // alone reads and writes files and prints.
 int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
-  namespace fs = std::filesystem;
   const bool root = mpi.IsRoot();
   montecarlo::Campaign c;
   std::string error;
@@ -102,80 +213,11 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     return 2;
   }
   const std::string dir = o.out_dir.empty() ? "runs/" + c.name : o.out_dir;
-  const fs::path runs_csv = fs::path(dir) / "runs.csv";
+  const std::filesystem::path runs_csv = std::filesystem::path(dir) / "runs.csv";
   // Rank 0 prepares the output (resume: the runs already done) and tells the others what to do.
-  int status = 0;
   std::string todo_text;
   long already = 0;
-  if (root) {
-    std::error_code ec;
-    std::set<long> done;
-    // The directory's identity: what the campaign and its scenario say, and the program.
-    const fs::path id_path = fs::path(dir) / "campaign.json";
-    nlohmann::json identity;
-    try {
-      identity = montecarlo::CampaignIdentity(
-          c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")");
-    } catch (const std::exception& e) {
-      error = e.what();
-      status = 2;
-    }
-    const bool have_runs = fs::exists(runs_csv, ec);
-    if (status != 0) {
-    } else if (!o.resume && have_runs) {
-      error = runs_csv.string() +
-              " exists: finish it with --resume, or choose another --out (nothing was changed)";
-      status = 2;
-    } else if (have_runs) {
-      std::ifstream in(id_path);
-      nlohmann::json was;
-      try {
-        if (in) in >> was;
-      } catch (const nlohmann::json::exception&) {
-        was = nullptr;
-      }
-      if (was.is_null()) {
-        error = dir +
-                " has runs.csv but no readable campaign.json (made by an older rocketsim, or not a "
-                "campaign "
-                "directory): cannot tell which campaign it holds, so it is not resumed (nothing "
-                "was changed)";
-        status = 2;
-      } else if (const auto diffs = montecarlo::IdentityDifferences(was, identity);
-                 !diffs.empty()) {
-        error = dir +
-                " holds another campaign, or this one with other settings, so it is not resumed "
-                "(nothing was "
-                "changed); it differs at:";
-        for (const auto& d : diffs) error += "\n  " + d;
-        status = 2;
-      }
-    }
-    if (status == 0) {
-      try {
-        output::CreateDirectories(dir);
-        if (!have_runs) output::WriteJsonFile(id_path.string(), identity);
-        done = montecarlo::PrepareRunsFile(runs_csv, montecarlo::CampaignRunsHeader(c),
-                                           static_cast<int>(c.configs.size()));
-      } catch (const std::exception& e) {
-        error = e.what();
-        status = o.resume ? 2 : 3;
-      }
-    }
-    if (status == 0 && !done.empty() && *done.rbegin() >= c.runs) {
-      error = dir + " already holds runs up to index " + std::to_string(*done.rbegin()) + "; " +
-              std::to_string(c.runs) +
-              " runs would leave some of them out of the summary (give --runs " +
-              std::to_string(*done.rbegin() + 1) + " or more; nothing was changed)";
-      status = 2;
-    }
-    for (long i = 0; i < c.runs; ++i) {
-      if (done.count(i))
-        ++already;
-      else
-        todo_text += std::to_string(i) + " ";
-    }
-  }
+  int status = root ? PrepareDirectory(o, c, dir, &error, &todo_text, &already) : 0;
   status = montecarlo::BroadcastInt(mpi, status);
   if (status != 0) {
     if (root) std::cerr << "rocketsim: error: " << error << "\n";
@@ -223,31 +265,7 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
   }
   if (!root) return 0;
   out.close();
-  try {
-    const montecarlo::CampaignReport report = montecarlo::SummarizeCampaign(c, runs_csv.string());
-    output::WriteJsonFile((fs::path(dir) / "summary.json").string(),
-                          montecarlo::ReportJson(report));
-    std::cout << montecarlo::CampaignTable(report);
-    std::cout << "outputs in " << dir << " (runs.csv, summary.json)\n";
-    if (StopRequested().load()) {
-      std::cerr << "rocketsim: interrupted after " << report.runs_completed << " of " << c.runs
-                << " runs (runs.csv is whole; --resume continues)\n";
-      return 128 + StopSignal();
-    }
-    // Runs whose flight failed are kept (status column) but count in no rate: a campaign
-    // with any of them did not measure what it was asked to.
-    const long failed =
-        report.configurations.empty() ? 0 : report.configurations.front().failed_runs;
-    if (failed > 0) {
-      std::cerr << "rocketsim: " << failed << " of " << report.runs_completed
-                << " flights failed (status in runs.csv); their rates are left out\n";
-      return 3;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "rocketsim: error: " << e.what() << "\n";
-    return 3;
-  }
-  return 0;
+  return Summarize(c, dir);
 }
 
 }  // namespace
