@@ -20,6 +20,7 @@
 #include "montecarlo/campaign_windows.h"
 #include "scenarios/loader.h"
 #include "scenarios/schema.h"
+#include "scenarios/section_readers.h"
 
 namespace rocketsim::montecarlo {
 
@@ -193,19 +194,6 @@ CampaignFaults ReadFaults(const input::Node& f) {
   return cf;
 }
 
-dynamics::Dispersions ReadDispersionSigmas(const input::Node& d) {
-  dynamics::Dispersions s;
-  s.thrust_scale = d.Number("thrust_scale");
-  s.isp_scale = d.Number("isp_scale");
-  s.dry_mass_scale = d.Number("dry_mass_scale");
-  s.cg_offset_m = d.Vector3("cg_offset_m");
-  s.aero_axial_scale = d.Number("aero_axial_scale");
-  s.aero_normal_scale = d.Number("aero_normal_scale");
-  s.aero_moment_scale = d.Number("aero_moment_scale");
-  d.Finish();
-  return s;
-}
-
 CampaignSweep ReadSweep(const input::Node& sw) {
   CampaignSweep sweep;
   sweep.name = sw.String("name");
@@ -350,7 +338,8 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   if (runs > 0) c.runs = runs;
   c.seed = static_cast<std::uint64_t>(root.Integer("seed"));
   if (auto f = root.OptionalChild("faults")) c.faults = ReadFaults(*f);
-  if (auto d = root.OptionalChild("dispersions")) c.dispersion_sigma = ReadDispersionSigmas(*d);
+  if (auto d = root.OptionalChild("dispersions"))
+    c.dispersion_sigma = scenarios::ReadDispersions(*d);
   if (auto sw = root.OptionalChild("sweep")) c.sweep = ReadSweep(*sw);
   c.sample_windows = ReadSampleWindows(root);
   c.mission = ReadMission(root);

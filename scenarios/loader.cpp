@@ -428,19 +428,6 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const input::Node& n, const sens
 
 namespace {
 
-dynamics::Dispersions ReadDispersions(const input::Node& n) {
-  dynamics::Dispersions d;
-  d.thrust_scale = n.Number("thrust_scale");
-  d.isp_scale = n.Number("isp_scale");
-  d.dry_mass_scale = n.Number("dry_mass_scale");
-  d.cg_offset_m = n.Vector3("cg_offset_m");
-  d.aero_axial_scale = n.Number("aero_axial_scale");
-  d.aero_normal_scale = n.Number("aero_normal_scale");
-  d.aero_moment_scale = n.Number("aero_moment_scale");
-  n.Finish();
-  return d;
-}
-
 void ReadNavigation(const input::Node& n, flight::Scenario* s) {
   const std::string fb = n.Choice("feedback");
   s->feedback =
@@ -765,6 +752,19 @@ nlohmann::json ResolvedScenarioDocument(const std::string& path_or_name,
 flight::Scenario LoadScenarioFile(const std::string& path_or_name,
                                   const std::vector<std::string>& overrides) {
   return LoadScenarioFileWithOverrides(path_or_name, ParseOverrides(overrides));
+}
+
+dynamics::Dispersions ReadDispersions(const input::Node& n) {
+  dynamics::Dispersions d;
+  d.thrust_scale = n.Number("thrust_scale");
+  d.isp_scale = n.Number("isp_scale");
+  d.dry_mass_scale = n.Number("dry_mass_scale");
+  d.cg_offset_m = n.Vector3("cg_offset_m");
+  d.aero_axial_scale = n.Number("aero_axial_scale");
+  d.aero_normal_scale = n.Number("aero_normal_scale");
+  d.aero_moment_scale = n.Number("aero_moment_scale");
+  n.Finish();
+  return d;
 }
 
 }  // namespace rocketsim::scenarios
