@@ -61,10 +61,12 @@ TEST(Allocations, TruthTickAllocatesNothingAcrossStaging) {
 }
 
 // A whole run with its files (trajectory at 10 Hz, navigation, both FDI files every tick,
-// events, summary): a flight twice as long allocates as much, up to the growth steps of
-// summary.json's text (whose length depends on figures such as the wall time); one
-// allocation per tick would add 1,200. The two durations end before the fault, so both
-// raise the same events.
+// events, summary): a flight twice as long allocates as much, up to the growth steps of the
+// texts of summary.json and the digest (whose lengths depend on figures such as the wall
+// time, a few steps either way). The longer flight has 1,200 more ticks and 120 more
+// trajectory rows: one allocation per tick would add 1,200, one per trajectory row 120, so a
+// bound of 10 catches anything allocated as often as every 120 ticks. The two durations end
+// before the fault, so both raise the same events.
 long RunAllocations(double duration_s) {
   Scenario s = LoadScenarioFile("paper_accel_step");
   s.duration_s = duration_s;
@@ -84,7 +86,7 @@ TEST(Allocations, RunAllocationsDoNotGrowWithFlightLength) {
   const long short_run = RunAllocations(12.0);
   const long long_run = RunAllocations(24.0);
   EXPECT_GT(short_run, 0);  // set-up and summary do allocate
-  EXPECT_LE(std::labs(long_run - short_run), 2) << short_run << " against " << long_run;
+  EXPECT_LE(std::labs(long_run - short_run), 10) << short_run << " against " << long_run;
 }
 
 }  // namespace
