@@ -1,6 +1,7 @@
 #include "montecarlo/campaign_draw.h"
 
 #include <cmath>
+#include <limits>
 
 #include "scenarios/loader.h"
 #include "sensors/random.h"
@@ -9,10 +10,15 @@ namespace rocketsim::montecarlo {
 
 using nlohmann::json;
 
-RunDraw DrawRun(const Campaign& c, long index) {
+namespace {
+
+// The evaluation runs' stream and the calibration flights' (disjoint seeds).
+constexpr std::uint64_t kRunStream = 0xCA3A16, kCalibrationStream = 0xCA11B8;
+
+RunDraw Draw(const Campaign& c, std::uint64_t stream, long index) {
   // Every draw is made on every run, in this order, so that each quantity's stream does not
   // depend on the others' outcomes.
-  sensors::Rng rng(sensors::DeriveSeed(c.seed, 0xCA3A16, static_cast<std::uint64_t>(index)));
+  sensors::Rng rng(sensors::DeriveSeed(c.seed, stream, static_cast<std::uint64_t>(index)));
   RunDraw d;
   d.seed = rng.engine()() % 2000000001ULL;
   const CampaignFaults& f = c.faults;
@@ -65,8 +71,26 @@ RunDraw DrawRun(const Campaign& c, long index) {
   return d;
 }
 
+}  // namespace
+
+RunDraw DrawRun(const Campaign& c, long index) { return Draw(c, kRunStream, index); }
+
+RunDraw DrawCalibrationRun(const Campaign& c, long index) {
+  RunDraw d = Draw(c, kCalibrationStream, index);
+  d.fault = false;
+  d.spec = sensors::FaultSpec{};
+  d.size = std::numeric_limits<double>::quiet_NaN();
+  d.unit.clear();
+  return d;
+}
+
 flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw, int config) {
   const RunDraw d = DrawRun(c, index);
+  if (draw) *draw = d;
+  return DrawScenario(c, index, d, config);
+}
+
+flight::Scenario DrawScenario(const Campaign& c, long index, const RunDraw& d, int config) {
   flight::Scenario s = c.configs[static_cast<std::size_t>(config < 0 ? c.fly : config)]
                            .scenarios[c.SweepIndex(index)];
   s.name = c.name + "_run" + std::to_string(index);
@@ -77,7 +101,6 @@ flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* dra
     s.dispersions = d.dispersions;
     s.truth.vehicle = dynamics::ApplyDispersions(s.nominal_vehicle, d.dispersions);
   }
-  if (draw) *draw = d;
   return s;
 }
 

@@ -26,10 +26,17 @@ struct RunDraw {
   double drawn_onset_s = 0.0;
 };
 RunDraw DrawRun(const Campaign& c, long index);
+// The draws of calibration flight `index`: the same draws from a stream disjoint from the
+// runs' (so no calibration flight repeats an evaluation run's sensors or vehicle), without a
+// fault.
+RunDraw DrawCalibrationRun(const Campaign& c, long index);
 
 // Configuration `config`'s scenario for run `index` (-1: the flying configuration, with
 // `fly: each` the first; what `rocketsim run --campaign C --index i [--config NAME]` flies).
 flight::Scenario CampaignRunScenario(const Campaign& c, long index, RunDraw* draw = nullptr,
                                      int config = -1);
+// Configuration `config`'s scenario (-1 as above) for the draws `d` of run `index` (its
+// sweep value and name).
+flight::Scenario DrawScenario(const Campaign& c, long index, const RunDraw& d, int config = -1);
 
 }  // namespace rocketsim::montecarlo
