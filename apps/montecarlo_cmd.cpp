@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -18,6 +19,7 @@
 #include "apps/stop_signals.h"
 #include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
+#include "montecarlo/campaign_calibration.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_report.h"
 #include "montecarlo/campaign_run.h"
@@ -47,8 +49,9 @@ std::string Duration(double s) {
 // Progress on stderr: a bar redrawn in place on a terminal, plain lines (every 5 %) when not.
 class Progress {
  public:
-  Progress(long total, long already)
-      : total_(total),
+  Progress(long total, long already, const char* unit = "runs")
+      : unit_(unit),
+        total_(total),
         done_(already),
         start_done_(already),
         tty_(isatty(fileno(stderr)) != 0),
@@ -60,20 +63,21 @@ class Progress {
     const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1.0;
     if (tty_) {
       const int w = 30, fill = static_cast<int>(w * done_ / std::max(1L, total_));
-      std::fprintf(stderr, "\r  [%.*s%*s] %ld/%ld runs  %.2f runs/s  ETA %s   ", fill,
-                   "##############################", w - fill, "", done_, total_, rate,
-                   Duration(eta).c_str());
+      std::fprintf(stderr, "\r  [%.*s%*s] %ld/%ld %s  %.2f %s/s  ETA %s   ", fill,
+                   "##############################", w - fill, "", done_, total_, unit_, rate,
+                   unit_, Duration(eta).c_str());
       if (done_ == total_) std::fprintf(stderr, "\n");
     } else {
       const long step = std::max(1L, total_ / 20);
       if (done_ % step == 0 || done_ == total_) {
-        std::fprintf(stderr, "  %ld/%ld runs, %.2f runs/s, ETA %s\n", done_, total_, rate,
+        std::fprintf(stderr, "  %ld/%ld %s, %.2f %s/s, ETA %s\n", done_, total_, unit_, rate, unit_,
                      Duration(eta).c_str());
       }
     }
   }
 
  private:
+  const char* unit_;
   long total_, done_, start_done_;
   bool tty_;
   std::chrono::steady_clock::time_point t0_;
@@ -166,10 +170,12 @@ int PrepareDirectory(const MonteCarloOptions& o, const montecarlo::Campaign& c,
 
 // Rank 0, after the flights: summary.json and the table from runs.csv. Returns the exit
 // status (128 + signal when interrupted, 3 when flights failed).
-int Summarize(const montecarlo::Campaign& c, const std::string& dir) {
+int Summarize(const montecarlo::Campaign& c, const std::string& dir,
+              const montecarlo::Calibration* cal) {
   const std::filesystem::path runs_csv = std::filesystem::path(dir) / "runs.csv";
   try {
-    const montecarlo::CampaignReport report = montecarlo::SummarizeCampaign(c, runs_csv.string());
+    const montecarlo::CampaignReport report =
+        montecarlo::SummarizeCampaign(c, runs_csv.string(), cal);
     output::WriteJsonFile((std::filesystem::path(dir) / "summary.json").string(),
                           montecarlo::ReportJson(report));
     std::cout << montecarlo::CampaignTable(report);
@@ -195,6 +201,114 @@ int Summarize(const montecarlo::Campaign& c, const std::string& dir) {
   return 0;
 }
 
+std::vector<long> Indices(const std::string& text) {
+  std::vector<long> out;
+  std::istringstream in(text);
+  for (long i; in >> i;) out.push_back(i);
+  return out;
+}
+
+// Flies `todo` over the ranks (work(i) gives index i's rows) and rank 0 appends the rows to
+// `path` as each finishes. Returns the exit status (0, or 3 when a flight or the file failed).
+int FlyIndices(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi,
+               const std::vector<long>& todo, const std::function<std::string(long)>& work,
+               const std::filesystem::path& path, long total, long already, const char* unit) {
+  const bool root = mpi.IsRoot();
+  std::ofstream out;
+  std::unique_ptr<Progress> progress;
+  std::string error;
+  if (root) {
+    out.open(path, std::ios::app | std::ios::binary);
+    if (!out) error = "cannot append to " + path.string();
+    progress = std::make_unique<Progress>(total, already, unit);
+  }
+  if (montecarlo::BroadcastInt(mpi, error.empty() ? 0 : 3) != 0) {
+    if (root) std::cerr << "rocketsim: error: " << error << "\n";
+    return 3;
+  }
+  // SIGINT / SIGTERM: no new flight starts, the ones in flight finish and are written, and
+  // --resume continues.
+  InstallStopHandlers();
+  try {
+    montecarlo::RunIndicesDistributed(
+        mpi, todo, o.jobs, work,
+        [&](long, const std::string& rows) {
+          out << rows;
+          out.flush();
+          if (!out) throw std::runtime_error("cannot write " + path.string());
+          progress->Tick();
+        },
+        &StopRequested());
+  } catch (const std::exception& e) {
+    if (root) {
+      out.close();
+      std::cerr << "rocketsim: campaign failed: " << e.what() << " (finished " << unit
+                << " kept in " << path.string() << "; --resume continues)\n";
+    }
+    return 3;
+  }
+  return 0;
+}
+
+// The calibration flights (calibration.csv, resumed as runs.csv is), then the thresholds they
+// give, on every rank. Returns the exit status (0: fly the runs).
+int Calibrate(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi,
+              montecarlo::Campaign* c, const std::string& dir, montecarlo::Calibration* cal) {
+  const bool root = mpi.IsRoot();
+  const std::filesystem::path csv = std::filesystem::path(dir) / "calibration.csv";
+  std::string error, todo_text;
+  long already = 0;
+  if (root) {
+    try {
+      const std::set<long> done =
+          montecarlo::PrepareRunsFile(csv, montecarlo::CalibrationHeader(*c), 1);
+      for (long i = 0; i < c->calibration.runs; ++i) {
+        if (done.count(i))
+          ++already;
+        else
+          todo_text += std::to_string(i) + " ";
+      }
+      std::fprintf(stderr, "%s: calibration: %ld fault-free flights (%ld already done)\n",
+                   c->name.c_str(), c->calibration.runs, already);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  if (montecarlo::BroadcastInt(mpi, error.empty() ? 0 : 3) != 0) {
+    if (root) std::cerr << "rocketsim: error: " << error << "\n";
+    return 3;
+  }
+  const auto fly = [c](long i) { return montecarlo::FlyCalibrationRun(*c, i); };
+  if (const int st = FlyIndices(o, mpi, Indices(montecarlo::BroadcastString(mpi, todo_text)), fly,
+                                csv, c->calibration.runs, already, "flights");
+      st != 0)
+    return st;
+  const int stopped = montecarlo::BroadcastInt(mpi, StopRequested().load() ? 1 : 0);
+  if (stopped != 0) {
+    if (root) {
+      std::cerr << "rocketsim: interrupted during the calibration flights (" << csv.string()
+                << " is whole; --resume continues)\n";
+    }
+    return 128 + (root ? StopSignal() : 15);
+  }
+  std::string text;
+  if (root) {
+    try {
+      text = montecarlo::CalibrationJson(montecarlo::CalibrateThresholds(*c, csv.string())).dump();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  if (montecarlo::BroadcastInt(mpi, error.empty() ? 0 : 3) != 0) {
+    if (root) std::cerr << "rocketsim: error: " << error << "\n";
+    return 3;
+  }
+  *cal = montecarlo::CalibrationFromJson(
+      nlohmann::json::parse(montecarlo::BroadcastString(mpi, text)));
+  montecarlo::ApplyCalibration(*cal, c);
+  return 0;
+}
+
 // The whole command on one rank; MPI (when launched under mpirun) splits the runs and rank 0
 // alone reads and writes files and prints.
 int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
@@ -213,7 +327,6 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     return 2;
   }
   const std::string dir = o.out_dir.empty() ? "runs/" + c.name : o.out_dir;
-  const std::filesystem::path runs_csv = std::filesystem::path(dir) / "runs.csv";
   // Rank 0 prepares the output (resume: the runs already done) and tells the others what to do.
   std::string todo_text;
   long already = 0;
@@ -224,48 +337,21 @@ int RunOnRanks(const MonteCarloOptions& o, const montecarlo::MpiContext& mpi) {
     return status;
   }
   todo_text = montecarlo::BroadcastString(mpi, todo_text);
-  std::vector<long> todo;
-  {
-    std::istringstream in(todo_text);
-    for (long i; in >> i;) todo.push_back(i);
+  montecarlo::Calibration cal;
+  if (c.Calibrates()) {
+    if (const int st = Calibrate(o, mpi, &c, dir, &cal); st != 0) return st;
   }
-  std::ofstream out;
-  std::unique_ptr<Progress> progress;
   if (root) {
     std::fprintf(stderr, "%s: %ld runs x %zu configurations (%ld already done), %d rank(s), %s\n",
                  c.name.c_str(), c.runs, c.configs.size(), already, mpi.size, dir.c_str());
-    out.open(runs_csv, std::ios::app | std::ios::binary);
-    if (!out) error = "cannot append to " + runs_csv.string();
-    progress = std::make_unique<Progress>(c.runs, already);
   }
-  if (montecarlo::BroadcastInt(mpi, error.empty() ? 0 : 3) != 0) {
-    if (root) std::cerr << "rocketsim: error: " << error << "\n";
-    return 3;
-  }
-  // SIGINT / SIGTERM: no new flight starts, the ones in flight finish and are written, the
-  // summary covers what is done, and --resume continues.
-  InstallStopHandlers();
-  try {
-    montecarlo::RunIndicesDistributed(
-        mpi, todo, o.jobs, [&](long i) { return montecarlo::FlyCampaignRun(c, i); },
-        [&](long, const std::string& rows) {
-          out << rows;
-          out.flush();
-          if (!out) throw std::runtime_error("cannot write " + runs_csv.string());
-          progress->Tick();
-        },
-        &StopRequested());
-  } catch (const std::exception& e) {
-    if (root) {
-      out.close();
-      std::cerr << "rocketsim: campaign failed: " << e.what() << " (finished runs kept in "
-                << runs_csv.string() << "; --resume continues)\n";
-    }
-    return 3;
-  }
+  const auto fly = [&c](long i) { return montecarlo::FlyCampaignRun(c, i); };
+  const std::filesystem::path runs_csv = std::filesystem::path(dir) / "runs.csv";
+  if (const int st = FlyIndices(o, mpi, Indices(todo_text), fly, runs_csv, c.runs, already, "runs");
+      st != 0)
+    return st;
   if (!root) return 0;
-  out.close();
-  return Summarize(c, dir);
+  return Summarize(c, dir, c.Calibrates() ? &cal : nullptr);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ add_library(rocketsim_flight STATIC
   fdi_loop.cpp
   fdi_table.cpp
   fdi_scorer.cpp
+  alarm_level.cpp
   fdi_monitor.cpp)
 target_include_directories(rocketsim_flight PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_flight PUBLIC rocketsim_dynamics rocketsim_gnc rocketsim_output

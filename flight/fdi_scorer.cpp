@@ -101,6 +101,9 @@ void FdiScorer::Observe(const FdiTick& tick, std::uint32_t fault_mask) {
   const bool comp_alarm =
       comp_p_.Push(o.alarm_comp && !tick.comp_settling, persistence_m_, persistence_n_);
   TrackPeaks(tick);
+  const bool raw = decide_ == fdi::ChannelConfig::Decide::Raw;
+  if (t_s < first_onset_s_ - 1e-9 && (raw ? raw_alarm : comp_alarm)) ++ff_alarm_;
+  if (level_ && t_s < first_onset_s_ - 1e-9) TrackLevel(o, tick.comp_settling);
   if (t_s < first_onset_s_ - 1e-9 && !std::isnan(o.fd)) {
     ++fa_samples_raw_;
     if (o.alarm_raw) ++fa_raw_;
@@ -111,6 +114,22 @@ void FdiScorer::Observe(const FdiTick& tick, std::uint32_t fault_mask) {
   }
   if (!windows_.empty()) CountWindows(t_s, o, tick.trusted_before, fault_mask, tick.comp_settling);
   ScoreFaults(tick, raw_alarm, comp_alarm);
+}
+
+void FdiScorer::KeepAlarmLevels(bool histogram) {
+  level_.emplace(persistence_m_, persistence_n_);
+  levels_ = LevelRecord{};
+  if (histogram) levels_.bins.assign(LevelRecord::kBins, 0);
+}
+
+// The decision statistic's alarm level on this tick (a decision sample's: FD finite and,
+// compensated, not settling; the others count as 0 in the persistence window).
+void FdiScorer::TrackLevel(const fdi::ChannelOutput& o, bool comp_settling) {
+  const bool raw = decide_ == fdi::ChannelConfig::Decide::Raw;
+  const double stat = raw ? o.fd : o.fd_star;
+  const bool decision = !std::isnan(stat) && (raw || !comp_settling);
+  const double level = level_->Push(decision ? stat : 0.0);
+  if (decision) levels_.Add(level);
 }
 
 // The decision statistic's peaks over its threshold: fault-free (in the reference window)
@@ -234,6 +253,7 @@ FdiScorer::CampaignFigures FdiScorer::Figures() const {
   const bool raw = decide_ == fdi::ChannelConfig::Decide::Raw;
   f.fa_samples = raw ? fa_raw_ : fa_comp_;
   f.samples = raw ? fa_samples_raw_ : fa_samples_comp_;
+  f.ff_alarm_samples = ff_alarm_;
   f.peak_fault_free = peak_ff_;
   f.peak_after_fault = peak_after_;
   f.windows = window_counts_;

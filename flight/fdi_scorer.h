@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "flight/alarm_level.h"
 #include "flight/fdi_loop.h"
 #include "sensors/imu.h"
 
@@ -65,6 +67,8 @@ class FdiScorer {
   // whole flight without one), compensated decisions only once settled.
   struct CampaignFigures {
     long fa_samples = 0, samples = 0;   // alarm samples, decision samples (fault-free part)
+    long ff_alarm_samples = 0;          // decision samples in alarm after the persistence rule
+                                        // (fault-free part)
     double peak_fault_free = 0.0;       // max statistic / threshold in the reference window
                                         // (SetReferenceWindow; default: the fault-free part)
     double peak_after_fault = -1.0;     // max statistic / threshold in [onset, onset + 10 s]
@@ -76,6 +80,12 @@ class FdiScorer {
     std::vector<WindowCounts> windows;  // one per SetSampleWindows() window
   };
   CampaignFigures Figures() const;
+  // Keeps the decision statistic's alarm levels (alarm_level.h) of the fault-free part: their
+  // peak and count, and with `histogram` their counts on the record's grid. Call before the
+  // first Observe().
+  void KeepAlarmLevels(bool histogram);
+  // The levels kept (null unless KeepAlarmLevels()).
+  const LevelRecord* alarm_levels() const { return level_ ? &levels_ : nullptr; }
   struct SampleWindow {
     double t0_s = 0.0, t1_s = 0.0;
   };
@@ -134,6 +144,7 @@ class FdiScorer {
                     uint32_t fault_mask, bool comp_settling);
   void ScoreFaults(const FdiTick& tick, bool raw_alarm, bool comp_alarm);
   void TrackPeaks(const FdiTick& tick);
+  void TrackLevel(const fdi::ChannelOutput& o, bool comp_settling);
 
   sensors::SensorKind kind_;
   std::string name_;
@@ -148,6 +159,9 @@ class FdiScorer {
   double ref_t0_ = -std::numeric_limits<double>::infinity(),
          ref_t1_ = std::numeric_limits<double>::infinity();
   bool after_open_ = true;
+  long ff_alarm_ = 0;
+  std::optional<PersistedLevel> level_;
+  LevelRecord levels_;
   std::vector<SampleWindow> windows_;
   std::vector<WindowCounts> window_counts_;
 };

@@ -7,10 +7,12 @@ add_library(rocketsim_montecarlo STATIC
   campaign_draw.cpp
   campaign_run.cpp
   campaign_report.cpp
+  calibration_report.cpp
   campaign_table.cpp
   campaign_summary.cpp
   campaign_mission.cpp
   campaign_windows.cpp
+  campaign_calibration.cpp
   stats.cpp
   executor.cpp
   runs_file.cpp

@@ -35,8 +35,28 @@ struct CampaignFaults {
   UniformRange step_gyro_deg_h, step_accel_mg, ramp_gyro_deg_h_per_s, ramp_accel_mg_per_s;
 };
 
+// A false-alarm budget to which a configuration's thresholds are calibrated on fault-free
+// flights (`calibration`, montecarlo/campaign_calibration.h). PerMission: at most this share
+// of fault-free missions with any alarm (after the persistence rule), split evenly between
+// the configuration's FDI channels; PerSample: at most this share of each channel's decision
+// samples in alarm.
+struct FalseAlarmBudget {
+  enum class Kind { None, PerMission, PerSample };
+  Kind kind = Kind::None;
+  double value = 0.0;
+  bool Calibrates() const { return kind != Kind::None; }
+};
+
+// The calibration flights (runs 0: none): fault-free, with the campaign's dispersions and
+// every configuration's statistics side by side, on seeds disjoint from the runs'.
+struct CampaignCalibration {
+  long runs = 0;
+  FalseAlarmBudget budget;  // the configurations' default
+};
+
 struct CampaignConfig {
   std::string name;
+  FalseAlarmBudget budget;  // Kind::None: flies the thresholds its keys give
   // Applied to the base scenario (fdi.<channel>.<key>), as the campaign file's nodes.
   std::vector<input::Override> overrides;
   // The base with them (its fdi specs are this config's), one per sweep value (one without
@@ -81,9 +101,15 @@ struct Campaign {
   int fly = 0;              // index of the configuration that flies
   bool fly_each = false;    // `fly: each`: every configuration flies its own
   CampaignMission mission;  // enabled false: no mission outcome
-  CampaignSweep sweep;      // values empty: no sweep
+  CampaignCalibration calibration;
+  CampaignSweep sweep;                               // values empty: no sweep
   std::vector<CampaignSampleWindow> sample_windows;  // empty: none (no w_* columns)
   nlohmann::json document;  // the campaign file as canonical JSON (YamlToJson)
+  bool Calibrates() const {
+    for (const auto& k : configs)
+      if (k.budget.Calibrates()) return true;
+    return false;
+  }
   bool Flies(std::size_t config) const { return fly_each || static_cast<int>(config) == fly; }
   std::size_t SweepIndex(long run) const {
     return sweep.values.empty() ? 0 : static_cast<std::size_t>(run) % sweep.values.size();

@@ -65,7 +65,9 @@ std::vector<input::Override> ConfigOverrides(const input::Node& n, const std::st
   };
   for (const auto& kv : n.raw()) {
     const std::string key = kv.first.as<std::string>();
-    if (key == "name") continue;
+    if (key == "name" || key == "calibrate" || key == "false_alarm_per_mission" ||
+        key == "false_alarm_per_sample")
+      continue;  // the campaign's, not the scenario's
     if (key == "gyro" || key == "accel") {
       if (!kv.second.IsMap()) n.Child(key).Fail("must be a map of FDI channel keys");
       for (const auto& c : kv.second) {
@@ -216,6 +218,70 @@ struct CampaignSource {
 };
 
 // The overrides of configuration i with sweep value v, in the order they apply.
+// A false-alarm budget in map n (Kind::None when it gives none).
+FalseAlarmBudget ReadBudget(const input::Node& n) {
+  FalseAlarmBudget b;
+  const bool mission = n.Has("false_alarm_per_mission"), sample = n.Has("false_alarm_per_sample");
+  if (mission && sample)
+    n.Child("false_alarm_per_sample").Fail("give one budget: not with false_alarm_per_mission");
+  if (mission) b = {FalseAlarmBudget::Kind::PerMission, n.Number("false_alarm_per_mission")};
+  if (sample) b = {FalseAlarmBudget::Kind::PerSample, n.Number("false_alarm_per_sample")};
+  return b;
+}
+
+CampaignCalibration ReadCalibration(const input::Node& root) {
+  CampaignCalibration cal;
+  if (auto n = root.OptionalChild("calibration")) {
+    cal.runs = n->Integer("runs");
+    cal.budget = ReadBudget(*n);
+    n->Finish();
+  }
+  return cal;
+}
+
+// The budget configuration n (scenario sc) is calibrated to.
+FalseAlarmBudget ConfigBudget(const Campaign& c, const input::Node& root, const input::Node& n,
+                              const flight::Scenario& sc) {
+  const FalseAlarmBudget own = ReadBudget(n);
+  const bool calibrate = n.Bool("calibrate");
+  const bool fdi = sc.fdi_gyro.enabled || sc.fdi_accel.enabled;
+  const char* key = own.kind == FalseAlarmBudget::Kind::PerSample ? "false_alarm_per_sample"
+                                                                  : "false_alarm_per_mission";
+  if (own.Calibrates()) {
+    if (!calibrate) n.Child(key).Fail("a budget with calibrate: false means nothing");
+    if (!fdi) n.Child(key).Fail("the configuration has no FDI channel to calibrate");
+    if (c.calibration.runs == 0)
+      n.Child(key).Fail("needs the campaign's calibration section (its runs)");
+    return own;
+  }
+  if (!calibrate || !fdi) return {};
+  if (c.calibration.runs > 0 && !c.calibration.budget.Calibrates())
+    root.Child("calibration")
+        .Fail("states no budget and configuration '" + n.String("name") +
+              "' neither (false_alarm_per_mission or false_alarm_per_sample)");
+  return c.calibration.budget;
+}
+
+// A per-mission budget's order statistic must exist on each sweep value's flights: the
+// (1 - a)(N + 1)-th smallest peak, a the budget over the channels (campaign_calibration.h).
+void CheckCalibrationRuns(const Campaign& c, const input::Node& root) {
+  const long values = static_cast<long>(std::max<std::size_t>(1, c.sweep.values.size()));
+  const long per_value = c.calibration.runs / values;
+  for (const auto& k : c.configs) {
+    if (k.budget.kind != FalseAlarmBudget::Kind::PerMission) continue;
+    const double a = k.budget.value / 2.0;
+    const long need = static_cast<long>(std::ceil(1.0 / a - 1.0 - 1e-9));
+    if (per_value < need) {
+      root.Child("calibration")
+          .Child("runs")
+          .Fail("configuration '" + k.name + "' needs at least " + std::to_string(need) +
+                " calibration flights" + (values > 1 ? " per sweep value" : "") +
+                " for its budget of " + Number(k.budget.value) + " per mission (" + Number(a) +
+                " per channel), found " + std::to_string(per_value));
+    }
+  }
+}
+
 std::vector<input::Override> RunOverrides(const CampaignSource& src, const Campaign& c,
                                           const input::Node& root, std::size_t i, std::size_t v) {
   const input::Node again =
@@ -295,6 +361,7 @@ CampaignConfig ReadConfiguration(const CampaignSource& src, const Campaign& c,
   const std::size_t n_values = std::max<std::size_t>(1, c.sweep.values.size());
   for (std::size_t v = 0; v < n_values; ++v)
     cc.scenarios.push_back(ConfigScenario(src, c, root, n, i, v));
+  cc.budget = ConfigBudget(c, root, n, cc.scenarios.front());
   return cc;
 }
 
@@ -343,6 +410,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   if (auto sw = root.OptionalChild("sweep")) c.sweep = ReadSweep(*sw);
   c.sample_windows = ReadSampleWindows(root);
   c.mission = ReadMission(root);
+  c.calibration = ReadCalibration(root);
   const std::string fly = root.String("fly");
   c.fly_each = fly == "each";
 
@@ -353,6 +421,10 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   for (std::size_t i = 0; i < cfgs.size(); ++i)
     c.configs.push_back(ReadConfiguration(src, c, root, i));
   c.fly = FlyingConfiguration(c, root, fly);
+  CheckCalibrationRuns(c, root);
+  if (c.calibration.runs > 0 && !c.Calibrates())
+    root.Child("calibration")
+        .Fail("no configuration is calibrated (each has calibrate: false or no FDI)");
   root.Finish();
   return c;
 }

@@ -111,6 +111,7 @@ json ConfigJson(const ConfigFigures& a, bool has_windows) {
             {"by_sweep_value", sweep},
             {"flies", a.flies},
             {"mission", a.mission ? MissionJson(*a.mission) : json(nullptr)},
+            {"calibration", a.calibration ? CalibrationFiguresJson(*a.calibration) : json(nullptr)},
             {"runs", a.runs},
             {"failed_runs", a.failed_runs},
             {"faulty_runs", a.faulty_runs},
@@ -227,6 +228,8 @@ ConfigFigures ReadConfig(const json& j) {
                      ReadNumber(p.at("detection_rate"))});
   }
   if (!j.at("mission").is_null()) a.mission = ReadMission(j["mission"]);
+  if (j.contains("calibration") && !j["calibration"].is_null())
+    a.calibration = CalibrationFiguresFromJson(j["calibration"]);
   if (j.contains("per_sample_windows")) a.per_sample_windows = ReadWindows(j["per_sample_windows"]);
   for (const json& b : j.at("by_sweep_value")) a.by_sweep_value.push_back(ReadSweepValue(b));
   return a;
@@ -238,6 +241,8 @@ Rate Rate::Of(long k, long n) {
   const RateInterval w = WilsonInterval(k, n);
   return {k, n, w.rate, w.lo, w.hi};
 }
+
+Rate RateFromJson(const json& j) { return ReadRate(j); }
 
 json RateJson(const Rate& r) {
   return {{"k", r.k},

@@ -54,6 +54,28 @@ struct MissionFigures {
   AbsErrorFigures perigee_alt_m, apogee_alt_m, inclination_deg;
 };
 
+// A configuration's thresholds set to its false-alarm budget on fault-free calibration
+// flights (campaign_calibration.h), and the false-alarm rates its runs achieved at them.
+struct CalibratedThreshold {
+  std::string channel;                // gyro, accel
+  std::optional<double> sweep_value;  // with a sweep
+  double threshold = 0.0;             // on the decision statistic
+  long flights = 0, samples = 0;      // calibration flights and their decision samples
+  long exceed = 0;                    // calibration flights (per mission) or at most this many
+                                      // samples (per sample) above the threshold
+};
+struct CalibrationFigures {
+  std::string budget;  // per_mission, per_sample
+  double budget_value = 0.0;
+  long flights = 0;  // calibration flights
+  std::vector<CalibratedThreshold> thresholds;
+  // On the evaluation runs: fault-free runs with any alarm (after the persistence rule), and
+  // each channel's decision samples in alarm over the runs' fault-free parts.
+  Rate achieved_per_mission, achieved_per_sample_gyro, achieved_per_sample_accel;
+};
+nlohmann::json CalibrationFiguresJson(const CalibrationFigures& c);
+CalibrationFigures CalibrationFiguresFromJson(const nlohmann::json& j);
+
 // The rows of one configuration with one sweep value.
 struct SweepValueFigures {
   double value = 0.0;
@@ -77,6 +99,7 @@ struct ConfigFigures {
   std::optional<DelayFigures> detection_delay_s;
   std::vector<RocFigure> roc;
   std::optional<MissionFigures> mission;  // flying configurations of a campaign with `mission`
+  std::optional<CalibrationFigures> calibration;  // configurations with a false-alarm budget
   std::vector<WindowFigures> per_sample_windows;
   std::vector<SweepValueFigures> by_sweep_value;  // in the sweep's order
 };
@@ -105,8 +128,9 @@ struct CampaignReport {
 nlohmann::json ReportJson(const CampaignReport& r);
 // summary.json read back (std::runtime_error when it is not one).
 CampaignReport ReportFromJson(const nlohmann::json& summary);
-// A rate's JSON {k, n, rate, ci95}.
+// A rate's JSON {k, n, rate, ci95}, and read back.
 nlohmann::json RateJson(const Rate& r);
+Rate RateFromJson(const nlohmann::json& j);
 
 // The campaign table: one line per configuration, then the per-sample windows, the mission
 // outcome and the sweep values when the campaign has them.

@@ -47,6 +47,9 @@ struct Totals {
        mission_fa = 0;
   long fa_samples = 0, samples = 0;
   long fa_g = 0, n_g = 0, fa_a = 0, n_a = 0;
+  // Fault-free runs, those with any decision alarm (persistence applied), and each channel's
+  // decision samples in alarm over the fault-free parts.
+  long ff_runs = 0, ff_alarm_runs = 0, ff_alarm_g = 0, ff_alarm_a = 0;
   std::vector<double> delays, peak_ff, peak_after;
   SampleWindowTotals windows;
   MissionTotals mission;  // over flown rows
@@ -69,6 +72,14 @@ struct Totals {
     mission_fa += row.Count("mission_false_alarm");
     peak_ff.push_back(std::stod(row("peak_fault_free")));
     const bool fault = row.Flag("fault");
+    const long alarms_g = row.Count("ff_alarm_samples_gyro"),
+               alarms_a = row.Count("ff_alarm_samples_accel");
+    ff_alarm_g += alarms_g;
+    ff_alarm_a += alarms_a;
+    if (!fault) {
+      ++ff_runs;
+      if (alarms_g + alarms_a > 0) ++ff_alarm_runs;
+    }
     if (!c.sample_windows.empty()) windows.Add(c, fault, std::cref(row));
     if (c.mission.enabled && row.Flag("flown")) mission.Add(fault, std::cref(row));
     if (fault) AddFault(row);
@@ -153,7 +164,36 @@ SweepValueFigures SweepValue(const Campaign& c, double value, const Totals& b) {
   return f;
 }
 
-ConfigFigures Config(const Campaign& c, std::size_t ci, const CampaignTotals& t) {
+// A calibrated configuration's thresholds and the false-alarm rates its runs achieved.
+CalibrationFigures CalibrationOf(const Campaign& c, std::size_t ci, const ConfigCalibration& cal,
+                                 const Totals& a) {
+  const CampaignConfig& k = c.configs[ci];
+  CalibrationFigures f;
+  f.budget = k.budget.kind == FalseAlarmBudget::Kind::PerSample ? "per_sample" : "per_mission";
+  f.budget_value = k.budget.value;
+  f.flights = c.calibration.runs;
+  for (std::size_t v = 0; v < cal.by_value.size(); ++v) {
+    for (std::size_t ch = 0; ch < 2; ++ch) {
+      const ChannelCalibration& x = cal.by_value[v][ch];
+      if (!x.calibrated) continue;
+      CalibratedThreshold t;
+      t.channel = ch == 0 ? "gyro" : "accel";
+      if (!c.sweep.values.empty()) t.sweep_value = c.sweep.values[v];
+      t.threshold = x.threshold;
+      t.flights = x.flights;
+      t.samples = x.samples;
+      t.exceed = x.exceed;
+      f.thresholds.push_back(t);
+    }
+  }
+  f.achieved_per_mission = Rate::Of(a.ff_alarm_runs, a.ff_runs);
+  f.achieved_per_sample_gyro = Rate::Of(a.ff_alarm_g, a.n_g);
+  f.achieved_per_sample_accel = Rate::Of(a.ff_alarm_a, a.n_a);
+  return f;
+}
+
+ConfigFigures Config(const Campaign& c, std::size_t ci, const CampaignTotals& t,
+                     const Calibration* cal) {
   static const Totals kNone;
   const std::string& name = c.configs[ci].name;
   auto totals = [&](const auto& map, const auto& key) -> const Totals& {
@@ -183,6 +223,8 @@ ConfigFigures Config(const Campaign& c, std::size_t ci, const CampaignTotals& t)
   f.roc = RocFigures(a);
   if (c.mission.enabled && f.flies) f.mission = a.mission.Figures();
   f.per_sample_windows = a.windows.Figures(c);
+  if (cal && ci < cal->configs.size() && !cal->configs[ci].by_value.empty())
+    f.calibration = CalibrationOf(c, ci, cal->configs[ci], a);
   for (const double v : c.sweep.values)
     f.by_sweep_value.push_back(SweepValue(c, v, totals(t.by_value, std::pair(name, CsvNumber(v)))));
   return f;
@@ -206,7 +248,8 @@ std::string CsvNumber(double v) {
   return std::string(buf, r.ptr);
 }
 
-CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path) {
+CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path,
+                                 const Calibration* calibration) {
   const CampaignTotals t = ReadTotals(c, runs_csv_path);
   CampaignReport r;
   r.campaign = c.name;
@@ -224,7 +267,7 @@ CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_
   }
   r.has_windows = !c.sample_windows.empty();
   for (std::size_t ci = 0; ci < c.configs.size(); ++ci)
-    r.configurations.push_back(Config(c, ci, t));
+    r.configurations.push_back(Config(c, ci, t, calibration));
   return r;
 }
 

@@ -7,14 +7,17 @@
 #include <vector>
 
 #include "montecarlo/campaign.h"
+#include "montecarlo/campaign_calibration.h"
 #include "montecarlo/campaign_report.h"
 
 namespace rocketsim::montecarlo {
 
 // Figures per configuration from the rows of runs.csv (any order): rates with 95 % Wilson
 // intervals, detection delays, ROC points. Throws std::runtime_error on a malformed file.
-// summary.json is ReportJson of it, the printed table CampaignTable.
-CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path);
+// summary.json is ReportJson of it, the printed table CampaignTable. `calibration`: the
+// thresholds the runs flew at, for a campaign that calibrates them (null: none).
+CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_path,
+                                 const Calibration* calibration = nullptr);
 
 // A number as runs.csv writes it: shortest round-trip form, "" for NaN.
 std::string CsvNumber(double v);

@@ -38,6 +38,40 @@ void ConfigLines(const CampaignReport& r, std::string& o) {
        "summary.json)\n";
 }
 
+// The calibrated thresholds and the false-alarm rates achieved at them.
+void CalibrationLines(const CampaignReport& r, std::string& o) {
+  bool any = false;
+  for (const ConfigFigures& c : r.configurations) any = any || c.calibration.has_value();
+  if (!any) return;
+  o +=
+      "\nthresholds calibrated to a false-alarm budget on fault-free flights (seeds apart from the "
+      "runs):\n";
+  constexpr const char* kLine = "{:<12} {:<22} {:>8} {:>11} {:>11} {:>13} {:>17}\n";
+  fmt::format_to(std::back_inserter(o), kLine, "config", "budget", "flights", "thr_gyro",
+                 "thr_accel", "achieved_FA", "ci95");
+  for (const ConfigFigures& c : r.configurations) {
+    if (!c.calibration) continue;
+    const CalibrationFigures& k = *c.calibration;
+    std::string g = "-", a = "-";
+    for (const CalibratedThreshold& t : k.thresholds) {
+      if (t.sweep_value) continue;  // with a sweep: per value in summary.json
+      (t.channel == "gyro" ? g : a) = fmt::format("{:.4g}", t.threshold);
+    }
+    const bool mission = k.budget == "per_mission";
+    const Rate& got = mission ? k.achieved_per_mission
+                              : (k.achieved_per_sample_gyro.rate > k.achieved_per_sample_accel.rate
+                                     ? k.achieved_per_sample_gyro
+                                     : k.achieved_per_sample_accel);
+    fmt::format_to(std::back_inserter(o), kLine, c.name,
+                   fmt::format("{} {:g}", mission ? "per mission" : "per sample", k.budget_value),
+                   k.flights, g, a, Significant(got),
+                   fmt::format("[{:.3g}, {:.3g}]", got.lo, got.hi));
+  }
+  o += "(achieved_FA: per mission, the fault-free runs with any alarm after persistence; per "
+       "sample, the\n"
+       "channel with the higher share of decision samples in alarm; 95 % Wilson intervals)\n";
+}
+
 void WindowLines(const CampaignReport& r, std::string& o) {
   bool any = false;
   for (const ConfigFigures& c : r.configurations) any = any || !c.per_sample_windows.empty();
@@ -108,6 +142,7 @@ void SweepLines(const CampaignReport& r, std::string& o) {
 std::string CampaignTable(const CampaignReport& r) {
   std::string o;
   ConfigLines(r, o);
+  CalibrationLines(r, o);
   WindowLines(r, o);
   MissionLines(r, o);
   SweepLines(r, o);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -22,6 +23,7 @@
 #include "flight/runner.h"
 #include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
+#include "montecarlo/campaign_calibration.h"
 #include "montecarlo/campaign_file.h"
 #include "montecarlo/campaign_run.h"
 #include "montecarlo/campaign_summary.h"
@@ -101,35 +103,17 @@ py::tuple Run(const std::shared_ptr<const Scenario>& scenario, const std::string
                         r.digest, r.ok, r.reason);
 }
 
-// montecarlo(): a campaign into out_dir (runs.csv, campaign.json and summary.json as
-// `rocketsim montecarlo` writes them, so that `rocketsim montecarlo --resume` and `plot`
-// work on it). The flights run on `jobs` threads without the GIL; the calling thread polls
-// for Ctrl-C (no new flight starts, those in flight finish, the summary covers what is
-// done, then KeyboardInterrupt) and calls progress(done, total). Returns (summary JSON
-// text, campaign table text).
-py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std::string& out_dir,
-                     py::object progress) {
-  namespace fs = std::filesystem;
-  const rocketsim::montecarlo::Campaign c = rocketsim::montecarlo::LoadCampaign(campaign, runs);
-  const fs::path dir(out_dir);
-  const fs::path runs_csv = dir / "runs.csv";
-  if (fs::exists(runs_csv)) {
-    throw py::value_error(
-        runs_csv.string() +
-        " exists: continue it with `rocketsim montecarlo --resume`, or choose another out");
-  }
-  rocketsim::output::CreateDirectories(dir.string());
-  rocketsim::output::WriteJsonFile(
-      (dir / "campaign.json").string(),
-      rocketsim::montecarlo::CampaignIdentity(
-          c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
-  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::montecarlo::CampaignRunsHeader(c),
-                                         static_cast<int>(c.configs.size()));
-  std::ofstream out(runs_csv, std::ios::app | std::ios::binary);
-  if (!out) throw std::runtime_error("cannot append to " + runs_csv.string());
-  std::vector<long> todo;
-  for (long i = 0; i < c.runs; ++i) todo.push_back(i);
-  std::atomic<long> done{0};
+// Flies `todo` on `jobs` threads without the GIL, appending each result to `path`; the
+// calling thread polls for Ctrl-C (no new flight starts, those in flight finish) and calls
+// progress(done, total). Returns the Python error that stopped it (null: none); rethrows a
+// flight's or the file's failure.
+std::unique_ptr<py::error_already_set> FlyInto(const std::vector<long>& todo, int jobs,
+                                               const std::function<std::string(long)>& work,
+                                               const std::filesystem::path& path, long total,
+                                               py::object progress) {
+  std::ofstream out(path, std::ios::app | std::ios::binary);
+  if (!out) throw std::runtime_error("cannot append to " + path.string());
+  std::atomic<long> done{total - static_cast<long>(todo.size())};
   std::atomic<bool> cancel{false}, finished{false};
   std::exception_ptr failure;
   std::unique_ptr<py::error_already_set> python_error;  // Ctrl-C, or the progress callback's
@@ -138,11 +122,11 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
     std::thread worker([&] {
       try {
         rocketsim::montecarlo::RunIndices(
-            todo, jobs, [&](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); },
+            todo, jobs, work,
             [&](long, const std::string& rows) {
               out << rows;
               out.flush();
-              if (!out) throw std::runtime_error("cannot write " + runs_csv.string());
+              if (!out) throw std::runtime_error("cannot write " + path.string());
               ++done;
             },
             &cancel);
@@ -160,7 +144,7 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
         if (!progress.is_none() && done.load() != reported) {
           reported = done.load();
-          progress(reported, c.runs);
+          progress(reported, total);
         }
       } catch (py::error_already_set& e) {
         python_error = std::make_unique<py::error_already_set>(std::move(e));
@@ -171,13 +155,62 @@ py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std
   }
   out.close();
   if (failure) std::rethrow_exception(failure);
+  if (!python_error && !progress.is_none()) progress(done.load(), total);
+  return python_error;
+}
+
+std::vector<long> FirstIndices(long n) {
+  std::vector<long> out;
+  for (long i = 0; i < n; ++i) out.push_back(i);
+  return out;
+}
+
+// montecarlo(): a campaign into out_dir (runs.csv, campaign.json, summary.json and, for a
+// campaign that calibrates its thresholds, calibration.csv, as `rocketsim montecarlo` writes
+// them, so that `rocketsim montecarlo --resume` and `plot` work on it). The flights run on
+// `jobs` threads (FlyInto); Ctrl-C stops them, the summary covers what is done, then
+// KeyboardInterrupt (during the calibration flights: no runs, no summary). Returns (summary
+// JSON text, campaign table text).
+py::tuple MonteCarlo(const std::string& campaign, long runs, int jobs, const std::string& out_dir,
+                     py::object progress) {
+  namespace fs = std::filesystem;
+  rocketsim::montecarlo::Campaign c = rocketsim::montecarlo::LoadCampaign(campaign, runs);
+  const fs::path dir(out_dir);
+  const fs::path runs_csv = dir / "runs.csv";
+  if (fs::exists(runs_csv)) {
+    throw py::value_error(
+        runs_csv.string() +
+        " exists: continue it with `rocketsim montecarlo --resume`, or choose another out");
+  }
+  rocketsim::output::CreateDirectories(dir.string());
+  rocketsim::output::WriteJsonFile(
+      (dir / "campaign.json").string(),
+      rocketsim::montecarlo::CampaignIdentity(
+          c, "rocketsim " ROCKETSIM_VERSION " (" ROCKETSIM_SUNDIALS ")"));
+  rocketsim::montecarlo::PrepareRunsFile(runs_csv, rocketsim::montecarlo::CampaignRunsHeader(c),
+                                         static_cast<int>(c.configs.size()));
+  rocketsim::montecarlo::Calibration cal;
+  if (c.Calibrates()) {
+    const fs::path csv = dir / "calibration.csv";
+    rocketsim::montecarlo::PrepareRunsFile(csv, rocketsim::montecarlo::CalibrationHeader(c), 1);
+    auto error = FlyInto(
+        FirstIndices(c.calibration.runs), jobs,
+        [&c](long i) { return rocketsim::montecarlo::FlyCalibrationRun(c, i); }, csv,
+        c.calibration.runs, progress);
+    if (error) throw std::move(*error);
+    cal = rocketsim::montecarlo::CalibrateThresholds(c, csv.string());
+    rocketsim::montecarlo::ApplyCalibration(cal, &c);
+  }
+  auto python_error = FlyInto(
+      FirstIndices(c.runs), jobs,
+      [&c](long i) { return rocketsim::montecarlo::FlyCampaignRun(c, i); }, runs_csv, c.runs,
+      progress);
   // One report: summary.json, the returned summary and the table all come from it.
-  const rocketsim::montecarlo::CampaignReport report =
-      rocketsim::montecarlo::SummarizeCampaign(c, runs_csv.string());
+  const rocketsim::montecarlo::CampaignReport report = rocketsim::montecarlo::SummarizeCampaign(
+      c, runs_csv.string(), c.Calibrates() ? &cal : nullptr);
   const nlohmann::json summary = rocketsim::montecarlo::ReportJson(report);
   rocketsim::output::WriteJsonFile((dir / "summary.json").string(), summary);
   if (python_error) throw std::move(*python_error);
-  if (!progress.is_none()) progress(done.load(), c.runs);
   return py::make_tuple(summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
                         rocketsim::montecarlo::CampaignTable(report));
 }

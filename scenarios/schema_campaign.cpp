@@ -5,6 +5,25 @@
 
 namespace rocketsim::scenarios {
 
+namespace {
+// A false-alarm budget: one of a per-mission and a per-sample share.
+void DeclareBudget(const input::SchemaTable& t, const std::string& whose) {
+  t.Key("false_alarm_per_mission")
+      .Num(input::Range::OpenClosed(0.0, 0.5))
+      .Optional()
+      .Rule("not with false_alarm_per_sample")
+      .Doc("budget, " + whose +
+           ": at most this share of fault-free missions with any alarm (split evenly between "
+           "the channels)");
+  t.Key("false_alarm_per_sample")
+      .Num(input::Range::OpenClosed(0.0, 0.5))
+      .Optional()
+      .Rule("not with false_alarm_per_mission")
+      .Doc("budget, " + whose + ": at most this share of each channel's decision samples in alarm");
+  t.AtMostOne({{"false_alarm_per_mission"}, {"false_alarm_per_sample"}});
+}
+}  // namespace
+
 void DeclareCampaign(Schema* s) {
   const input::SchemaTable t(s, "");
   t.Key("name")
@@ -139,6 +158,20 @@ void DeclareCampaign(Schema* s) {
       .Required()
       .Doc("tolerance on the inclination");
 
+  t.Key("calibration")
+      .Map()
+      .Optional()
+      .Doc(
+          "fault-free flights on which the configurations' thresholds are set to a false-alarm "
+          "budget");
+  const input::SchemaTable cal = t.In("calibration");
+  cal.Key("runs")
+      .Int(input::Range::Closed(1, 1000000))
+      .Required()
+      .Rule("enough for the budget: at least channels / per_mission - 1")
+      .Doc("calibration flights, on seeds disjoint from the runs'");
+  DeclareBudget(cal, "the configurations' default");
+
   t.Key("fly")
       .Str()
       .Required()
@@ -158,6 +191,12 @@ void DeclareCampaign(Schema* s) {
       .Required()
       .Rule("unique, without spaces, commas or quotes")
       .Doc("the configuration's name");
+  const input::SchemaTable cc = t.In("configurations[]");
+  DeclareBudget(cc, "this configuration's (instead of the calibration section's)");
+  cc.Key("calibrate")
+      .Bool()
+      .DefStr("true")
+      .Doc("false: fly the thresholds the configuration's keys give, uncalibrated");
 }
 
 }  // namespace rocketsim::scenarios

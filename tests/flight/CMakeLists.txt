@@ -11,3 +11,6 @@ rocketsim_test(test_run_outputs
 rocketsim_test(test_orbit_insertion
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_insertion.cpp
   LIBS rocketsim_scenarios rocketsim_flight)
+rocketsim_test(test_alarm_level
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_alarm_level.cpp
+  LIBS rocketsim_flight)

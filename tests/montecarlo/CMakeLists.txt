@@ -54,7 +54,8 @@ rocketsim_test(test_campaign
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_windows.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mission.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_report.cpp
-  LIBS rocketsim_montecarlo)
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_calibration.cpp
+  LIBS rocketsim_montecarlo Boost::headers)
 
 # With MPI: the same campaign on 2 ranks and on 2 threads gives the same files.
 get_property(rocketsim_mpi GLOBAL PROPERTY ROCKETSIM_MPI_ENABLED)
@@ -65,6 +66,10 @@ if(rocketsim_mpi)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_vs_threads.sh ${MPIEXEC_EXECUTABLE} "${_flags}"
                    $<TARGET_FILE:rocketsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/small.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi_vs_threads)
-  set_tests_properties(CampaignMpi.TwoRanksEqualTwoThreads PROPERTIES TIMEOUT 300
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  add_test(NAME CampaignMpi.CalibratedTwoRanksEqualTwoThreads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_vs_threads.sh ${MPIEXEC_EXECUTABLE} "${_flags}"
+                   $<TARGET_FILE:rocketsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/small_calibrated.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_vs_threads_calibrated)
+  set_tests_properties(CampaignMpi.TwoRanksEqualTwoThreads CampaignMpi.CalibratedTwoRanksEqualTwoThreads
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

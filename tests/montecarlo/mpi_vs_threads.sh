@@ -1,6 +1,7 @@
 #!/bin/bash
-# The small campaign with 2 MPI ranks (1 thread each) and threaded with 2 jobs: runs.csv must
-# be byte-identical after sorting, summary.json identical.
+# A campaign with 2 MPI ranks (1 thread each) and threaded with 2 jobs: runs.csv (and
+# calibration.csv, if the campaign calibrates) must be byte-identical after sorting,
+# summary.json identical.
 # Usage: mpi_vs_threads.sh MPIEXEC "FLAGS" ROCKETSIM CAMPAIGN WORKDIR
 set -euo pipefail
 mpiexec=$1; flags=$2; bin=$3; campaign=$4; work=$5
@@ -13,4 +14,9 @@ sort "$work/mpi/runs.csv" > "$work/a.csv"
 sort "$work/threads/runs.csv" > "$work/b.csv"
 cmp "$work/a.csv" "$work/b.csv"
 cmp "$work/mpi/summary.json" "$work/threads/summary.json"
+if [ -f "$work/threads/calibration.csv" ]; then
+  sort "$work/mpi/calibration.csv" > "$work/ca.csv"
+  sort "$work/threads/calibration.csv" > "$work/cb.csv"
+  cmp "$work/ca.csv" "$work/cb.csv"
+fi
 echo "2 MPI ranks and 2 threads: identical runs.csv (sorted, $(wc -l < "$work/a.csv") lines) and summary.json"
