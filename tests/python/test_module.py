@@ -264,6 +264,26 @@ def test_montecarlo_equals_the_cli_campaign(tmp_path):
         rocketsim.montecarlo("fdi_rates", runs=2, out=str(tmp_path / "py"))  # runs.csv exists
 
 
+def test_calibrated_montecarlo_equals_the_cli_campaign(tmp_path):
+    # A campaign whose thresholds are calibrated to a false-alarm budget: the module flies the
+    # same calibration flights and runs at the same thresholds as the command line.
+    campaign = os.path.join(SOURCE, "tests", "montecarlo", "data", "small_calibrated.yaml")
+    r = rocketsim.montecarlo(campaign, runs=4, jobs=2, out=str(tmp_path / "py"))
+    c = cli("montecarlo", campaign, "--runs", "4", "--jobs", "1", "--out", "cli", cwd=str(tmp_path))
+    assert c.returncode == 0, c.stderr
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert r.summary == json.load(f)
+    cal = {k["name"]: k["calibration"] for k in r.summary["configurations"]}
+    assert cal["raw"]["budget"] == "per_mission" and cal["ls"]["budget"] == "per_sample"
+    assert cal["truth"] is None  # calibrate: false
+    assert all(t["threshold"] > 0 for t in cal["raw"]["thresholds"] + cal["ls"]["thresholds"])
+    def rows(p):
+        with open(p) as f:
+            return sorted(f.read().splitlines()[1:])
+    assert rows(tmp_path / "py" / "calibration.csv") == rows(tmp_path / "cli" / "calibration.csv")
+    assert len(rows(tmp_path / "py" / "calibration.csv")) == 40
+
+
 def test_montecarlo_stops_on_ctrl_c(tmp_path):
     import signal
     timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
