@@ -1,6 +1,6 @@
 // rocketsim command line (rocketsim --help, rocketsim COMMAND --help; README.md):
 //   run [SCENARIO] [--out DIR] [--seed N] [--set key.path=value ...] [--outputs LIST] [--quiet]
-//   run --campaign CAMPAIGN --index I [--config NAME] [--set ...] [--out DIR]
+//   run --campaign CAMPAIGN --index I [--config NAME] [--calibration CSV] [--set ...] [--out DIR]
 //   check SCENARIO|CAMPAIGN [--set ...] [--print]
 //   list | reference | schema [--campaign] [--out FILE]
 //   plot RUN_DIR [--out DIR]
@@ -28,12 +28,35 @@
 #include "flight/runner.h"
 #include "input/yaml_reader.h"
 #include "montecarlo/campaign.h"
+#include "montecarlo/campaign_calibration.h"
 #include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_file.h"
 #include "output/writers.h"
 #include "scenarios/loader.h"
 
 namespace {
+
+// `run --campaign`: the thresholds of `calibration_csv` (a campaign directory's), or a note
+// that a calibrating campaign's run is flown at its file's thresholds.
+void CalibrateRun(const std::string& calibration_csv, rocketsim::montecarlo::Campaign* c) {
+  if (calibration_csv.empty()) {
+    if (c->Calibrates()) {
+      std::cerr << "rocketsim: note: campaign " << c->name
+                << " calibrates its thresholds; this run flies its file's (give --calibration "
+                   "DIR/calibration.csv of the campaign's output for the calibrated ones)\n";
+    }
+    return;
+  }
+  if (!c->Calibrates())
+    throw rocketsim::input::InputError("--calibration", 0, "calibration",
+                                       "campaign " + c->name + " calibrates no threshold");
+  try {
+    rocketsim::montecarlo::ApplyCalibration(
+        rocketsim::montecarlo::CalibrateThresholds(*c, calibration_csv), c);
+  } catch (const std::runtime_error& e) {
+    throw rocketsim::input::InputError("--calibration", 0, "calibration", e.what());
+  }
+}
 
 constexpr const char* kDefaultScenario = "paper_accel_step";
 constexpr int kExitInput = 2;
@@ -90,6 +113,11 @@ int main(int argc, char** argv) {
   run->add_option("--config", run_config,
                   "With --campaign: the configuration to fly (default: the campaign's fly:, with "
                   "fly: each the first)")
+      ->needs(campaign_opt);
+  std::string run_calibration;
+  run->add_option("--calibration", run_calibration,
+                  "With --campaign: fly at the thresholds calibrated in this calibration.csv "
+                  "(of the campaign's output directory), as the campaign's run did")
       ->needs(campaign_opt);
 
   std::string check_scenario;
@@ -262,7 +290,8 @@ int main(int argc, char** argv) {
       // (after the campaign's own set:, so that --set still decides).
       std::vector<std::string> all_files = {"fdi.csv=true", "output.kml=true"};
       all_files.insert(all_files.end(), sets.begin(), sets.end());
-      const auto c = rocketsim::montecarlo::LoadCampaign(run_campaign, 0, all_files);
+      auto c = rocketsim::montecarlo::LoadCampaign(run_campaign, 0, all_files);
+      CalibrateRun(run_calibration, &c);
       if (run_index >= c.runs) {
         throw InputError(run_campaign, 0, "runs",
                          "--index " + std::to_string(run_index) + " is beyond the campaign's " +

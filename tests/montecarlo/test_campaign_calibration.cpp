@@ -155,6 +155,35 @@ TEST(CampaignCalibration, IndependentOfJobsAndKeptOnResume) {
   EXPECT_EQ(ReadText(one + "/summary.json"), ReadText(two + "/summary.json"));
 }
 
+// `run --campaign C --index i --calibration DIR/calibration.csv` flies run i at the thresholds
+// the campaign calibrated: its detection and isolation are the campaign's row's.
+TEST(CampaignCalibration, RunAloneFliesTheCalibratedThresholds) {
+  const std::string campaign =
+      std::string(ROCKETSIM_SOURCE_DIR) + "/tests/montecarlo/data/small_calibrated.yaml";
+  const std::string dir = ScratchPath("alone");
+  ASSERT_EQ(RunRocketsim("montecarlo " + campaign + " --jobs 2 --out " + dir), 0);
+  long checked = 0;
+  for (const auto& row : CsvRows(ReadText(dir + "/runs.csv"))) {
+    if (row.at("config") != "ls" || row.at("fault") != "1" || row.at("detected") != "1") continue;
+    SCOPED_TRACE("run " + row.at("run"));
+    const std::string out = ScratchPath("alone_" + row.at("run"));
+    ASSERT_EQ(RunRocketsim("run --campaign " + campaign + " --index " + row.at("run") +
+                           " --calibration " + dir + "/calibration.csv --out " + out),
+              0);
+    const nlohmann::json s = nlohmann::json::parse(ReadText(out + "/summary.json"));
+    const nlohmann::json& f = s["faults"][0]["compensated"];
+    EXPECT_DOUBLE_EQ(f["detected_s"].get<double>(), std::stod(row.at("detected_s")));
+    const nlohmann::json& iso = s["faults"][0]["isolation"];
+    EXPECT_EQ(iso.is_null() ? 0 : iso["sensor"].get<int>(), std::stoi(row.at("isolated_sensor")));
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+  // A campaign that calibrates nothing has no calibration to give.
+  EXPECT_EQ(RunRocketsim("run --campaign fdi_rates --index 0 --calibration " + dir +
+                         "/calibration.csv --out " + ScratchPath("alone_none")),
+            2);
+}
+
 // Budget keys: where they may be given and what they need, each error at its file and line.
 TEST(CampaignCalibration, BudgetRulesNameTheirKey) {
   struct Case {
