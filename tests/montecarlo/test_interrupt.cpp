@@ -145,6 +145,33 @@ TEST(Interrupt, CampaignStopsBetweenFlightsAndResumes) {
   fs::remove_all(out);
 }
 
+// Interrupted during its calibration flights, a calibrating campaign keeps them whole and
+// flies no run; --resume completes the calibration and then gives the same runs and summary
+// as a campaign never interrupted.
+TEST(Interrupt, CalibrationStopsBetweenFlightsAndResumes) {
+  const std::string campaign =
+      std::string(ROCKETSIM_SOURCE_DIR) + "/tests/montecarlo/data/small_calibrated.yaml";
+  const std::string out = Tmp("calibration"), whole = Tmp("calibration_whole");
+  const int code = InterruptWhen({"montecarlo", campaign, "--jobs", "2", "--out", out},
+                                 out + "/calibration.csv", 1 + 4, SIGINT);
+  EXPECT_EQ(code, 130);
+  ExpectWholeRows(out + "/calibration.csv");
+  EXPECT_LT(Lines(out + "/calibration.csv"), 1 + 40);
+  EXPECT_EQ(Lines(out + "/runs.csv"), 1);  // the header only
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  auto run = [](const std::string& args) {
+    const int st = std::system(
+        (std::string(ROCKETSIM_BINARY) + " montecarlo " + args + " > /dev/null 2>&1").c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  ASSERT_EQ(run(campaign + " --jobs 2 --resume --out " + out), 0);
+  ASSERT_EQ(run(campaign + " --jobs 2 --out " + whole), 0);
+  EXPECT_EQ(Lines(out + "/calibration.csv"), 1 + 40);
+  EXPECT_EQ(Read(out + "/summary.json"), Read(whole + "/summary.json"));
+  fs::remove_all(out);
+  fs::remove_all(whole);
+}
+
 // A write that fails (here: fdi_gyro.csv reaches the size limit after about 20 s) stops the
 // flight at once; every file ends on a whole row, the KML is closed, and summary.json, in
 // the space reserved at the start, says why.
