@@ -25,14 +25,46 @@ struct UniformRange {
   double Draw(double u) const { return lo + (hi - lo) * u; }
 };
 
+// A fault size range and how it is drawn from a uniform u in [0, 1): uniform, lo + (hi - lo) u,
+// or log-uniform, lo (hi / lo)^u (ln of the size uniform on [ln lo, ln hi]; needs lo > 0).
+struct SizeRange {
+  enum class Distribution { Uniform, LogUniform };
+  double lo = 0.0, hi = 0.0;
+  Distribution distribution = Distribution::Uniform;
+  double Draw(double u) const;
+};
+
+// The detectability yardstick of a campaign's fault sizes: each sensor's smallest step
+// detected with probability pd on one sample by the raw GLT at per-sample false-alarm
+// probability pfa (fdi::DesignTable, the full sensor set), from the base scenario's IMU layout
+// and per-sample white-noise sigma. One yardstick for every configuration, so that a size in
+// min_step units is the same physical fault for all of them. A ramp's size in min_step units
+// is the step it has grown to ramp_time_s after its onset: rate = size min_step / ramp_time_s.
+struct MinStepYardstick {
+  double pfa = 1e-6, pd = 0.5, ramp_time_s = 10.0;
+  // Per sensor (0-based), SI (rad/s, m/s^2); empty when the channel has no white noise
+  // (min_step undefined: fault_size_min_step is then empty).
+  std::vector<double> gyro, accel;
+  const std::vector<double>& Of(sensors::SensorKind k) const {
+    return k == sensors::SensorKind::Gyro ? gyro : accel;
+  }
+};
+
 struct CampaignFaults {
   double probability = 0.0;                   // a fault in a run
   std::vector<sensors::SensorKind> channels;  // drawn uniformly
   int sensor_lo = 1, sensor_hi = 6;           // 1-based, inclusive, drawn uniformly
-  std::vector<sensors::FaultType> types;      // Step and/or Ramp, drawn uniformly
+  std::vector<sensors::FaultType> types;      // Step, Ramp and/or Stuck, drawn uniformly
   UniformRange onset_s;
-  // Magnitudes in external units, uniform: steps deg/h and mg; ramps deg/h/s and mg/s.
-  UniformRange step_gyro_deg_h, step_accel_mg, ramp_gyro_deg_h_per_s, ramp_accel_mg_per_s;
+  // Magnitudes in external units (size_in_min_step false): steps deg/h and mg; ramps
+  // deg/h/s and mg/s.
+  SizeRange step_gyro_deg_h, step_accel_mg, ramp_gyro_deg_h_per_s, ramp_accel_mg_per_s;
+  // `size: {unit: min_step, ...}`: steps and ramps sized in multiples of min_step instead.
+  bool size_in_min_step = false;
+  SizeRange size_min_step;
+  MinStepYardstick min_step;
+  // Edges of the size bins of the report, in min_step units (strictly increasing, > 0).
+  std::vector<double> size_bins_min_step = {0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0};
 };
 
 // A false-alarm budget to which a configuration's thresholds are calibrated on fault-free

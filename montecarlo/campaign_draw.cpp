@@ -3,12 +3,78 @@
 #include <cmath>
 #include <limits>
 
+#include "fdi/design.h"
 #include "scenarios/loader.h"
 #include "sensors/random.h"
 
 namespace rocketsim::montecarlo {
 
 using nlohmann::json;
+
+double SizeRange::Draw(double u) const {
+  if (distribution == Distribution::LogUniform) return lo * std::pow(hi / lo, u);
+  return lo + (hi - lo) * u;
+}
+
+void FillYardstick(const sensors::ImuConfig& imu, MinStepYardstick* y) {
+  auto one = [&](const sensors::MatN3& axes, const sensors::SensorErrorParams& p) {
+    const double sigma = p.noise_density_per_sqrt_s ? sensors::NoiseSigmaFromDensity(
+                                                          *p.noise_density_per_sqrt_s, imu.rate_hz)
+                                                    : p.noise_sigma;
+    std::vector<double> out;
+    if (!(sigma > 0.0)) return out;
+    fdi::DesignInput in;
+    in.H = axes;
+    in.noise_sigma = sigma;
+    in.pfa = y->pfa;
+    in.pd = y->pd;
+    in.max_isolations = 0;  // the full set only
+    in.mc_samples = 1;      // its isolation probabilities are not used
+    for (const fdi::SensorDesign& r : fdi::DesignTable(in).front().rows) out.push_back(r.min_step);
+    return out;
+  };
+  y->gyro = one(imu.gyro_axes, imu.gyro);
+  y->accel = one(imu.accel_axes, imu.accel);
+}
+
+namespace {
+
+// The faulty sensor's min_step (SI), NaN without one.
+double MinStepOf(const Campaign& c, const sensors::FaultSpec& s) {
+  const std::vector<double>& m = c.faults.min_step.Of(s.kind);
+  const auto i = static_cast<std::size_t>(s.sensor_index);
+  return i < m.size() ? m[i] : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The drawn fault's size: its magnitude (SI), d->size in d->unit and d->size_min_step.
+void DrawSize(const Campaign& c, double u_size, RunDraw* d) {
+  const CampaignFaults& f = c.faults;
+  sensors::FaultSpec& s = d->spec;
+  if (s.type == sensors::FaultType::Stuck) {
+    d->size = std::numeric_limits<double>::quiet_NaN();  // none: the output holds its last value
+    s.magnitude = 0.0;
+    return;
+  }
+  const bool g = s.kind == sensors::SensorKind::Gyro, step = s.type == sensors::FaultType::Step;
+  const double to_si = g ? sensors::kDegPerHourToRadPerS : 1e-3 * dynamics::kG0;
+  d->unit = std::string(g ? "deg_h" : "mg") + (step ? "" : "_per_s");
+  // A ramp's size in min_step is the step it reaches ramp_time_s after the onset.
+  const double per_time = step ? 1.0 : f.min_step.ramp_time_s;
+  const double min_step = MinStepOf(c, s);
+  if (f.size_in_min_step) {
+    d->size_min_step = f.size_min_step.Draw(u_size);
+    s.magnitude = d->size_min_step * min_step / per_time;
+    d->size = s.magnitude / to_si;
+    return;
+  }
+  d->size = (step ? (g ? f.step_gyro_deg_h : f.step_accel_mg)
+                  : (g ? f.ramp_gyro_deg_h_per_s : f.ramp_accel_mg_per_s))
+                .Draw(u_size);
+  s.magnitude = d->size * to_si;
+  d->size_min_step = s.magnitude * per_time / min_step;  // NaN without a yardstick
+}
+
+}  // namespace
 
 namespace {
 
@@ -39,20 +105,7 @@ RunDraw Draw(const Campaign& c, std::uint64_t stream, long index) {
         static_cast<int>(pick(u_sensor, static_cast<std::size_t>(f.sensor_hi - f.sensor_lo + 1)));
     s.type = f.types[pick(u_type, f.types.size())];
     s.onset_s = f.onset_s.Draw(u_onset);
-    const bool g = s.kind == sensors::SensorKind::Gyro;
-    const double g0_mg = 1e-3 * dynamics::kG0;
-    if (s.type == sensors::FaultType::Stuck) {
-      d.size = std::numeric_limits<double>::quiet_NaN();  // none: the output holds its last value
-    } else if (s.type == sensors::FaultType::Step) {
-      d.size = (g ? f.step_gyro_deg_h : f.step_accel_mg).Draw(u_size);
-      d.unit = g ? "deg_h" : "mg";
-    } else {
-      d.size = (g ? f.ramp_gyro_deg_h_per_s : f.ramp_accel_mg_per_s).Draw(u_size);
-      d.unit = g ? "deg_h_per_s" : "mg_per_s";
-    }
-    s.magnitude = s.type == sensors::FaultType::Stuck
-                      ? 0.0
-                      : d.size * (g ? sensors::kDegPerHourToRadPerS : g0_mg);
+    DrawSize(c, u_size, &d);
   }
   const dynamics::Dispersions& sg = c.dispersion_sigma;
   dynamics::Dispersions& x = d.dispersions;
@@ -80,6 +133,7 @@ RunDraw DrawCalibrationRun(const Campaign& c, long index) {
   d.fault = false;
   d.spec = sensors::FaultSpec{};
   d.size = std::numeric_limits<double>::quiet_NaN();
+  d.size_min_step = std::numeric_limits<double>::quiet_NaN();
   d.unit.clear();
   return d;
 }

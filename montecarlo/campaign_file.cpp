@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "input/yaml_reader.h"
+#include "montecarlo/campaign_draw.h"
 #include "montecarlo/campaign_mission.h"
 #include "montecarlo/campaign_summary.h"
 #include "montecarlo/campaign_windows.h"
@@ -157,6 +158,73 @@ bool IsCampaign(const std::string& path_or_name) {
 
 namespace {
 
+// A physical size range of step: or ramp: (`distribution` read by the caller).
+SizeRange ReadSizeRange(const input::Node& n, const std::string& key,
+                        SizeRange::Distribution dist) {
+  const UniformRange r = ReadRange(n, key);
+  if (dist == SizeRange::Distribution::LogUniform && !(r.lo > 0.0))
+    n.Child(key).Fail("distribution log_uniform needs low > 0");
+  return {r.lo, r.hi, dist};
+}
+
+SizeRange::Distribution ReadDistribution(const input::Node& n) {
+  return n.Choice("distribution") == "log_uniform" ? SizeRange::Distribution::LogUniform
+                                                   : SizeRange::Distribution::Uniform;
+}
+
+// faults.size: sizes in min_step units (unit min_step) or the yardstick of physical sizes.
+void ReadFaultSize(const input::Node& f, CampaignFaults* cf) {
+  if (auto z = f.OptionalChild("size")) {
+    cf->size_in_min_step = z->Choice("unit") == "min_step";
+    if (cf->size_in_min_step) {
+      const std::vector<double> r = z->Numbers("range");
+      if (r.size() != 2) z->Child("range").Fail("must be [low, high] with 0 < low < high");
+      cf->size_min_step = {r[0], r[1], ReadDistribution(*z)};
+      for (const char* k : {"step", "ramp"}) {
+        if (f.Has(k))
+          f.Child(k).Fail(
+              "not with size.unit min_step (the sizes are size.range, in min_step units)");
+      }
+    } else {
+      for (const char* k : {"distribution", "range"}) {
+        if (z->Has(k))
+          z->Child(k).Fail(
+              "only with unit min_step (physical sizes and their distribution are in step: and "
+              "ramp:)");
+      }
+    }
+    cf->min_step.pfa = z->Number("pfa");
+    cf->min_step.pd = z->Number("pd");
+    cf->min_step.ramp_time_s = z->Number("ramp_time_s");
+    z->Finish();
+  }
+  if (f.Has("size_bins_min_step")) cf->size_bins_min_step = f.Numbers("size_bins_min_step");
+}
+
+// The physical ranges of step: and ramp: for the types and channels drawn.
+void ReadPhysicalSizes(const input::Node& f, CampaignFaults* cf) {
+  const bool g =
+      std::count(cf->channels.begin(), cf->channels.end(), sensors::SensorKind::Gyro) > 0;
+  const bool a =
+      std::count(cf->channels.begin(), cf->channels.end(), sensors::SensorKind::Accel) > 0;
+  auto sizes = [&](const char* type, const char* gkey, const char* akey, SizeRange* gr,
+                   SizeRange* ar) {
+    const bool used = std::count(cf->types.begin(), cf->types.end(),
+                                 std::string(type) == "step" ? sensors::FaultType::Step
+                                                             : sensors::FaultType::Ramp) > 0;
+    if (!used) return;
+    const input::Node s = f.Child(type);
+    const SizeRange::Distribution dist = ReadDistribution(s);
+    // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
+    if (g) *gr = ReadSizeRange(s, gkey, dist);
+    if (a) *ar = ReadSizeRange(s, akey, dist);
+    s.Finish();
+  };
+  sizes("step", "gyro_deg_h", "accel_mg", &cf->step_gyro_deg_h, &cf->step_accel_mg);
+  sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf->ramp_gyro_deg_h_per_s,
+        &cf->ramp_accel_mg_per_s);
+}
+
 CampaignFaults ReadFaults(const input::Node& f) {
   CampaignFaults cf;
   cf.probability = f.Number("probability");
@@ -175,23 +243,8 @@ CampaignFaults ReadFaults(const input::Node& f) {
                                      : sensors::FaultType::Stuck);
   }
   cf.onset_s = ReadRange(f, "onset_s");
-  const bool g = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Gyro) > 0;
-  const bool a = std::count(cf.channels.begin(), cf.channels.end(), sensors::SensorKind::Accel) > 0;
-  auto sizes = [&](const char* type, const char* gkey, const char* akey, UniformRange* gr,
-                   UniformRange* ar) {
-    const bool used = std::count(cf.types.begin(), cf.types.end(),
-                                 std::string(type) == "step" ? sensors::FaultType::Step
-                                                             : sensors::FaultType::Ramp) > 0;
-    if (!used) return;
-    const input::Node s = f.Child(type);
-    // Fault sizes up to 1e6 deg/h (280 deg/s) and 1e6 mg (1,000 g), or per second for ramps.
-    if (g) *gr = ReadRange(s, gkey);
-    if (a) *ar = ReadRange(s, akey);
-    s.Finish();
-  };
-  sizes("step", "gyro_deg_h", "accel_mg", &cf.step_gyro_deg_h, &cf.step_accel_mg);
-  sizes("ramp", "gyro_deg_h_per_s", "accel_mg_per_s", &cf.ramp_gyro_deg_h_per_s,
-        &cf.ramp_accel_mg_per_s);
+  ReadFaultSize(f, &cf);
+  if (!cf.size_in_min_step) ReadPhysicalSizes(f, &cf);
   f.Finish();
   return cf;
 }
@@ -365,6 +418,29 @@ CampaignConfig ReadConfiguration(const CampaignSource& src, const Campaign& c,
   return cc;
 }
 
+// The campaign's min_step yardstick (CampaignFaults::min_step) from the base scenario (its
+// `set:` and the command line's overrides, no sweep value, no configuration): its IMU layout
+// and per-sample noise. Sizes in min_step units need it for every channel drawn.
+void SetYardstick(const CampaignSource& src, const input::Node& root, Campaign* c) {
+  if (!root.Has("faults")) return;
+  const input::Node again =
+      scenarios::ParseDocument(src.text, src.file, scenarios::Document::Campaign);
+  std::vector<input::Override> set = SetOverrides(again, c->scenario_set, src.file);
+  set.push_back(input::ParseOverride("output.kml=false"));
+  for (auto& o : scenarios::ParseOverrides(src.extra_set)) set.push_back(std::move(o));
+  const flight::Scenario base = scenarios::LoadScenarioFileWithOverrides(src.scenario_path, set);
+  MinStepYardstick& y = c->faults.min_step;
+  if (base.imu) FillYardstick(*base.imu, &y);
+  if (!c->faults.size_in_min_step) return;
+  for (const sensors::SensorKind k : c->faults.channels) {
+    if (y.Of(k).empty()) {
+      root.Child("faults").Child("size").Fail(
+          std::string("unit min_step needs white noise on the ") + sensors::ToString(k) +
+          "s of the scenario (their noise sigma is 0: min_step is undefined)");
+    }
+  }
+}
+
 // The index of the configuration `fly` names (0 for `each`).
 int FlyingConfiguration(const Campaign& c, const input::Node& root, const std::string& fly) {
   int index = c.fly_each ? 0 : -1;
@@ -425,6 +501,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& file, long ru
   if (c.calibration.runs > 0 && !c.Calibrates())
     root.Child("calibration")
         .Fail("no configuration is calibrated (each has calibrate: false or no FDI)");
+  SetYardstick(src, root, &c);
   root.Finish();
   return c;
 }

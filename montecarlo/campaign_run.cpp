@@ -23,7 +23,7 @@ std::string CampaignRunsHeader(const Campaign& c) {
          "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
          "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
          "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset,"
-         "ff_alarm_samples_gyro,ff_alarm_samples_accel" +
+         "ff_alarm_samples_gyro,ff_alarm_samples_accel,fault_size_min_step" +
          SampleWindowColumns(c) + MissionColumns(c);
 }
 
@@ -88,8 +88,8 @@ std::string RunRow(const Campaign& c, long index, const RunDraw& d, std::size_t 
     << (d.fault && ff.peak_after_fault >= 0.0 ? Number(ff.peak_after_fault) : "") << ','
     << Number(nav_end) << ',' << (ok ? "ok" : "failed") << ',' << fg.fa_samples << ',' << fg.samples
     << ',' << fa.fa_samples << ',' << fa.samples << ',' << (d.fault && ff.excluded_at_onset ? 1 : 0)
-    << ',' << fg.ff_alarm_samples << ',' << fa.ff_alarm_samples << SampleWindowCells(c, d, fg, fa)
-    << MissionCells(c, ok ? ins : nullptr) << '\n';
+    << ',' << fg.ff_alarm_samples << ',' << fa.ff_alarm_samples << ',' << Number(d.size_min_step)
+    << SampleWindowCells(c, d, fg, fa) << MissionCells(c, ok ? ins : nullptr) << '\n';
   return r.str();
 }
 

@@ -22,6 +22,46 @@ void DeclareBudget(const input::SchemaTable& t, const std::string& whose) {
       .Doc("budget, " + whose + ": at most this share of each channel's decision samples in alarm");
   t.AtMostOne({{"false_alarm_per_mission"}, {"false_alarm_per_sample"}});
 }
+
+// faults.size (fault sizes in multiples of the layout's smallest detectable step) and
+// faults.size_bins_min_step (docs/montecarlo.md).
+void DeclareFaultSize(const input::SchemaTable& f) {
+  f.Key("size")
+      .Map()
+      .Optional()
+      .Rule("unit min_step: instead of step: and ramp:")
+      .Doc("fault sizes in units of min_step, and the min_step yardstick");
+  const input::SchemaTable z = f.In("size");
+  z.Key("unit")
+      .OneOfValues({"min_step", "physical"})
+      .Required()
+      .Doc("min_step: range is in min_step; physical: the sizes are step: and ramp:'s");
+  z.Key("distribution")
+      .OneOfValues({"uniform", "log_uniform"})
+      .DefStr("log_uniform")
+      .Rule("only with unit min_step")
+      .Doc("how the sizes are drawn in range");
+  z.Key("range")
+      .List(input::Range::Positive(), 2, true)
+      .Optional()
+      .Rule("[low, high], 0 < low < high; required with unit min_step, only with it")
+      .Doc("the sizes drawn, in min_step");
+  z.Key("pfa")
+      .Num(input::Range::Open(0.0, 1.0))
+      .Def(1e-6)
+      .Doc("per-sample false-alarm probability of min_step");
+  z.Key("pd").Num(input::Range::Open(0.0, 1.0)).Def(0.5).Doc("per-sample P_D of min_step");
+  z.Key("ramp_time_s")
+      .Num(input::Range::OpenClosed(0.0, 1e6))
+      .Def(10)
+      .Doc("a ramp's size is the step it reaches this long after its onset");
+  f.Key("size_bins_min_step")
+      .List(input::Range::Positive(), 2, true)
+      .Optional()
+      .Rule("at least 2 edges, > 0, strictly increasing")
+      .Doc("edges of the report's size bins in min_step (absent: 0.1, 0.3, 1, 3, 10, 30, 100)");
+}
+
 }  // namespace
 
 void DeclareCampaign(Schema* s) {
@@ -80,6 +120,12 @@ void DeclareCampaign(Schema* s) {
       .Optional()
       .Rule(kPair)
       .Doc("accelerometer bias step (required when channels lists accel)");
+  const char* kDist = "log_uniform needs low > 0";
+  st.Key("distribution")
+      .OneOfValues({"uniform", "log_uniform"})
+      .DefStr("uniform")
+      .Rule(kDist)
+      .Doc("how the step sizes are drawn in their ranges");
   f.Key("ramp")
       .Map()
       .Optional()
@@ -96,6 +142,12 @@ void DeclareCampaign(Schema* s) {
       .Optional()
       .Rule(kPair)
       .Doc("accelerometer bias ramp rate (required when channels lists accel)");
+  rp.Key("distribution")
+      .OneOfValues({"uniform", "log_uniform"})
+      .DefStr("uniform")
+      .Rule(kDist)
+      .Doc("how the ramp rates are drawn in their ranges");
+  DeclareFaultSize(f);
 
   t.Key("dispersions")
       .Map()

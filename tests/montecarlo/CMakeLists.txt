@@ -54,7 +54,7 @@ rocketsim_test(test_campaign
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_windows.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mission.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_report.cpp
-          ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_calibration.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_calibration.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_sizes.cpp
   LIBS rocketsim_montecarlo Boost::headers)
 
 # With MPI: the same campaign on 2 ranks and on 2 threads gives the same files.

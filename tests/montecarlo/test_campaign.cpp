@@ -252,18 +252,19 @@ TEST(CampaignSummary, KnownCountsGiveTheirRatesAndIntervals) {
   // onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,
   // mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,
   // fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset,
-  // ff_alarm_samples_gyro,ff_alarm_samples_accel
+  // ff_alarm_samples_gyro,ff_alarm_samples_accel,fault_size_min_step
   for (const char* cfg : {"raw", "ls", "truth"}) {
     const std::string k(cfg);
     f << "0," << k
-      << ",,1,0,1,gyro,1,step,0.5,deg_h,10,1,11,1,1,1,0,100,0,0.5,20,1,ok,0,50,0,50,0,0,0\n";
+      << ",,1,0,1,gyro,1,step,0.5,deg_h,10,1,11,1,1,1,0,100,0,0.5,20,1,ok,0,50,0,50,0,0,0,2\n";
     f << "1," << k
-      << ",,2,0,1,accel,2,ramp,0.01,mg_per_s,10,1,13,3,2,1,2,100,1,1.5,8,1,ok,1,50,1,50,0,0,0\n";
+      << ",,2,0,1,accel,2,ramp,0.01,mg_per_s,10,1,13,3,2,1,2,100,1,1.5,8,1,ok,1,50,1,50,0,0,0,1."
+         "5\n";
     f << "2," << k
-      << ",,3,0,1,gyro,3,step,0.1,deg_h,10,0,,,4,0,0,100,0,0.7,0.9,1,ok,0,50,0,50,0,0,0\n";
-    f << "3," << k << ",,4,0,0,,0,,0,,,0,,,0,0,0,100,0,0.8,,1,ok,0,50,0,50,0,0,0\n";
+      << ",,3,0,1,gyro,3,step,0.1,deg_h,10,0,,,4,0,0,100,0,0.7,0.9,1,ok,0,50,0,50,0,0,0,0.4\n";
+    f << "3," << k << ",,4,0,0,,0,,0,,,0,,,0,0,0,100,0,0.8,,1,ok,0,50,0,50,0,0,0,\n";
     f << "4," << k
-      << ",,5,0,1,gyro,5,step,0.3,deg_h,10,0,,,0,0,0,100,0,0.6,0.4,1,ok,0,50,0,50,1,0,0\n";
+      << ",,5,0,1,gyro,5,step,0.3,deg_h,10,0,,,0,0,0,100,0,0.6,0.4,1,ok,0,50,0,50,1,0,0,1.2\n";
   }
   f.close();
   const nlohmann::json s =

@@ -104,7 +104,7 @@ TEST(CampaignWindowsLoad, ParsedAndWithoutThemTheHeaderIsUnchanged) {
       "onset_s,detected,detected_s,delay_s,isolated_sensor,isolation_correct,fa_samples,samples,"
       "mission_false_alarm,peak_fault_free,peak_after_fault,nav_error_end_m,status,"
       "fa_samples_gyro,samples_gyro,fa_samples_accel,samples_accel,excluded_at_onset,"
-      "ff_alarm_samples_gyro,ff_alarm_samples_accel");
+      "ff_alarm_samples_gyro,ff_alarm_samples_accel,fault_size_min_step");
   const Campaign c = LoadCampaign(WriteFile("ok", Read(kSmall) + kWindows));
   ASSERT_EQ(c.sample_windows.size(), 3u);
   EXPECT_EQ(c.sample_windows[0].name, "before_onset");
@@ -329,11 +329,11 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
     const std::string k(cfg);
     // windows: before_onset (n_raw,k_raw,n_comp,k_comp), first_2s, from_2s_to_10s
     f << "0," << k << base_faulty
-      << "ok,0,50,0,50,0,0,0,2000,3,1800,1,200,190,200,150,800,700,800,400\n";
-    f << "1," << k << base_faulty << "ok,0,50,0,50,0,0,0,2000,1,1800,0,1,1,1,1,0,0,0,0\n";
-    f << "2," << k << base_free << "ok,0,50,0,50,0,0,0,2000,4,1800,2,400,1,400,0,1600,5,1600,1\n";
+      << "ok,0,50,0,50,0,0,0,,2000,3,1800,1,200,190,200,150,800,700,800,400\n";
+    f << "1," << k << base_faulty << "ok,0,50,0,50,0,0,0,,2000,1,1800,0,1,1,1,1,0,0,0,0\n";
+    f << "2," << k << base_free << "ok,0,50,0,50,0,0,0,,2000,4,1800,2,400,1,400,0,1600,5,1600,1\n";
     f << "3," << k << base_free
-      << "failed,0,50,0,50,0,0,0,2000,2000,1800,1800,400,400,400,400,1600,1600,1600,1600\n";
+      << "failed,0,50,0,50,0,0,0,,2000,2000,1800,1800,400,400,400,400,1600,1600,1600,1600\n";
   }
   f.close();
   const auto report = rocketsim::montecarlo::SummarizeCampaign(c, path);
@@ -382,14 +382,14 @@ TEST(CampaignWindowsSummary, KnownCountsGiveTheirRatesAndIntervals) {
   std::ofstream bad(path);
   bad << rocketsim::montecarlo::CampaignRunsHeader(c) << "\n";
   bad << "0,ls" << base_faulty
-      << "ok,0,50,0,50,0,0,0,2000,3,1800,x,200,190,200,150,800,700,800,400\n";
+      << "ok,0,50,0,50,0,0,0,,2000,3,1800,x,200,190,200,150,800,700,800,400\n";
   bad.close();
   EXPECT_THROW(rocketsim::montecarlo::SummarizeCampaign(c, path), std::runtime_error);
   // Without windows: no such key, and the notes as before.
   const Campaign plain = LoadCampaign(kSmall);
   std::ofstream p(path);
   p << rocketsim::montecarlo::CampaignRunsHeader(plain) << "\n";
-  p << "0,ls" << base_faulty << "ok,0,50,0,50,0,0,0\n";
+  p << "0,ls" << base_faulty << "ok,0,50,0,50,0,0,0,\n";
   p.close();
   const auto plain_report = rocketsim::montecarlo::SummarizeCampaign(plain, path);
   const nlohmann::json sp = rocketsim::montecarlo::ReportJson(plain_report);
