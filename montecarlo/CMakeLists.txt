@@ -14,6 +14,7 @@ add_library(rocketsim_montecarlo STATIC
   campaign_windows.cpp
   campaign_calibration.cpp
   stats.cpp
+  pod.cpp
   executor.cpp
   runs_file.cpp
   mpi_runner.cpp)

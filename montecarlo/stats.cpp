@@ -1,6 +1,7 @@
 #include "montecarlo/stats.h"
 
 #include <algorithm>
+#include <boost/math/distributions/binomial.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <limits>
@@ -118,6 +119,14 @@ std::vector<RocPoint> Roc(std::span<const double> fault_free, std::span<const do
     out.push_back({t, fa, det, fraction(fa, ff.size()), fraction(det, f.size())});
   }
   return out;
+}
+
+double McNemarExactP(long b, long c) {
+  if (b < 0 || c < 0) throw std::invalid_argument("McNemarExactP: negative count");
+  const long n = b + c;
+  if (n == 0) return 1.0;
+  const boost::math::binomial_distribution<double> x(static_cast<double>(n), 0.5);
+  return std::min(1.0, 2.0 * boost::math::cdf(x, static_cast<double>(std::min(b, c))));
 }
 
 }  // namespace rocketsim::montecarlo

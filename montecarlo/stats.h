@@ -1,5 +1,6 @@
 // Statistics for Monte Carlo results: binomial rate intervals (Wilson score), sample
-// percentiles (Hyndman & Fan type 7), summaries, histograms and ROC curves.
+// percentiles (Hyndman & Fan type 7), summaries, histograms, ROC curves and the exact
+// McNemar test of paired binary outcomes.
 //
 // All functions are pure. Sample values must not be NaN (std::invalid_argument otherwise):
 // filter runs without a value (e.g. no detection) before calling. +-inf are ordinary values
@@ -60,5 +61,13 @@ struct RocPoint {
 // fraction) or per sample (a per-sample fraction); the function does not care which.
 std::vector<RocPoint> Roc(std::span<const double> fault_free, std::span<const double> faulty,
                           std::span<const double> thresholds);
+
+// Exact two-sided McNemar test of two paired binary outcomes A and B (the same trials scored
+// both ways): of the discordant pairs, b had A yes / B no and c had A no / B yes. Under the
+// null hypothesis P(A yes, B no) = P(A no, B yes), b ~ Binomial(b + c, 1/2), so
+//   p = min(1, 2 P(X <= min(b, c))),  X ~ Binomial(b + c, 1/2)   (Boost.Math binomial),
+// and p = 1 when b + c = 0 (no discordant pair: no evidence either way). The concordant pairs
+// do not enter. Requires b, c >= 0 (std::invalid_argument otherwise).
+double McNemarExactP(long b, long c);
 
 }  // namespace rocketsim::montecarlo

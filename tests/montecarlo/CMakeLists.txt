@@ -1,6 +1,6 @@
 # Monte Carlo building blocks: statistics, parallel executor, runs.csv resume support.
 rocketsim_test(test_montecarlo
-  SOURCES test_stats.cpp test_executor.cpp test_runs_file.cpp
+  SOURCES test_stats.cpp test_executor.cpp test_runs_file.cpp test_pod.cpp
   LIBS rocketsim_montecarlo)
 
 # MPI layer: the single-process path (inactive context) is always tested.

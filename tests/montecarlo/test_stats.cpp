@@ -178,3 +178,20 @@ TEST(Roc, EmptySetsGiveNaN) {
   EXPECT_TRUE(std::isnan(roc[0].detection_rate));
   EXPECT_TRUE(mc::Roc(std::vector<double>{}, std::vector<double>{}, std::vector<double>{}).empty());
 }
+
+// Exact McNemar p-values computed by hand from the binomial(b + c, 1/2) tail:
+// b=1, c=9: 2 (1 + 10) / 2^10 = 0.021484375; b=2, c=8: 2 (1 + 10 + 45) / 2^10 = 0.109375;
+// b=0, c=5: 2 / 2^5 = 0.0625; b=3, c=0: 2 / 2^3 = 0.25; b = c and b + c = 0: 1.
+TEST(McNemar, ExactPValuesOfHandComputedCases) {
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(1, 9), 0.021484375);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(9, 1), 0.021484375);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(2, 8), 0.109375);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(0, 5), 0.0625);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(3, 0), 0.25);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(5, 5), 1.0);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(40, 40), 1.0);
+  EXPECT_DOUBLE_EQ(mc::McNemarExactP(0, 0), 1.0);
+  // 0 vs 20: 2 / 2^20.
+  EXPECT_NEAR(mc::McNemarExactP(0, 20), 2.0 / 1048576.0, 1e-18);
+  EXPECT_THROW(mc::McNemarExactP(-1, 2), std::invalid_argument);
+}
