@@ -15,6 +15,9 @@ add_library(rocketsim_montecarlo STATIC
   campaign_calibration.cpp
   stats.cpp
   pod.cpp
+  campaign_sizes.cpp
+  campaign_pairs.cpp
+  campaign_report_sizes.cpp
   executor.cpp
   runs_file.cpp
   mpi_runner.cpp)

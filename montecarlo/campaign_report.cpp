@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "montecarlo/campaign_report_sizes.h"
 #include "montecarlo/stats.h"
 
 namespace rocketsim::montecarlo {
@@ -127,6 +128,7 @@ json ConfigJson(const ConfigFigures& a, bool has_windows) {
             {"detection_delay_s", delay},
             {"roc", roc}};
   if (has_windows) j["per_sample_windows"] = WindowsJson(a.per_sample_windows);
+  j["by_fault_size"] = FaultSizesJson(a.by_fault_size);
   return j;
 }
 
@@ -232,6 +234,7 @@ ConfigFigures ReadConfig(const json& j) {
     a.calibration = CalibrationFiguresFromJson(j["calibration"]);
   if (j.contains("per_sample_windows")) a.per_sample_windows = ReadWindows(j["per_sample_windows"]);
   for (const json& b : j.at("by_sweep_value")) a.by_sweep_value.push_back(ReadSweepValue(b));
+  if (j.contains("by_fault_size")) a.by_fault_size = ReadFaultSizes(j["by_fault_size"]);
   return a;
 }
 
@@ -278,7 +281,9 @@ json ReportJson(const CampaignReport& r) {
           {"runs_planned", r.runs_planned},
           {"runs_completed", r.runs_completed},
           {"notes", std::string(kNotes) + (r.has_windows ? kWindowNotes : "")},
-          {"configurations", configs}};
+          {"configurations", configs},
+          {"min_step", MinStepJson(r.min_step)},
+          {"pairs", PairsJson(r.pairs)}};
 }
 
 CampaignReport ReportFromJson(const json& s) {
@@ -305,6 +310,8 @@ CampaignReport ReportFromJson(const json& s) {
       r.configurations.push_back(ReadConfig(c));
       if (c.contains("per_sample_windows")) r.has_windows = true;
     }
+    if (s.contains("min_step")) r.min_step = ReadMinStep(s["min_step"]);
+    if (s.contains("pairs")) r.pairs = ReadPairs(s["pairs"]);
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("not a campaign summary: ") + e.what());

@@ -86,6 +86,60 @@ struct SweepValueFigures {
   std::vector<WindowFigures> per_sample_windows;
 };
 
+// --- fault sizes in min_step units and paired comparisons (campaign_report_sizes.h) -------
+
+// One size bin [lo, hi) (the last closed) in min_step units of one configuration's faults of
+// one type: detection and correct isolation over its scored faulty runs (flight completed,
+// sensor not excluded at the onset), mission success over its flown faulty rows that have an
+// outcome (absent without `mission` or for a monitor), the median delay of the detected.
+struct SizeBinFigures {
+  double lo_min_step = 0.0, hi_min_step = 0.0;
+  Rate detected, correct_isolation;
+  std::optional<Rate> mission_success;
+  std::optional<double> detection_delay_median_s;
+};
+
+// The hit/miss POD fit over a type's scored faulty runs (montecarlo/pod.h), sizes in
+// min_step; the a_q and their 95 % intervals are absent when the fit is not defined.
+struct PodFigures {
+  bool defined = false;
+  std::string why;
+  long n = 0, hits = 0;
+  double b0 = 0.0, b1 = 0.0;
+  double a50 = 0.0, a50_lo = 0.0, a50_hi = 0.0, a90 = 0.0, a90_lo = 0.0, a90_hi = 0.0;
+};
+
+// A configuration's step or ramp faults by size: the bins, the POD fit and the scored runs
+// outside the bins (below the first edge, above the last).
+struct FaultSizeFigures {
+  std::string fault_type;  // step | ramp
+  std::vector<SizeBinFigures> bins;
+  PodFigures pod;
+  long below = 0, above = 0;
+};
+
+// The min_step yardstick of the fault sizes (faults.size), SI per sensor in the report's
+// external units.
+struct MinStepInfo {
+  std::string unit;  // min_step (sizes drawn in min_step) or physical
+  double pfa = 0.0, pd = 0.0, ramp_time_s = 0.0;
+  std::vector<double> gyro_deg_h, accel_mg;  // per sensor; empty without white noise
+  std::vector<double> size_bins_min_step;
+};
+
+// One binary outcome of two configurations A and B over the trials both were scored on: the
+// discordant counts and the exact McNemar p-value (stats.h).
+struct PairedOutcome {
+  std::string outcome;  // detected | correct_isolation | mission_false_alarm | mission_success
+  long n = 0, a_only = 0, b_only = 0;  // trials; A yes / B no; A no / B yes
+  double p_value = 1.0;
+};
+
+struct PairFigures {
+  std::string a, b;  // configuration names, A before B in campaign order
+  std::vector<PairedOutcome> outcomes;
+};
+
 // One FDI configuration over all its rows. failed_runs count in no rate; excluded_at_onset:
 // faulty runs on a sensor the configuration had already excluded at the onset, left out of
 // the missed and isolation rates (whose n is faulty_runs_scored).
@@ -102,6 +156,7 @@ struct ConfigFigures {
   std::optional<CalibrationFigures> calibration;  // configurations with a false-alarm budget
   std::vector<WindowFigures> per_sample_windows;
   std::vector<SweepValueFigures> by_sweep_value;  // in the sweep's order
+  std::vector<FaultSizeFigures> by_fault_size;    // step, ramp: the types drawn with a size
 };
 
 struct SweepInfo {
@@ -122,6 +177,8 @@ struct CampaignReport {
   std::optional<MissionTolerances> mission_tolerances;
   bool has_windows = false;                   // the campaign has per_sample_windows
   std::vector<ConfigFigures> configurations;  // in campaign order
+  std::optional<MinStepInfo> min_step;        // campaigns with faults
+  std::vector<PairFigures> pairs;             // every pair of configurations, in campaign order
 };
 
 // summary.json.

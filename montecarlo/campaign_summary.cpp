@@ -14,7 +14,9 @@
 
 #include "dynamics/vehicle.h"
 #include "montecarlo/campaign_mission.h"
+#include "montecarlo/campaign_pairs.h"
 #include "montecarlo/campaign_run.h"
+#include "montecarlo/campaign_sizes.h"
 #include "montecarlo/campaign_windows.h"
 #include "montecarlo/stats.h"
 
@@ -109,6 +111,8 @@ struct CampaignTotals {
   std::map<std::string, Totals> by_config;
   std::map<std::pair<std::string, std::string>, Totals> by_value;
   std::set<long> run_ids;
+  std::map<std::string, FaultSizeTotals> sizes;  // per configuration
+  PairTotals pairs;
 };
 
 CampaignTotals ReadTotals(const Campaign& c, const std::string& path) {
@@ -130,6 +134,8 @@ CampaignTotals ReadTotals(const Campaign& c, const std::string& path) {
     try {
       t.by_config[row("config")].Add(c, row);
       t.by_value[{row("config"), row("sweep_value")}].Add(c, row);
+      t.sizes[row("config")].Add(c, std::cref(row));
+      t.pairs.Add(c, std::cref(row));
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(path + ": " + e.what() + " in row: " + line);
     }
@@ -227,6 +233,10 @@ ConfigFigures Config(const Campaign& c, std::size_t ci, const CampaignTotals& t,
     f.calibration = CalibrationOf(c, ci, cal->configs[ci], a);
   for (const double v : c.sweep.values)
     f.by_sweep_value.push_back(SweepValue(c, v, totals(t.by_value, std::pair(name, CsvNumber(v)))));
+  if (const auto it = t.sizes.find(name); it != t.sizes.end())
+    f.by_fault_size = it->second.Figures(c, f.flies);
+  else if (!c.faults.channels.empty())
+    f.by_fault_size = FaultSizeTotals().Figures(c, f.flies);
   return f;
 }
 
@@ -268,6 +278,8 @@ CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_
   r.has_windows = !c.sample_windows.empty();
   for (std::size_t ci = 0; ci < c.configs.size(); ++ci)
     r.configurations.push_back(Config(c, ci, t, calibration));
+  if (!c.faults.channels.empty()) r.min_step = MinStepInfoOf(c);
+  r.pairs = t.pairs.Figures(c);
   return r;
 }
 

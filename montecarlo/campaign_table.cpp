@@ -6,6 +6,7 @@
 #include <string>
 
 #include "montecarlo/campaign_report.h"
+#include "montecarlo/campaign_report_sizes.h"
 
 namespace rocketsim::montecarlo {
 
@@ -146,6 +147,8 @@ std::string CampaignTable(const CampaignReport& r) {
   WindowLines(r, o);
   MissionLines(r, o);
   SweepLines(r, o);
+  o += SizeBinLines(r);
+  o += PairLines(r);
   return o;
 }
 

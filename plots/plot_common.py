@@ -272,3 +272,16 @@ def bucket_median(t, v, np, buckets=MEDIAN_BUCKETS):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN buckets -> NaN
         return np.nanmean(tt, axis=1), np.nanmedian(vv, axis=1), k
+
+
+def rate_point(r):
+    """(rate, lo, hi, n) of a summary.json rate {k, n, rate, ci95}; None without trials."""
+    if not isinstance(r, dict) or not r.get("n") or r.get("rate") is None:
+        return None
+    ci = r.get("ci95") or [0.0, 1.0]
+    return float(r["rate"]), float(ci[0]), float(ci[1]), int(r["n"])
+
+
+def logistic_pod(b0, b1, sizes, np):
+    """The hit/miss POD fit of montecarlo/pod.h at the sizes: 1 / (1 + exp(-(b0 + b1 ln a)))."""
+    return 1.0 / (1.0 + np.exp(-(b0 + b1 * np.log(sizes))))

@@ -13,6 +13,12 @@ writes into OUT (default DIR/plots/):
         detection probability against fault size (bins of fault_size), one line per
         configuration, with 95 % Wilson score intervals; one figure per fault channel and
         type present among the faulty runs
+    mc_outcomes_vs_size_min_step_<type>.png
+        from summary.json's by_fault_size (campaigns with faults): per configuration and
+        size bin in min_step units (log axis), P(detect) with the hit/miss POD fit curve and
+        its a50, P(correct isolation), and P(mission success) when the campaign has a
+        mission outcome, each with its 95 % Wilson interval; one figure per fault type
+        (step, ramp) with scored runs
     mc_delay_hist.png
         histogram of the detection delay delay_s of the detected faults, one panel per
         configuration, median and 95th percentile marked
@@ -56,8 +62,8 @@ import sys
 
 sys.dont_write_bytecode = True   # importing plot_common leaves no __pycache__ beside the scripts
 import plot_common  # noqa: E402  (beside this file, or embedded by `rocketsim`)
-from plot_common import (CHANNEL_TITLE, fail, import_plotting, make_out_dir,  # noqa: E402
-                         note, read_summary, warn)
+from plot_common import (CHANNEL_TITLE, fail, import_plotting, logistic_pod,  # noqa: E402
+                         make_out_dir, note, rate_point, read_summary, warn)
 
 PROG = "rocketsim plot-montecarlo"
 plot_common.PROG = PROG
@@ -429,6 +435,82 @@ def plot_detection_vs_size(out_dir, summary, configs, rows, channel, ftype, np, 
     return True
 
 
+def size_figures(summary):
+    """{fault type: [(configuration, its by_fault_size entry)]} of summary.json."""
+    out = {}
+    for c in summary.get("configurations") or []:
+        if not isinstance(c, dict):
+            continue
+        for f in c.get("by_fault_size") or []:
+            if isinstance(f, dict) and f.get("fault_type"):
+                out.setdefault(f["fault_type"], []).append((str(c.get("name")), f))
+    return out
+
+
+def plot_outcomes_vs_size(out_dir, summary, ftype, entries, np, plt, written):
+    """mc_outcomes_vs_size_min_step_<type>.png; False when no bin has a trial."""
+    panels = [("detected", "P(detect)"), ("correct_isolation", "P(correct isolation)")]
+    if any(b.get("mission_success") for _, f in entries for b in f.get("bins") or []):
+        panels.append(("mission_success", "P(mission success)"))
+    if not any(rate_point(b.get(k)) for _, f in entries for b in f.get("bins") or []
+               for k, _ in panels):
+        note("no scored %s faults with a size in min_step; mc_outcomes_vs_size_min_step_%s.png "
+             "skipped" % (ftype, ftype))
+        return False
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 5.2), sharey=True,
+                             squeeze=False)
+    axes = axes[0]
+    m = len(entries)
+    edges_all = []
+    for i, (name, f) in enumerate(entries):
+        color, marker = style(i)
+        bins = f.get("bins") or []
+        lo = np.array([b["size_min_step"][0] for b in bins], dtype=float)
+        hi = np.array([b["size_min_step"][1] for b in bins], dtype=float)
+        edges_all += list(lo) + list(hi)
+        centre = np.sqrt(lo * hi)
+        # Dodge the configurations sideways within a bin (a fraction of its log width).
+        dodge = (np.log10(hi / lo) * 0.15 * (i - (m - 1) / 2.0) / max(m, 1)) if m > 1 else 0.0
+        x_all = centre * 10.0 ** dodge
+        pod = f.get("pod") or {}
+        for ax, (key, _) in zip(axes, panels):
+            pts = [(x, rate_point(b.get(key))) for x, b in zip(x_all, bins)]
+            pts = [(x, r) for x, r in pts if r is not None]
+            label = name
+            if key == "detected" and pod.get("defined"):
+                label += " (a50 %.3g [%.3g, %.3g])" % (pod["a50_min_step"],
+                                                       *pod["a50_ci95_min_step"])
+            if pts:
+                x = np.array([p[0] for p in pts])
+                r = np.array([p[1][:3] for p in pts])
+                ax.errorbar(x, r[:, 0], yerr=[np.maximum(r[:, 0] - r[:, 1], 0),
+                                              np.maximum(r[:, 2] - r[:, 0], 0)],
+                            color=color, marker=marker, linestyle="none", markersize=6,
+                            capsize=3, elinewidth=1.0, label=label, zorder=3)
+            if key == "detected" and pod.get("defined") and len(lo):
+                xs = np.logspace(np.log10(lo.min()), np.log10(hi.max()), 200)
+                ax.plot(xs, logistic_pod(pod["b0"], pod["b1"], xs, np), color=color,
+                        linewidth=1.2, alpha=0.8, zorder=2)
+    edges = sorted(set(edges_all))
+    for ax, (key, title) in zip(axes, panels):
+        ax.set_xscale("log")
+        ax.set_xticks(edges)
+        ax.set_xticklabels(["%g" % e for e in edges], fontsize=8)
+        ax.minorticks_off()
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_xlabel("fault size [min_step]")
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    axes[0].set_ylabel("probability (95 % Wilson interval)")
+    fig.suptitle("%s%s faults by size in min_step (lines: hit/miss POD fit)"
+                 % (title_prefix(summary), ftype))
+    fig.tight_layout()
+    save(fig, os.path.join(out_dir, "mc_outcomes_vs_size_min_step_%s.png" % safe_name(ftype)),
+         plt, written)
+    return True
+
+
 def plot_delay_hist(out_dir, summary, configs, stats, np, plt, written):
     """mc_delay_hist.png, one panel per configuration; False when nothing was detected."""
     alld = [d for c in configs for d in stats[c]["delays"]]
@@ -678,6 +760,9 @@ def main(argv=None):
         for channel, ftype in kinds:
             attempt("mc_detection_vs_size_%s_%s.png" % (channel, ftype), plot_detection_vs_size,
                     out_dir, summary, configs, rows, channel, ftype, np, plt, written, args.bins)
+        for ftype, entries in size_figures(summary).items():
+            attempt("mc_outcomes_vs_size_min_step_%s.png" % ftype, plot_outcomes_vs_size,
+                    out_dir, summary, ftype, entries, np, plt, written)
         attempt("mc_delay_hist.png", plot_delay_hist, out_dir, summary, configs, stats, np, plt,
                 written)
         attempt("mc_roc.png", plot_roc, out_dir, summary, configs, rows_by_config, np, plt,

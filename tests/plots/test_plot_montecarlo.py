@@ -446,6 +446,64 @@ class PlotMonteCarloTest(unittest.TestCase):
         self.assertAlmostEqual(m.percentile(list(range(1, 21)), 95), 19.05)
         self.assertTrue(m.percentile([], 50) != m.percentile([], 50))
 
+    def test_outcomes_against_size_in_min_step_from_the_summary(self):
+        # summary.json's by_fault_size: three bins, A with a POD fit and mission outcomes, B
+        # without a fit. One figure per type, three panels on log x axes, one marker series
+        # per configuration with Wilson error bars, the fit curve for A only.
+        def rate(k, n):
+            p, lo, hi = load_module().wilson(k, n)
+            return {"k": k, "n": n, "rate": p if n else None, "ci95": [lo, hi]}
+        edges = [0.3, 1.0, 3.0, 10.0]
+
+        def bins(ks, with_mission):
+            return [{"size_min_step": [edges[i], edges[i + 1]], "detected": rate(k, 10),
+                     "correct_isolation": rate(max(k - 1, 0), 10),
+                     "mission_success": rate(k, 10) if with_mission else None,
+                     "detection_delay_median_s": 0.5} for i, k in enumerate(ks)]
+        pod_a = {"defined": True, "why": None, "n": 30, "hits": 17, "b0": 0.0, "b1": 2.0,
+                 "a50_min_step": 1.0, "a50_ci95_min_step": [0.7, 1.4],
+                 "a90_min_step": 3.0, "a90_ci95_min_step": [2.0, 4.5]}
+        pod_b = {"defined": False, "why": "all hits", "n": 30, "hits": 30}
+        summary = {"campaign": "sizes", "mission_tolerances": {"perigee_alt_m": 5000.0},
+                   "configurations": [
+                       {"name": "A", "by_fault_size": [{"fault_type": "step",
+                                                        "bins": bins([2, 6, 9], True),
+                                                        "pod": pod_a}]},
+                       {"name": "B", "by_fault_size": [{"fault_type": "step",
+                                                        "bins": bins([10, 10, 10], False),
+                                                        "pod": pod_b}]}]}
+        d = self.make_dir("sizes", campaign_rows(), summary=summary)
+        r = run_script([d])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        png = os.path.join(d, "plots", "mc_outcomes_vs_size_min_step_step.png")
+        self.assertIn(png, output_paths(r.stdout))
+        self.assert_png(png)
+        m = load_module()
+        np_, plt = m.import_plotting()
+        figs = []
+        m.save = lambda fig, path, plt_, written: (figs.append(fig), written.append(path))
+        written = []
+        entries = m.size_figures(summary)["step"]
+        self.assertTrue(m.plot_outcomes_vs_size(d, summary, "step", entries, np_, plt, written))
+        axes = figs[0].axes
+        self.assertEqual([a.get_title() for a in axes],
+                         ["P(detect)", "P(correct isolation)", "P(mission success)"])
+        for a in axes:
+            self.assertEqual(a.get_xscale(), "log")
+            self.assertEqual(a.get_xlabel(), "fault size [min_step]")
+        self.assertEqual(len(axes[0].containers), 2)   # A's and B's error bars
+        self.assertEqual(len(axes[2].containers), 1)   # only A has mission outcomes
+        markers = {c.lines[0].get_marker() for c in axes[0].containers}
+        self.assertEqual(len(markers), 2)              # distinct markers
+        curves = [ln for ln in axes[0].get_lines() if len(ln.get_xdata()) >= 100]
+        self.assertEqual(len(curves), 1)               # the POD fit of A only
+        y = curves[0].get_ydata()
+        x = curves[0].get_xdata()
+        self.assertAlmostEqual(float(np_.interp(1.0, x, y)), 0.5, places=2)  # a50 = 1
+        labels = [c.get_label() for c in axes[0].containers]
+        self.assertIn("a50 1 [0.7, 1.4]", labels[0])
+        plt.close("all")
+
 
 def main():
     verbosity = 2 if "-v" in sys.argv[1:] else 1
