@@ -437,3 +437,78 @@ TEST(CampaignSizes, SummaryBinsPodAndPairsOfKnownRows) {
   EXPECT_NE(table.find("POD fit (n 5): none (perfect separation"), std::string::npos) << table;
   std::remove(path.c_str());
 }
+
+// With `mission` and `fly: each`, the bins' mission success counts each configuration's own
+// flown faulty runs, and the pairs compare mission success over the runs both flew:
+//   run  fault        size  ls  off (mission_success; both detect nothing here)
+//   0-3  accel step   0.5, 0.6, 2, 5   1 1 1 1 / 0 1 0 0
+//   4-5  none                          1 1 / 1 1
+TEST(CampaignSizes, MissionSuccessBySizeAndPaired) {
+  const Campaign c = ParseCampaign(R"(name: mission_sizes
+scenario: orbit_insertion
+set: ["duration_s=380", "navigation.csv=false", "fdi.csv=false"]
+runs: 6
+seed: 5
+faults:
+  probability: 1.0
+  channels: [accel]
+  sensors: [3, 3]
+  types: [step]
+  onset_s: [250, 250]
+  size: {unit: min_step, range: [0.3, 30]}
+  size_bins_min_step: [0.3, 1, 3, 10]
+configurations:
+  - {name: ls, decide: compensated, regressor: ls}
+  - {name: off, enabled: false}
+fly: each
+mission: {perigee_alt_km: 5, apogee_alt_km: 5, inclination_deg: 0.05}
+)",
+                                   "mission_sizes.yaml", 0, {});
+  const std::string path = "/tmp/rocketsim_sizes_mission_" + std::to_string(::getpid()) + ".csv";
+  std::ofstream f(path);
+  f << rocketsim::montecarlo::CampaignRunsHeader(c) << "\n";
+  const char* sizes[4] = {"0.5", "0.6", "2", "5"};
+  const int off_success[4] = {0, 1, 0, 0};
+  for (int i = 0; i < 6; ++i) {
+    for (const char* cfg : {"ls", "off"}) {
+      std::map<std::string, std::string> cells = {
+          {"run", std::to_string(i)}, {"config", cfg}, {"seed", "1"}, {"flown", "1"}};
+      const bool ls = std::string(cfg) == "ls";
+      cells["mission_success"] = i >= 4 || ls || off_success[i] ? "1" : "0";
+      cells["inserted"] = "1";
+      cells["insertion_by"] = "guidance";
+      for (const char* k :
+           {"perigee_err_m", "apogee_err_m", "inclination_err_deg", "margin_dv_m_s"})
+        cells[k] = "0";
+      if (i < 4) {
+        cells["fault"] = "1";
+        cells["fault_channel"] = "accel";
+        cells["fault_sensor"] = "3";
+        cells["fault_type"] = "step";
+        cells["onset_s"] = "250";
+        cells["fault_size_min_step"] = sizes[i];
+      } else {
+        cells["fault"] = "0";
+      }
+      f << Line(c, cells);
+    }
+  }
+  f.close();
+  const auto report = rocketsim::montecarlo::SummarizeCampaign(c, path);
+  const auto& ls = report.configurations[0].by_fault_size.at(0);
+  const auto& off = report.configurations[1].by_fault_size.at(0);
+  ASSERT_TRUE(ls.bins[0].mission_success);
+  EXPECT_EQ(ls.bins[0].mission_success->k, 2);
+  EXPECT_EQ(ls.bins[0].mission_success->n, 2);
+  EXPECT_EQ(off.bins[0].mission_success->k, 1);
+  EXPECT_EQ(off.bins[1].mission_success->k, 0);
+  EXPECT_EQ(off.bins[2].mission_success->n, 1);
+  ASSERT_EQ(report.pairs.size(), 1u);
+  const auto& outcomes = report.pairs[0].outcomes;
+  ASSERT_EQ(outcomes.back().outcome, "mission_success");
+  EXPECT_EQ(outcomes.back().n, 6);
+  EXPECT_EQ(outcomes.back().a_only, 3);
+  EXPECT_EQ(outcomes.back().b_only, 0);
+  EXPECT_DOUBLE_EQ(outcomes.back().p_value, 0.25);
+  std::remove(path.c_str());
+}
