@@ -207,6 +207,7 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
   if (s_.guidance.enabled) {
     const gnc::FlightState fs = FeedbackState();
     gnc::GuidanceCommand gc = guidance_.Update(fs);
+    dynamics::Mat3 R_NB_cmd = dynamics::RotationFromEuler321(gc.attitude);
     if (orbit_ && orbit_->active(fs.t_s)) {
       // The thrust acceleration as the accelerometers measure it (the fault-tolerant estimate
       // on navigation), and the propellant left for the performance check.
@@ -215,14 +216,16 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
       const double mdot = dynamics::MassFlow(*st.engine, 0.0);
       const double left = truth_.state()[dynamics::StateLayout::kProp + orbit_stage_] / mdot;
       const gnc::OrbitGuidanceCommand oc = orbit_->Update(fs, f_B.norm(), left, dt_, f_B);
-      gc.attitude = oc.attitude;
+      // The rotation itself: after the cut-off the held attitude may pass through pitch +-90
+      // deg in NED axes, where Euler angles lose the roll.
+      R_NB_cmd = oc.R_NB;
       if (oc.cutoff_at_s) truth_.CommandCutoff(orbit_stage_, *oc.cutoff_at_s);
     }
     const gnc::VehicleKnowledge know =
         s_.feedback == Feedback::Navigation && model_
             ? model_->knowledge()
             : KnowledgeFromTruth(outputs(dynamics::OutputDetail::Flight), truth_);
-    cmd_ = autopilot_.Update(fs, know, dynamics::RotationFromEuler321(gc.attitude), dt_);
+    cmd_ = autopilot_.Update(fs, know, R_NB_cmd, dt_);
   }
   if (model_) {
     dynamics::DiscreteState d = truth_.discrete();

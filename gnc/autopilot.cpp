@@ -5,6 +5,14 @@
 
 namespace rocketsim::gnc {
 
+double TwistAboutX(const Eigen::AngleAxisd& error, double* swing_cos) {
+  const Eigen::Quaterniond q(error);
+  // q = q_swing q_twist with q_twist = (cos(a/2), sin(a/2), 0, 0): a = 2 atan2(q_x, q_w),
+  // wrapped to (-pi, pi] (q and -q are the same rotation); cos(swing / 2)^2 = q_w^2 + q_x^2.
+  if (swing_cos) *swing_cos = 2.0 * (q.w() * q.w() + q.x() * q.x()) - 1.0;
+  return std::remainder(2.0 * std::atan2(q.x(), q.w()), 2.0 * M_PI);
+}
+
 dynamics::Command Autopilot::Update(const FlightState& s, const VehicleKnowledge& k,
                                     const Mat3& R_NB_cmd, double dt_s) {
   dynamics::Command cmd;
@@ -22,9 +30,17 @@ dynamics::Command Autopilot::Update(const FlightState& s, const VehicleKnowledge
   if (!p_.enabled) return cmd;
 
   const Vec3 w = s.omega_IB_B;
+  Vec3 e = error_;
+  if (k.thrust_N <= 0.0) {
+    // The twist, weighted by the cosine of the swing: it is undefined when the body x axis
+    // is opposite the commanded one, where the roll channel only damps the roll rate.
+    double swing_cos = 1.0;
+    const double twist = TwistAboutX(err, &swing_cos);
+    e.x() = std::max(0.0, swing_cos) * twist;
+  }
   auto accel = [&](const AxisGains& g, int i) {
     const double wn = g.natural_frequency_rad_s;
-    return wn * wn * error_[i] + 2.0 * g.damping_ratio * wn * (w_ref[i] - w[i]);
+    return wn * wn * e[i] + 2.0 * g.damping_ratio * wn * (w_ref[i] - w[i]);
   };
   const Vec3 alpha(accel(p_.roll, 0), accel(p_.pitch, 1), accel(p_.yaw, 2));
   // Required moments (including the gyroscopic term) from the believed inertia.

@@ -2,6 +2,12 @@
 // (second-order: alpha = wn^2 e + 2 zeta wn (w_ref - w)), inverted through the vehicle
 // knowledge into TVC gimbal angles (pitch, yaw) and a roll torque. Gains are the natural
 // frequency and damping ratio of each axis, so they stay meaningful as mass and thrust change.
+// Without thrust (a coast) only the roll-control torque acts: pitch and yaw are left to
+// themselves (the vehicle model has no other thrust-independent actuator) and the roll error
+// is the twist of the error rotation about the body x axis (TwistAboutX) weighted by
+// max(0, cos swing), so that the free pitch and yaw errors do not leak into the roll command
+// and the roll channel only damps the roll rate when the body axis points more than 90 deg
+// from the commanded one (docs/guidance.md, after the cut-off).
 #pragma once
 
 #include "dynamics/rocket_model.h"
@@ -19,6 +25,11 @@ struct AutopilotParams {
   AxisGains roll{2.0, 0.7}, pitch{1.5, 0.7}, yaw{1.5, 0.7};
   bool rate_feedforward = true;  // feed the commanded attitude's rate forward
 };
+
+// The twist about the body x axis of a rotation (swing-twist decomposition q = q_swing q_twist,
+// q_twist about x; q_swing about an axis normal to x) [rad], in (-pi, pi]; swing_cos (when not
+// null): the cosine of the swing angle (the angle between x and its image).
+double TwistAboutX(const Eigen::AngleAxisd& rotation, double* swing_cos = nullptr);
 
 class Autopilot {
  public:

@@ -50,10 +50,23 @@ struct OrbitGuidanceParams {
   double reference_radius_m = 6378137.0;
 };
 
+// The target plane through the position r (inertial): the plane of inclination i containing r,
+// n = (sin i cos l, sin i sin l, cos i) with n . r = 0, of its two solutions the one whose
+// normal is closer to `prefer` (unit). Beyond the inclination's reach (|latitude of r| > i, or
+// > pi - i retrograde) the closest plane, i = |latitude| (reachable false). Without an
+// inclination: the plane of r and v (r x v normalised).
+struct TargetPlane {
+  Vec3 normal_I = Vec3::UnitZ();
+  bool reachable = true;
+};
+TargetPlane TargetPlaneThrough(const Vec3& r_I, const Vec3& v_I,
+                               const std::optional<double>& inclination_rad, const Vec3& prefer_I);
+
 // One guidance output.
 struct OrbitGuidanceCommand {
   Vec3 thrust_dir_I = Vec3::UnitX();  // commanded thrust direction (unit, inertial)
   dynamics::Euler321 attitude;        // the same as NED -> body Euler angles (roll 0)
+  Mat3 R_NB = Mat3::Identity();       // the commanded attitude as a rotation (body -> NED)
   double t_go_s = 0.0;                // predicted time to cut-off
   std::optional<double> cutoff_at_s;  // set once: command the engine cut-off at this time
 };
@@ -67,9 +80,21 @@ struct OrbitGuidanceStatus {
   bool converged = false;               // the last major cycle's T iteration converged
   bool insufficient = false;            // the required burn exceeds the propellant left
   Vec3 plane_normal_I = Vec3::Zero();   // target plane, fixed at the start
-  double target_inclination_rad = 0.0;  // of that plane
-  double thrust_trim_rad = 0.0;         // last angle between the filtered thrust and the body axis
+  double target_inclination_rad = 0.0;  // of that plane (the one flown)
+  bool target_reachable = true;  // false: the inclination asked for is below the latitude at the
+                                 // start; the closest plane (i = |latitude|) is flown
+  double thrust_trim_rad = 0.0;  // last angle between the filtered thrust and the body axis
+  // The thrust has ended (commanded cut-off or the measured thrust acceleration below
+  // kThrustEndedFraction of its peak since the start): from then on the attitude at that
+  // moment is held in inertial axes and the thrust trim no longer learns.
+  bool thrust_ended = false;
+  double thrust_ended_s = 0.0;
 };
+
+// The measured thrust acceleration below this fraction of its peak since the start: the thrust
+// has ended (depletion, an engine out); above the accelerometers' errors and faults (< 0.1 m/s^2
+// against a guided stage's thrust acceleration of metres per second squared).
+inline constexpr double kThrustEndedFraction = 0.1;
 
 class OrbitGuidance {
  public:
@@ -77,8 +102,8 @@ class OrbitGuidance {
 
   // The closed loop starts at t_s (the guided stage's ignition + start_delay_s).
   void Arm(double t_s) { arm_s_ = t_s; }
-  // From the start time on, the guidance commands the attitude (after its cut-off it holds
-  // the last thrust direction).
+  // From the start time on, the guidance commands the attitude (once the thrust has ended it
+  // holds the attitude last commanded, fixed in inertial axes).
   bool active(double t_s) const { return arm_s_.has_value() && t_s >= *arm_s_ - 1e-9; }
   bool armed() const { return arm_s_.has_value(); }
   bool done() const { return done_; }
@@ -101,7 +126,16 @@ class OrbitGuidance {
   };
   // The major cycle: iterates T and the steering coefficients at the state (r, v).
   Solution Solve(const Vec3& r, const Vec3& v, double accel, double T_guess) const;
-  Vec3 PlaneNormal(const Vec3& r, const Vec3& v) const;
+  void Start(const FlightState& s, const Mat3& R_IN);
+  void MajorCycle(const FlightState& s, double accel, double burn_left_s, const Vec3& hhat,
+                  const Vec3& rhat);
+  void CutoffOnEnergy(const FlightState& s, double accel, const Vec3& u, double dt,
+                      OrbitGuidanceCommand* cmd);
+  // The coast command: the attitude held since the thrust ended, in NED axes at R_IN.
+  OrbitGuidanceCommand Hold(const Mat3& R_IN) const;
+  // The thrust trim (thrust_B_ learnt from f_B) applied to the command.
+  void ApplyThrustTrim(const FlightState& s, const Vec3& f_B, bool learn, double dt,
+                       OrbitGuidanceCommand* cmd);
 
   OrbitGuidanceParams p_;
   dynamics::Earth earth_;
@@ -115,6 +149,8 @@ class OrbitGuidance {
   Vec3 thrust_B_ = Vec3::Zero();  // filtered thrust direction in commanded axes (zero: none yet)
   Mat3 last_cmd_NB_ = Mat3::Identity();  // the attitude last commanded
   bool has_last_cmd_ = false;
+  double peak_accel_ = 0.0;          // measured thrust acceleration, peak since the start
+  Mat3 hold_IB_ = Mat3::Identity();  // the attitude held after the thrust ended (body -> I)
   OrbitGuidanceStatus st_;
 };
 
