@@ -104,18 +104,24 @@ bool IsStagingEvent(const std::string& type) {
          type == "apogee";
 }
 
-// The orbit line of the digest: the insertion against the target.
+// The orbit line of the digest: the insertion against the target, and the orbit status.
 std::string OrbitLine(const Insertion& i) {
   const std::string apo =
       std::isfinite(i.truth.apogee_alt_m)
           ? fmt::format("{:.2f} km ({:+.0f} m)", i.truth.apogee_alt_m / 1e3, i.apogee_err_m)
           : "unbound";
-  return fmt::format(
+  const std::string raan = std::isfinite(i.raan_err_rad)
+                               ? fmt::format("{:+.4f} deg", i.raan_err_rad * kRadToDeg)
+                               : std::string("undefined");
+  std::string line = fmt::format(
       "  orbit at the end of thrust ({:.2f} s, {}): perigee {:.2f} km ({:+.0f} m), apogee {}, "
-      "inclination {:.4f} deg ({:+.4f}); {:.0f} kg of propellant left ({:.0f} m/s)\n",
+      "inclination {:.4f} deg ({:+.4f}), plane {:.4f} deg off the target's (RAAN {}); {:.0f} "
+      "kg of propellant left ({:.0f} m/s)\n",
       i.t_s, i.by, i.truth.perigee_alt_m / 1e3, i.perigee_err_m, apo, i.truth.i_rad * kRadToDeg,
-      i.inclination_err_rad * kRadToDeg, std::max(0.0, i.propellant_left_kg),
-      std::max(0.0, i.margin_dv_m_s));
+      i.inclination_err_rad * kRadToDeg, i.plane_angle_rad * kRadToDeg, raan,
+      std::max(0.0, i.propellant_left_kg), std::max(0.0, i.margin_dv_m_s));
+  line += "  orbit status: " + i.status + (i.reason.empty() ? "" : " (" + i.reason + ")") + "\n";
+  return line;
 }
 
 }  // namespace
@@ -219,7 +225,9 @@ std::string FlightReport::Digest() const {
   if (!staging.empty()) d += "  events: " + staging + "\n";
   if (!fdi_lines.empty()) d += "  faults and FDI:\n" + fdi_lines;
   if (!orbit.is_null()) {
-    d += insertion ? OrbitLine(*insertion) : "  orbit: the guided stage's thrust had not ended\n";
+    d += insertion ? OrbitLine(*insertion)
+                   : "  orbit: the guided stage's thrust had not ended\n  orbit status: "
+                     "not_inserted\n";
   }
   if (navigation) {
     const NavError& e = navigation->end_error;

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,7 @@ struct CampaignSampleWindow {
 struct CampaignMission {
   bool enabled = false;
   double perigee_alt_m = 0.0, apogee_alt_m = 0.0, inclination_rad = 0.0;
+  std::optional<double> plane_angle_rad;  // unset: the plane angle is not checked
 };
 
 struct Campaign {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,13 +20,14 @@ namespace rocketsim::montecarlo {
 // (InputError naming file, line, key and rule).
 CampaignMission ReadMission(const input::Node& root);
 
-// Whether a run meets the tolerances: its guided stage's thrust ended (by a commanded
-// cut-off or by depletion) and every insertion error is within its tolerance.
+// Whether a run meets the tolerances: its guidance reached its target (orbit status
+// "reached": a commanded cut-off to a reachable target) and every insertion error is within its
+// tolerance (the plane angle only when the mission states a tolerance for it).
 bool MissionSuccess(const CampaignMission& m, const flight::Insertion& ins);
 
 // The runs.csv columns, each with its leading comma ("" without `mission`):
-// inserted, insertion_by, perigee_err_m, apogee_err_m, inclination_err_deg, margin_dv_m_s,
-// mission_success.
+// inserted, insertion_by, orbit_status, perigee_err_m, apogee_err_m, inclination_err_deg,
+// plane_angle_deg, raan_err_deg, margin_dv_m_s, mission_success.
 std::string MissionColumns(const Campaign& c);
 
 // A row's cells for MissionColumns, each with its leading comma: empty cells for a row that
@@ -43,7 +45,8 @@ class MissionTotals {
 
  private:
   long n_ = 0, k_ = 0, n_faulty_ = 0, k_faulty_ = 0, not_inserted_ = 0;
-  std::vector<double> perigee_, apogee_, inclination_;  // |errors| of the inserted runs
+  std::vector<double> perigee_, apogee_, inclination_, plane_;  // |errors| of the inserted runs
+  std::map<std::string, long> status_;                          // runs per orbit status
 };
 
 }  // namespace rocketsim::montecarlo

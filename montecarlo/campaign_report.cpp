@@ -29,8 +29,10 @@ const char* const kWindowNotes =
     "channel's samples while the fault acts and its sensor is trusted, detections; before it "
     "both channels' samples, false alarms";
 const char* const kMissionRule =
-    "success: the guided stage's thrust ended (commanded cut-off or depletion) and |truth - "
-    "target| of perigee altitude, apogee altitude and inclination are each within the tolerance";
+    "success: the guidance reached its target (orbit status reached: a commanded cut-off, the "
+    "target inclination within reach) and |truth - target| of perigee altitude, apogee altitude "
+    "and inclination, and the angle between the achieved and the target orbit plane when "
+    "plane_angle_deg is given, are each within the tolerance";
 
 json Number(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
 
@@ -70,10 +72,12 @@ json MissionJson(const MissionFigures& m) {
           {"success_faulty_runs", RateJson(m.success_faulty_runs)},
           {"success_fault_free_runs", RateJson(m.success_fault_free_runs)},
           {"not_inserted", m.not_inserted},
+          {"orbit_status", m.orbit_status_runs},
           {"insertion_errors",
            {{"perigee_alt_m", AbsErrorJson(m.perigee_alt_m)},
             {"apogee_alt_m", AbsErrorJson(m.apogee_alt_m)},
-            {"inclination_deg", AbsErrorJson(m.inclination_deg)}}}};
+            {"inclination_deg", AbsErrorJson(m.inclination_deg)},
+            {"plane_angle_deg", AbsErrorJson(m.plane_angle_deg)}}}};
 }
 
 json SweepValueJson(const SweepValueFigures& b, bool has_windows) {
@@ -183,6 +187,10 @@ MissionFigures ReadMission(const json& j) {
   m.perigee_alt_m = ReadAbsError(e.at("perigee_alt_m"));
   m.apogee_alt_m = ReadAbsError(e.at("apogee_alt_m"));
   m.inclination_deg = ReadAbsError(e.at("inclination_deg"));
+  // Absent from summaries written before the plane was scored.
+  if (e.contains("plane_angle_deg")) m.plane_angle_deg = ReadAbsError(e.at("plane_angle_deg"));
+  if (j.contains("orbit_status"))
+    m.orbit_status_runs = j.at("orbit_status").get<std::map<std::string, long>>();
   return m;
 }
 
@@ -266,10 +274,12 @@ json ReportJson(const CampaignReport& r) {
   }
   json tolerances = nullptr;
   if (const auto& t = r.mission_tolerances) {
-    tolerances = {{"perigee_alt_m", t->perigee_alt_m},
-                  {"apogee_alt_m", t->apogee_alt_m},
-                  {"inclination_deg", t->inclination_deg},
-                  {"rule", kMissionRule}};
+    tolerances = {
+        {"perigee_alt_m", t->perigee_alt_m},
+        {"apogee_alt_m", t->apogee_alt_m},
+        {"inclination_deg", t->inclination_deg},
+        {"plane_angle_deg", t->plane_angle_deg ? json(*t->plane_angle_deg) : json(nullptr)},
+        {"rule", kMissionRule}};
   }
   return {{"campaign", r.campaign},
           {"file", r.file},
@@ -304,7 +314,9 @@ CampaignReport ReportFromJson(const json& s) {
     if (const json& t = s.at("mission_tolerances"); !t.is_null()) {
       r.mission_tolerances =
           MissionTolerances{t.at("perigee_alt_m").get<double>(), t.at("apogee_alt_m").get<double>(),
-                            t.at("inclination_deg").get<double>()};
+                            t.at("inclination_deg").get<double>(), std::nullopt};
+      if (t.contains("plane_angle_deg") && !t.at("plane_angle_deg").is_null())
+        r.mission_tolerances->plane_angle_deg = t.at("plane_angle_deg").get<double>();
     }
     for (const json& c : s.at("configurations")) {
       r.configurations.push_back(ReadConfig(c));

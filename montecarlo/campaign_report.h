@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -51,7 +52,10 @@ struct AbsErrorFigures {
 struct MissionFigures {
   long flown_runs = 0, not_inserted = 0;
   Rate success, success_faulty_runs, success_fault_free_runs;
-  AbsErrorFigures perigee_alt_m, apogee_alt_m, inclination_deg;
+  AbsErrorFigures perigee_alt_m, apogee_alt_m, inclination_deg, plane_angle_deg;
+  // Flown runs per orbit status (flight::OrbitStatuses(): reached, propellant_exhausted,
+  // target_unreachable, not_inserted); empty when read from a summary without them.
+  std::map<std::string, long> orbit_status_runs;
 };
 
 // A configuration's thresholds set to its false-alarm budget on fault-free calibration
@@ -167,6 +171,7 @@ struct SweepInfo {
 
 struct MissionTolerances {
   double perigee_alt_m = 0.0, apogee_alt_m = 0.0, inclination_deg = 0.0;
+  std::optional<double> plane_angle_deg;  // unset: not checked
 };
 
 struct CampaignReport {

@@ -272,8 +272,11 @@ CampaignReport SummarizeCampaign(const Campaign& c, const std::string& runs_csv_
   if (!c.sweep.values.empty())
     r.sweep = SweepInfo{c.sweep.name, c.sweep.keys, c.sweep.base, c.sweep.values};
   if (c.mission.enabled) {
-    r.mission_tolerances = MissionTolerances{c.mission.perigee_alt_m, c.mission.apogee_alt_m,
-                                             c.mission.inclination_rad * dynamics::kRadToDeg};
+    r.mission_tolerances =
+        MissionTolerances{c.mission.perigee_alt_m, c.mission.apogee_alt_m,
+                          c.mission.inclination_rad * dynamics::kRadToDeg, std::nullopt};
+    if (c.mission.plane_angle_rad)
+      r.mission_tolerances->plane_angle_deg = *c.mission.plane_angle_rad * dynamics::kRadToDeg;
   }
   r.has_windows = !c.sample_windows.empty();
   for (std::size_t ci = 0; ci < c.configs.size(); ++ci)

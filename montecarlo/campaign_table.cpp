@@ -99,28 +99,40 @@ void WindowLines(const CampaignReport& r, std::string& o) {
 void MissionLines(const CampaignReport& r, std::string& o) {
   if (!r.mission_tolerances) return;
   const MissionTolerances& t = *r.mission_tolerances;
-  fmt::format_to(std::back_inserter(o),
-                 "\nmission outcome (success: |perigee err| <= {:g} km, |apogee err| <= {:g} km, "
-                 "|incl err| <= {:g} deg):\n",
-                 t.perigee_alt_m / 1e3, t.apogee_alt_m / 1e3, t.inclination_deg);
-  constexpr const char* kLine = "{:<12} {:>6} {:>8} {:>17} {:>8} {:>8} {:>12} {:>12}\n";
+  fmt::format_to(
+      std::back_inserter(o),
+      "\nmission outcome (success: orbit reached, |perigee err| <= {:g} km, |apogee err| "
+      "<= {:g} km, |incl err| <= {:g} deg{}):\n",
+      t.perigee_alt_m / 1e3, t.apogee_alt_m / 1e3, t.inclination_deg,
+      t.plane_angle_deg ? fmt::format(", plane angle <= {:g} deg", *t.plane_angle_deg)
+                        : std::string());
+  constexpr const char* kLine =
+      "{:<12} {:>6} {:>8} {:>17} {:>8} {:>8} {:>12} {:>12} {:>12} {:>11}\n";
   fmt::format_to(std::back_inserter(o), kLine, "config", "flown", "P_succ", "ci95", "faulty",
-                 "no_fault", "perigee_p95", "apogee_p95");
+                 "no_fault", "perigee_p95", "apogee_p95", "plane_p95", "not_reached");
   auto km = [](const AbsErrorFigures& e) {
     return e.n > 0 ? fmt::format("{:.2f} km", e.p95_abs / 1e3) : std::string("-");
+  };
+  auto deg = [](const AbsErrorFigures& e) {
+    return e.n > 0 ? fmt::format("{:.4f} deg", e.p95_abs) : std::string("-");
   };
   for (const ConfigFigures& c : r.configurations) {
     if (!c.mission) continue;
     const MissionFigures& m = *c.mission;
+    long not_reached = 0;
+    for (const auto& [status, n] : m.orbit_status_runs) not_reached += status == "reached" ? 0 : n;
     fmt::format_to(std::back_inserter(o), kLine, c.name, m.flown_runs, Fraction(m.success),
                    fmt::format("[{:.4f}, {:.4f}]", m.success.lo, m.success.hi),
                    Fraction(m.success_faulty_runs), Fraction(m.success_fault_free_runs),
-                   km(m.perigee_alt_m), km(m.apogee_alt_m));
+                   km(m.perigee_alt_m), km(m.apogee_alt_m), deg(m.plane_angle_deg),
+                   m.orbit_status_runs.empty() ? std::string("-") : std::to_string(not_reached));
   }
   o += "(P_succ over the configuration's flown runs that completed, 95 % Wilson interval; faulty / "
        "no_fault: the\n"
        "same over the runs with / without a fault; p95: 95th percentile of |truth - target| over "
-       "inserted runs)\n";
+       "inserted runs, the plane's\n"
+       "the angle between the achieved and the target orbit plane; not_reached: runs whose orbit "
+       "status is not reached)\n";
 }
 
 void SweepLines(const CampaignReport& r, std::string& o) {

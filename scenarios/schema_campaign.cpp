@@ -209,6 +209,13 @@ void DeclareCampaign(Schema* s) {
       .Num(input::Range::OpenClosed(0.0, 180.0))
       .Required()
       .Doc("tolerance on the inclination");
+  m.Key("plane_angle_deg")
+      .Num(input::Range::OpenClosed(0.0, 180.0))
+      .Optional()
+      .Doc(
+          "tolerance on the angle between the achieved and the target orbit plane (absent: not "
+          "checked); the inclination alone misses a plane rotated about the position near the "
+          "orbit's northern- or southern-most point");
 
   t.Key("calibration")
       .Map()

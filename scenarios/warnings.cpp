@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "dynamics/earth.h"
 #include "fdi/glt.h"
 
 namespace rocketsim::scenarios {
@@ -104,6 +105,80 @@ void BurnWarning(const flight::Scenario& s, double t_end, std::vector<Warning>* 
   }
 }
 
+// A stage's full mass (all boosters of a group).
+double StageMass(const dynamics::StageParams& st) {
+  const double one =
+      st.mass_table ? st.mass_table->mass_kg.front() : st.dry.mass_kg + st.propellant_mass_kg;
+  return one * (st.boosters ? st.boosters->count() : 1);
+}
+
+// The ideal (lossless, vacuum) delta-v of stage i burning its propellant with the stages
+// above it attached: ve ln(m0 / (m0 - m_prop)), ve = vacuum thrust over mass flow at ignition.
+double IdealDeltaV(const std::vector<dynamics::StageParams>& stages, std::size_t i) {
+  const auto& st = stages[i];
+  if (!st.engine) return 0.0;
+  double m0 = 0.0;
+  for (std::size_t j = i; j < stages.size(); ++j) m0 += StageMass(stages[j]);
+  const double prop = st.propellant_mass_kg * (st.boosters ? st.boosters->count() : 1);
+  const double mdot = dynamics::MassFlow(*st.engine, 0.0);
+  if (!(mdot > 0.0) || !(m0 > prop)) return 0.0;
+  return dynamics::VacuumThrust(*st.engine, 0.0) / mdot * std::log(m0 / (m0 - prop));
+}
+
+// The target orbit against the launch site and the propellant (docs/guidance.md, check
+// warnings): an inclination below the site's latitude, and a first-order delta-v budget.
+void OrbitWarnings(const flight::Scenario& s, std::vector<Warning>* out) {
+  if (!s.guidance.enabled || !s.guidance.orbit) return;
+  const gnc::OrbitGuidanceParams& p = *s.guidance.orbit;
+  const dynamics::Earth earth(s.truth.environment.earth);
+  const dynamics::Vec3 site =
+      earth.GeodeticToEcef(s.truth.initial.lat_rad, s.truth.initial.lon_rad, s.truth.initial.alt_m);
+  const double lat = std::asin(site.z() / site.norm());  // geocentric, as the orbit plane sees it
+  if (p.target.inclination_rad) {
+    const double i = *p.target.inclination_rad;
+    const double reach = std::min(i, dynamics::kPi - i);
+    if (std::fabs(lat) > reach + 1e-9) {
+      out->push_back(
+          {"guidance.orbit.inclination_deg",
+           "the target inclination " + Num(i * dynamics::kRadToDeg) +
+               " deg is below the launch site's latitude (" +
+               Num(std::fabs(lat) * dynamics::kRadToDeg) +
+               " deg geocentric): no orbit of that inclination passes over the site; the guidance "
+               "flies the closest plane (inclination = the latitude where it starts) and the "
+               "run's orbit status reads target_unreachable"});
+    }
+  }
+  const auto& stages = s.truth.vehicle.stages;
+  std::size_t guided = stages.size();
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    if (stages[k].name == p.stage) guided = k;
+  }
+  if (guided == stages.size()) return;
+  // Available: the guided stage's ideal delta-v. Needed: the target's perigee speed less an
+  // upper bound of the speed at the guided stage's ignition (the lower stages' ideal delta-v,
+  // no gravity or drag loss, plus the whole of the Earth's rotation at the site), so that the
+  // warning never fires on a vehicle that can make the orbit; the real losses (1 to 2 km/s
+  // to low orbit) make the shortfall larger than it says.
+  const double available = IdealDeltaV(stages, guided);
+  double lower = 0.0;
+  for (std::size_t k = 0; k < guided; ++k) lower += IdealDeltaV(stages, k);
+  const double rotation =
+      s.truth.environment.earth.rotation_rate_rad_s * std::hypot(site.x(), site.y());
+  const double rp = p.reference_radius_m + p.target.perigee_alt_m;
+  const double a = p.reference_radius_m + 0.5 * (p.target.perigee_alt_m + p.target.apogee_alt_m);
+  const double v_perigee = std::sqrt(p.mu_m3_s2 * (2.0 / rp - 1.0 / a));
+  const double needed = v_perigee - lower - rotation;
+  if (available >= needed) return;
+  out->push_back(
+      {"guidance.orbit",
+       "stage '" + p.stage + "' carries " + Num(available, "%.0f") +
+           " m/s of ideal delta-v, short of the at least " + Num(needed, "%.0f") +
+           " m/s the target needs (perigee speed " + Num(v_perigee, "%.0f") + " m/s less at most " +
+           Num(lower + rotation, "%.0f") +
+           " m/s at its ignition: the lower stages' ideal delta-v and the Earth's rotation): "
+           "the propellant runs out before the cut-off (orbit status propellant_exhausted)"});
+}
+
 }  // namespace
 
 double ExpectedFalseAlarms(double threshold, int dof, int m, int n, double n_samples) {
@@ -125,6 +200,7 @@ std::vector<Warning> ScenarioWarnings(const flight::Scenario& s) {
   PfaWarning(s, s.fdi_accel, "accel", &w);
   OutputRateWarning(s, &w);
   BurnWarning(s, t_end, &w);
+  OrbitWarnings(s, &w);
   return w;
 }
 

@@ -23,7 +23,12 @@ struct Warning {
 //   healthy sensor);
 // - a trajectory output interval so long that the flight has fewer than 10 rows (staging,
 //   manoeuvres and faults fall between them);
-// - a stage whose nominal burn (its propellant at its mass flow) ends after duration_s.
+// - a stage whose nominal burn (its propellant at its mass flow) ends after duration_s;
+// - with guidance.orbit, a target inclination below the launch site's geocentric latitude
+//   (no orbit of it passes over the site), and a guided stage whose ideal delta-v
+//   ve ln(m0 / (m0 - m_prop)) (with the stages above it) is below the target's perigee speed
+//   less an upper bound of the speed at its ignition (the lower stages' ideal delta-v plus
+//   the Earth's rotation speed at the site): a shortfall even without losses.
 std::vector<Warning> ScenarioWarnings(const flight::Scenario& s);
 
 // Expected number of alarm decisions per flight on pure noise: n_samples times the

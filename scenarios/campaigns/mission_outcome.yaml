@@ -44,3 +44,8 @@ mission:       # |truth - target| at the end of the guided stage's thrust
   perigee_alt_km: 5
   apogee_alt_km: 5
   inclination_deg: 0.05
+  # The angle between the achieved and the target plane: the inclination's tolerance again,
+  # so that a plane turned about the position (at the orbit's northern-most point mostly a
+  # RAAN error, barely an inclination one) is held to the same 0.05 deg (about 7 m/s of
+  # out-of-plane velocity at 7.8 km/s); the plane angle is never below |inclination error|.
+  plane_angle_deg: 0.05

@@ -91,6 +91,12 @@ TEST(CampaignMission, BadInputNamesKeyAndRule) {
        "no closed-loop orbit guidance"},
       {"types: [stuck]", "types: [stuck, wobble]", "faults.types[1]",
        "must be one of step, ramp, stuck"},
+      {"inclination_deg: 0.05", "inclination_deg: 0.05, plane_angle_deg: 0",
+       "mission.plane_angle_deg", "must be in (0, "},
+      {"inclination_deg: 0.05", "inclination_deg: 0.05, plane_angle_deg: 181",
+       "mission.plane_angle_deg", "must be in (0, "},
+      {"inclination_deg: 0.05", "inclination_deg: 0.05, plane_angle_deg: wide",
+       "mission.plane_angle_deg", "number"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.to);
@@ -111,6 +117,12 @@ TEST(CampaignMission, BadInputNamesKeyAndRule) {
                c.configs[1].scenarios[0].fdi_accel.enabled);
   EXPECT_DOUBLE_EQ(c.mission.perigee_alt_m, 5000.0);
   EXPECT_NEAR(c.mission.inclination_rad, 0.05 * M_PI / 180.0, 1e-15);
+  EXPECT_FALSE(c.mission.plane_angle_rad.has_value());  // optional: not checked
+  const Campaign with_plane = ParseCampaign(
+      Replace(kCampaign, "inclination_deg: 0.05", "inclination_deg: 0.05, plane_angle_deg: 0.02"),
+      "mission_test.yaml");
+  ASSERT_TRUE(with_plane.mission.plane_angle_rad.has_value());
+  EXPECT_NEAR(*with_plane.mission.plane_angle_rad, 0.02 * M_PI / 180.0, 1e-15);
   // A campaign without `mission` has no mission columns.
   const Campaign plain = ParseCampaign(
       Replace(kCampaign, "mission: {perigee_alt_km: 5, apogee_alt_km: 5, inclination_deg: 0.05}\n",
@@ -128,9 +140,11 @@ TEST(CampaignMission, SuccessIsEveryErrorWithinItsToleranceAfterTheThrustEnded) 
   m.inclination_rad = 1e-3;
   Insertion ins;
   ins.reached = true;
+  ins.status = "reached";
   ins.perigee_err_m = -5000.0;  // at the tolerance: inside
   ins.apogee_err_m = 4000.0;
   ins.inclination_err_rad = -1e-3;
+  ins.plane_angle_rad = 0.5;  // no plane tolerance: not checked
   EXPECT_TRUE(MissionSuccess(m, ins));
   Insertion out = ins;
   out.perigee_err_m = -5000.5;
@@ -143,6 +157,21 @@ TEST(CampaignMission, SuccessIsEveryErrorWithinItsToleranceAfterTheThrustEnded) 
   EXPECT_FALSE(MissionSuccess(m, out));
   out = ins;
   out.reached = false;  // the thrust never ended within the flight
+  EXPECT_FALSE(MissionSuccess(m, out));
+  // A run whose guidance did not reach its target fails, whatever its errors.
+  for (const char* status : {"propellant_exhausted", "target_unreachable", "not_inserted"}) {
+    out = ins;
+    out.status = status;
+    EXPECT_FALSE(MissionSuccess(m, out)) << status;
+  }
+  // With a plane tolerance: the plane angle within it (at it: inside), whatever the
+  // inclination error (a plane turned about the position at the northern-most point).
+  m.plane_angle_rad = 2e-3;
+  out = ins;
+  out.plane_angle_rad = 2e-3;
+  EXPECT_TRUE(MissionSuccess(m, out));
+  out.plane_angle_rad = 2.1e-3;
+  out.inclination_err_rad = 0.0;
   EXPECT_FALSE(MissionSuccess(m, out));
 }
 
@@ -158,11 +187,12 @@ TEST(CampaignMission, FaultFreeConfigurationsFlyTheSameOrbit) {
     EXPECT_EQ(r.at("status"), "ok");
     EXPECT_EQ(r.at("inserted"), "1");
     EXPECT_EQ(r.at("insertion_by"), "guidance");
+    EXPECT_EQ(r.at("orbit_status"), "reached");
     EXPECT_EQ(r.at("mission_success"), "1");
     EXPECT_EQ(r.at("fa_samples"), "0");
   }
-  for (const char* k : {"perigee_err_m", "apogee_err_m", "inclination_err_deg", "margin_dv_m_s",
-                        "nav_error_end_m"}) {
+  for (const char* k : {"perigee_err_m", "apogee_err_m", "inclination_err_deg", "plane_angle_deg",
+                        "raan_err_deg", "margin_dv_m_s", "nav_error_end_m"}) {
     EXPECT_EQ(rows[0].at(k), rows[1].at(k)) << k;
   }
   EXPECT_EQ(rows[1].at("samples"), "0");  // FDI off: no decision samples
@@ -191,9 +221,11 @@ TEST(CampaignMission, StuckAccelerometerEndsTheMissionWithoutFdiNotWithIt) {
 // fly: NAME with mission: the flown row carries the insertion, a monitor's row empty cells;
 // the summary's mission figures are the flown configuration's, counted from runs.csv.
 TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
-  const std::string text = Replace(Replace(kCampaign, "  - {name: off, enabled: false}\nfly: each",
-                                           "  - {name: raw, decide: raw}\nfly: ls"),
-                                   "probability: 1.0", "probability: 0.0");
+  const std::string text =
+      Replace(Replace(Replace(kCampaign, "  - {name: off, enabled: false}\nfly: each",
+                              "  - {name: raw, decide: raw}\nfly: ls"),
+                      "probability: 1.0", "probability: 0.0"),
+              "inclination_deg: 0.05", "inclination_deg: 0.05, plane_angle_deg: 0.05");
   const Campaign c = ParseCampaign(text, "mission_test.yaml", 1);
   const std::string rows = rocketsim::montecarlo::FlyCampaignRun(c, 0);
   const auto r = Rows(c, rows);
@@ -201,7 +233,9 @@ TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
   EXPECT_EQ(r[0].at("flown"), "1");
   EXPECT_EQ(r[0].at("mission_success"), "1");
   EXPECT_EQ(r[1].at("flown"), "0");
-  for (const char* k : {"inserted", "insertion_by", "perigee_err_m", "mission_success"})
+  EXPECT_EQ(r[0].at("orbit_status"), "reached");
+  for (const char* k : {"inserted", "insertion_by", "orbit_status", "perigee_err_m",
+                        "plane_angle_deg", "raan_err_deg", "mission_success"})
     EXPECT_EQ(r[1].at(k), "") << k;
   const std::string path =
       (std::filesystem::path(::testing::TempDir()) / "mission_runs.csv").string();
@@ -216,6 +250,13 @@ TEST(CampaignMission, OneFlyingConfigurationIsScoredAndItsMonitorsAreNot) {
   EXPECT_EQ(ls["mission"]["insertion_errors"]["perigee_alt_m"]["n"], 1);
   EXPECT_NEAR(ls["mission"]["insertion_errors"]["perigee_alt_m"]["max_abs"].get<double>(),
               std::fabs(std::stod(r[0].at("perigee_err_m"))), 1e-9);
+  EXPECT_DOUBLE_EQ(sum["mission_tolerances"]["plane_angle_deg"].get<double>(), 0.05);
+  EXPECT_EQ(ls["mission"]["orbit_status"], (nlohmann::json{{"reached", 1},
+                                                           {"propellant_exhausted", 0},
+                                                           {"target_unreachable", 0},
+                                                           {"not_inserted", 0}}));
+  EXPECT_NEAR(ls["mission"]["insertion_errors"]["plane_angle_deg"]["max_abs"].get<double>(),
+              std::stod(r[0].at("plane_angle_deg")), 1e-12);
   EXPECT_TRUE(sum["configurations"][1]["mission"].is_null());
   const std::string table = rocketsim::montecarlo::CampaignTable(report);
   EXPECT_NE(table.find("mission outcome"), std::string::npos) << table;
