@@ -14,3 +14,6 @@ rocketsim_test(test_orbit_insertion
 rocketsim_test(test_alarm_level
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_alarm_level.cpp
   LIBS rocketsim_flight)
+rocketsim_test(test_orbit_status
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_status.cpp
+  LIBS rocketsim_scenarios rocketsim_flight)

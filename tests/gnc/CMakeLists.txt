@@ -6,3 +6,6 @@ rocketsim_test(test_navigation
 rocketsim_test(test_orbit_guidance
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_guidance.cpp
   LIBS rocketsim_gnc rocketsim_dynamics)
+rocketsim_test(test_coast_attitude
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_coast_attitude.cpp
+  LIBS rocketsim_gnc rocketsim_dynamics)
