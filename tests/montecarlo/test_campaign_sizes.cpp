@@ -477,8 +477,9 @@ mission: {perigee_alt_km: 5, apogee_alt_km: 5, inclination_deg: 0.05}
       cells["mission_success"] = i >= 4 || ls || off_success[i] ? "1" : "0";
       cells["inserted"] = "1";
       cells["insertion_by"] = "guidance";
-      for (const char* k :
-           {"perigee_err_m", "apogee_err_m", "inclination_err_deg", "margin_dv_m_s"})
+      cells["orbit_status"] = "reached";
+      for (const char* k : {"perigee_err_m", "apogee_err_m", "inclination_err_deg",
+                            "plane_angle_deg", "raan_err_deg", "margin_dv_m_s"})
         cells[k] = "0";
       if (i < 4) {
         cells["fault"] = "1";
