@@ -12,6 +12,12 @@ using nlohmann::json;
 namespace {
 
 json Interval(double lo, double hi) { return json::array({lo, hi}); }
+// A POD interval: an end the data do not bound (0 or +inf) is null.
+json PodInterval(double lo, double hi) {
+  return json::array(
+      {lo > 0.0 ? json(lo) : json(nullptr), std::isfinite(hi) ? json(hi) : json(nullptr)});
+}
+double End(const json& j, double null_is) { return j.is_null() ? null_is : j.get<double>(); }
 
 json PodJson(const PodFigures& p) {
   json j = {{"defined", p.defined}, {"n", p.n}, {"hits", p.hits}};
@@ -26,9 +32,9 @@ json PodJson(const PodFigures& p) {
   j["b0"] = p.b0;
   j["b1"] = p.b1;
   j["a50_min_step"] = p.a50;
-  j["a50_ci95_min_step"] = Interval(p.a50_lo, p.a50_hi);
+  j["a50_ci95_min_step"] = PodInterval(p.a50_lo, p.a50_hi);
   j["a90_min_step"] = p.a90;
-  j["a90_ci95_min_step"] = Interval(p.a90_lo, p.a90_hi);
+  j["a90_ci95_min_step"] = PodInterval(p.a90_lo, p.a90_hi);
   return j;
 }
 
@@ -44,11 +50,11 @@ PodFigures ReadPod(const json& j) {
   p.b0 = j.at("b0").get<double>();
   p.b1 = j.at("b1").get<double>();
   p.a50 = j.at("a50_min_step").get<double>();
-  p.a50_lo = j.at("a50_ci95_min_step").at(0).get<double>();
-  p.a50_hi = j.at("a50_ci95_min_step").at(1).get<double>();
+  p.a50_lo = End(j.at("a50_ci95_min_step").at(0), 0.0);
+  p.a50_hi = End(j.at("a50_ci95_min_step").at(1), HUGE_VAL);
   p.a90 = j.at("a90_min_step").get<double>();
-  p.a90_lo = j.at("a90_ci95_min_step").at(0).get<double>();
-  p.a90_hi = j.at("a90_ci95_min_step").at(1).get<double>();
+  p.a90_lo = End(j.at("a90_ci95_min_step").at(0), 0.0);
+  p.a90_hi = End(j.at("a90_ci95_min_step").at(1), HUGE_VAL);
   return p;
 }
 
@@ -204,7 +210,7 @@ std::string SizeBinLines(const CampaignReport& r) {
     }
   }
   o += "(bins [lo, hi) of fault_size_min_step; POD: logistic fit of detected on ln size, a50 / "
-       "a90 with\n95 % delta-method intervals; stuck outputs have no size)\n";
+       "a90 with\n95 % likelihood-ratio intervals; stuck outputs have no size)\n";
   return o;
 }
 

@@ -1,6 +1,7 @@
 #include "montecarlo/pod.h"
 
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <limits>
@@ -50,6 +51,38 @@ std::string Degenerate(const std::vector<double>& x, std::span<const bool> y, lo
   if (max_miss <= min_hit) return "perfect separation (every miss at a size <= every hit's)";
   if (max_hit <= min_miss) return "perfect separation (every hit at a size <= every miss's)";
   return "";
+}
+
+// The profile log-likelihood at g = ln a_q: max over b1 of l(lq - b1 g, b1), lq = logit q,
+// by Newton on the concave one-parameter problem (covariate x - g, offset lq).
+double Profile(const std::vector<double>& x, std::span<const bool> y, double lq, double g,
+               double b1) {
+  auto l = [&](double b) { return LogLikelihood(x, y, lq - b * g, b); };
+  double lb = l(b1);
+  for (int it = 0; it < 100; ++it) {
+    double score = 0.0, info = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double u = x[i] - g, p = Logistic(lq + b1 * u);
+      score += ((y[i] ? 1.0 : 0.0) - p) * u;
+      info += p * (1.0 - p) * u * u;
+    }
+    if (!(info > 0.0)) break;
+    double step = score / info, l_new = l(b1 + step);
+    while (l_new < lb && std::abs(step) > 1e-14) {
+      step *= 0.5;
+      l_new = l(b1 + step);
+    }
+    b1 += step;
+    lb = std::max(lb, l_new);
+    if (std::abs(step) < 1e-12 * (1.0 + std::abs(b1))) break;
+  }
+  return lb;
+}
+
+std::vector<double> Logs(std::span<const double> sizes) {
+  std::vector<double> x;
+  for (const double a : sizes) x.push_back(std::log(a));
+  return x;
 }
 
 }  // namespace
@@ -111,7 +144,8 @@ PodFit FitPod(std::span<const double> sizes, std::span<const bool> hits, double 
     return f;
   }
   f.defined = true;
-  const PodQuantile q50 = PodSize(f, 0.5), q90 = PodSize(f, 0.9);
+  const PodQuantile q50 = PodSizeLikelihoodRatio(f, sizes, hits, 0.5),
+                    q90 = PodSizeLikelihoodRatio(f, sizes, hits, 0.9);
   f.a50 = q50.a, f.a50_lo = q50.lo, f.a50_hi = q50.hi;
   f.a90 = q90.a, f.a90_lo = q90.lo, f.a90_hi = q90.hi;
   return f;
@@ -130,6 +164,35 @@ PodQuantile PodSize(const PodFit& f, double q) {
       boost::math::quantile(boost::math::normal_distribution<double>(), 0.5 + 0.5 * f.confidence);
   const double sd = std::sqrt(std::max(0.0, var));
   return {std::exp(g), std::exp(g - z * sd), std::exp(g + z * sd)};
+}
+
+PodQuantile PodSizeLikelihoodRatio(const PodFit& f, std::span<const double> sizes,
+                                   std::span<const bool> hits, double q) {
+  if (!f.defined || !(q > 0.0 && q < 1.0)) return {kNaN, kNaN, kNaN};
+  const std::vector<double> x = Logs(sizes);
+  const double lq = std::log(q / (1.0 - q)), g_hat = (lq - f.b0) / f.b1;
+  const double l_max = LogLikelihood(x, hits, f.b0, f.b1);
+  const double crit =
+      boost::math::quantile(boost::math::chi_squared_distribution<double>(1), f.confidence);
+  // Deviance above the level: > 0 outside the interval.
+  auto excess = [&](double g) { return 2.0 * (l_max - Profile(x, hits, lq, g, f.b1)) - crit; };
+  const double wald = std::log(PodSize(f, q).hi) - g_hat;
+  const double start = wald > 0.0 && std::isfinite(wald) ? 0.5 * wald : 0.1;
+  auto end = [&](double dir) {
+    double inside = 0.0, d = start;
+    while (excess(g_hat + dir * d) <= 0.0) {
+      inside = d;
+      d *= 2.0;
+      if (d > 30.0) return dir * HUGE_VAL;  // not bounded by the data
+    }
+    double outside = d;
+    for (int it = 0; it < 100 && outside - inside > 1e-10 * (1.0 + outside); ++it) {
+      const double mid = 0.5 * (inside + outside);
+      (excess(g_hat + dir * mid) <= 0.0 ? inside : outside) = mid;
+    }
+    return dir * 0.5 * (inside + outside);
+  };
+  return {std::exp(g_hat), std::exp(g_hat + end(-1.0)), std::exp(g_hat + end(1.0))};
 }
 
 }  // namespace rocketsim::montecarlo

@@ -9,12 +9,18 @@
 // X the rows [1, x_i]. The covariance of the estimate is I(b)^-1 at the maximum. The size
 // detected with probability q is
 //   a_q = exp(g_q),  g_q = (logit q - b0) / b1,  logit q = ln(q / (1 - q)),
-// and its confidence interval comes from the delta method on g_q (a Wald interval on the
-// log scale, mapped back by exp, so it is asymmetric in a):
+// Its confidence interval is the likelihood-ratio (profile likelihood) interval of
+// MIL-HDBK-1823A: with g = ln a_q fixed, b0 = logit q - b1 g and the profile
+//   l_p(g) = max over b1 of l(logit q - b1 g, b1)
+// (a one-parameter logistic fit with offset logit q and covariate x - g, Newton again),
+// the interval is {g : 2 (l_max - l_p(g)) <= chi^2_1 quantile of the confidence}, its ends
+// found by bracketing outward from g_q and bisection; an end the deviance never reaches
+// within 30 ln units of g_q (the data do not bound it) is 0 or +inf. (PodSize gives the
+// delta-method (Wald) interval instead, on the log scale:
 //   var g_q = (S00 + 2 g_q S01 + g_q^2 S11) / b1^2,   a_q in exp(g_q -+ z sqrt(var g_q)),
-// S = I(b)^-1 and z the standard-normal quantile of the two-sided confidence. (The handbook
-// also describes likelihood-ratio bounds, which are better in small samples; these are the
-// Wald bounds.) Sizes in any unit (the campaign's min_step); a_q comes out in it.
+// S = I(b)^-1, z the standard-normal quantile of the two-sided confidence; it is
+// symmetric in ln a and too narrow in small samples, which the profile is not.)
+// Sizes in any unit (the campaign's min_step); a_q comes out in it.
 //
 // The fit is not defined (defined = false, `why` says which, the a_q absent) when there is
 // no finite maximum or it says nothing about size: no trial, all hits, all misses, fewer than
@@ -36,7 +42,8 @@ struct PodFit {
   double s00 = 0.0, s01 = 0.0, s11 = 0.0;  // covariance of (b0, b1)
   int iterations = 0;
   double confidence = 0.95;
-  // a_50 and a_90 with their confidence intervals [lo, hi], in the unit of the sizes.
+  // a_50 and a_90 with their likelihood-ratio confidence intervals [lo, hi], in the unit of
+  // the sizes.
   double a50 = 0.0, a50_lo = 0.0, a50_hi = 0.0, a90 = 0.0, a90_lo = 0.0, a90_hi = 0.0;
 };
 
@@ -47,11 +54,14 @@ PodFit FitPod(std::span<const double> sizes, std::span<const bool> hits, double 
 // The fitted POD at size a (NaN when the fit is not defined).
 double PodAt(const PodFit& f, double a);
 
-// The size detected with probability q in (0, 1) and its interval [lo, hi] (NaN when not
-// defined).
+// The size detected with probability q in (0, 1) and its delta-method (Wald) interval
+// [lo, hi] (NaN when not defined).
 struct PodQuantile {
   double a = 0.0, lo = 0.0, hi = 0.0;
 };
 PodQuantile PodSize(const PodFit& f, double q);
+// The same with the likelihood-ratio interval, from the data the fit was made on.
+PodQuantile PodSizeLikelihoodRatio(const PodFit& f, std::span<const double> sizes,
+                                   std::span<const bool> hits, double q);
 
 }  // namespace rocketsim::montecarlo

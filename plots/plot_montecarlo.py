@@ -478,8 +478,10 @@ def plot_outcomes_vs_size(out_dir, summary, ftype, entries, np, plt, written):
             pts = [(x, r) for x, r in pts if r is not None]
             label = name
             if key == "detected" and pod.get("defined"):
-                label += " (a50 %.3g [%.3g, %.3g])" % (pod["a50_min_step"],
-                                                       *pod["a50_ci95_min_step"])
+                lo_, hi_ = pod["a50_ci95_min_step"]   # null: an end the data do not bound
+                label += " (a50 %.3g [%s, %s])" % (pod["a50_min_step"],
+                                                   "0" if lo_ is None else "%.3g" % lo_,
+                                                   "inf" if hi_ is None else "%.3g" % hi_)
             if pts:
                 x = np.array([p[0] for p in pts])
                 r = np.array([p[1][:3] for p in pts])
