@@ -46,8 +46,8 @@ int RocketModel::GimballedStage(const DiscreteState& d) const {
   return -1;
 }
 
-void RocketModel::Actuators(const ActuatorSegment& a, double t, double* gimbal_rad,
-                            double* roll_Nm) const {
+void RocketModel::Actuators(const ActuatorSegment& a, double t, double* gimbal_rad, double* roll_Nm,
+                            double* rcs_Nm) const {
   const TvcParams& tvc = vehicle_.tvc;
   const double s = std::max(t - a.t0_s, 0.0);
   for (int i = 0; i < 2; ++i) {
@@ -57,6 +57,11 @@ void RocketModel::Actuators(const ActuatorSegment& a, double t, double* gimbal_r
   *roll_Nm =
       RateLimitedLagResponse(a.roll_torque0_Nm, a.roll_torque_cmd_Nm, tvc.roll_time_constant_s,
                              std::numeric_limits<double>::infinity(), s);
+  if (!rcs_Nm) return;
+  for (int i = 0; i < 2; ++i) {
+    rcs_Nm[i] = RateLimitedLagResponse(a.rcs0_Nm[i], a.rcs_cmd_Nm[i], tvc.roll_time_constant_s,
+                                       std::numeric_limits<double>::infinity(), s);
+  }
 }
 
 ActuatorSegment RocketModel::NextSegment(const ActuatorSegment& previous, double t,
@@ -64,11 +69,13 @@ ActuatorSegment RocketModel::NextSegment(const ActuatorSegment& previous, double
   const TvcParams& tvc = vehicle_.tvc;
   ActuatorSegment a;
   a.t0_s = t;
-  Actuators(previous, t, a.gimbal0_rad, &a.roll_torque0_Nm);
+  Actuators(previous, t, a.gimbal0_rad, &a.roll_torque0_Nm, a.rcs0_Nm);
   a.gimbal_cmd_rad[0] = std::clamp(c.gimbal_pitch_rad, -tvc.max_gimbal_rad, tvc.max_gimbal_rad);
   a.gimbal_cmd_rad[1] = std::clamp(c.gimbal_yaw_rad, -tvc.max_gimbal_rad, tvc.max_gimbal_rad);
   a.roll_torque_cmd_Nm =
       std::clamp(c.roll_torque_Nm, -tvc.max_roll_torque_Nm, tvc.max_roll_torque_Nm);
+  a.rcs_cmd_Nm[0] = std::clamp(c.rcs_pitch_Nm, -tvc.max_rcs_torque_Nm, tvc.max_rcs_torque_Nm);
+  a.rcs_cmd_Nm[1] = std::clamp(c.rcs_yaw_Nm, -tvc.max_rcs_torque_Nm, tvc.max_rcs_torque_Nm);
   return a;
 }
 
@@ -107,8 +114,8 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
   const MassProperties mp = ComputeMassProperties(vehicle_, prop, attached.data());
 
   // Actuators (closed-form response to the held commands).
-  double gimbal[2], roll_torque;
-  Actuators(d.actuators, t, gimbal, &roll_torque);
+  double gimbal[2], roll_torque, rcs[2];
+  Actuators(d.actuators, t, gimbal, &roll_torque, rcs);
 
   // Propulsion: every burning engine. The TVC gimbals the engines of stages that are not
   // booster groups (normally one); boosters thrust along their fixed, canted lines.
@@ -202,7 +209,7 @@ void RocketModel::Evaluate(double t, const double* y, const DiscreteState& d, do
   }
 
   const Vec3 F_B = thrust.force_B_N + aero.force_B_N;
-  const Vec3 M_B = aero.moment_cg_B_Nm + thrust_moment + Vec3(roll_torque, 0.0, 0.0);
+  const Vec3 M_B = aero.moment_cg_B_Nm + thrust_moment + Vec3(roll_torque, rcs[0], rcs[1]);
   const Vec3 f_cg_B = F_B / mp.mass_kg;
   const Vec3 g_I =
       gravitation_I != nullptr ? *gravitation_I : Vec3(R_IE * gravity_.GravitationEcef(p_E));

@@ -51,6 +51,7 @@ struct Command {
   double gimbal_pitch_rad = 0.0;
   double gimbal_yaw_rad = 0.0;
   double roll_torque_Nm = 0.0;
+  double rcs_pitch_Nm = 0.0, rcs_yaw_Nm = 0.0;  // reaction-control torques, body y and z
 };
 
 // Actuator positions at t0 and the (limited) commands held from t0.
@@ -59,7 +60,9 @@ struct ActuatorSegment {
   double gimbal0_rad[2] = {0.0, 0.0};     // pitch, yaw at t0
   double gimbal_cmd_rad[2] = {0.0, 0.0};  // clamped to the gimbal limit
   double roll_torque0_Nm = 0.0;
-  double roll_torque_cmd_Nm = 0.0;  // clamped to the torque limit
+  double roll_torque_cmd_Nm = 0.0;    // clamped to the torque limit
+  double rcs0_Nm[2] = {0.0, 0.0};     // pitch, yaw reaction-control torques at t0
+  double rcs_cmd_Nm[2] = {0.0, 0.0};  // clamped to TvcParams::max_rcs_torque_Nm
 };
 
 struct DiscreteState {
@@ -138,7 +141,8 @@ class RocketModel {
                ModelOutputs* out, OutputDetail detail = OutputDetail::Full) const;
 
   // Actuator positions at t within the segment: gimbal (pitch, yaw) [rad], roll torque [N m].
-  void Actuators(const ActuatorSegment& a, double t, double* gimbal_rad, double* roll_Nm) const;
+  void Actuators(const ActuatorSegment& a, double t, double* gimbal_rad, double* roll_Nm,
+                 double* rcs_Nm = nullptr) const;
   // The segment that starts at t from the positions of `previous` at t with new commands.
   ActuatorSegment NextSegment(const ActuatorSegment& previous, double t, const Command& c) const;
 

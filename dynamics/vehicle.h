@@ -98,6 +98,9 @@ struct TvcParams {
   double time_constant_s = 0.05;  // first-order actuator lag
   double max_roll_torque_Nm = 0.0;
   double roll_time_constant_s = 0.05;  // first-order lag of the roll-control torque
+  // Pitch and yaw reaction control (thrusters that act without the main engine), per axis,
+  // with the roll-control torque's lag; 0: none.
+  double max_rcs_torque_Nm = 0.0;
 };
 
 // Exact response of the rate-limited first-order actuator x' = clamp((c - x) / tau, -r, r)

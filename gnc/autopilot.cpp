@@ -51,6 +51,11 @@ dynamics::Command Autopilot::Update(const FlightState& s, const VehicleKnowledge
     const double lT = arm * k.thrust_N;
     cmd.gimbal_pitch_rad = std::asin(std::clamp(M.y() / lT, -1.0, 1.0));
     cmd.gimbal_yaw_rad = std::asin(std::clamp(M.z() / lT, -1.0, 1.0));
+  } else {
+    // No gimbal authority: the pitch and yaw moments from the reaction control (clamped to
+    // its limit by the vehicle; a vehicle without it, limit 0, gets none).
+    cmd.rcs_pitch_Nm = M.y();
+    cmd.rcs_yaw_Nm = M.z();
   }
   return cmd;
 }

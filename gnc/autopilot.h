@@ -2,12 +2,14 @@
 // (second-order: alpha = wn^2 e + 2 zeta wn (w_ref - w)), inverted through the vehicle
 // knowledge into TVC gimbal angles (pitch, yaw) and a roll torque. Gains are the natural
 // frequency and damping ratio of each axis, so they stay meaningful as mass and thrust change.
-// Without thrust (a coast) only the roll-control torque acts: pitch and yaw are left to
-// themselves (the vehicle model has no other thrust-independent actuator) and the roll error
-// is the twist of the error rotation about the body x axis (TwistAboutX) weighted by
-// max(0, cos swing), so that the free pitch and yaw errors do not leak into the roll command
-// and the roll channel only damps the roll rate when the body axis points more than 90 deg
-// from the commanded one (docs/guidance.md, after the cut-off).
+// Without gimballed thrust (a coast) the pitch and yaw moments go to the reaction control
+// (Command::rcs_pitch_Nm, rcs_yaw_Nm; the vehicle clamps them to vehicle.tvc.max_rcs_torque_Nm,
+// 0 without one: pitch and yaw then coast free), and the roll error is the twist of the error
+// rotation about the body x axis (TwistAboutX) weighted by max(0, cos swing), so that free
+// pitch and yaw errors do not leak into the roll command and the roll channel only damps the
+// roll rate when the body axis points more than 90 deg from the commanded one (with the
+// error small, the twist is the rotation vector's x component; docs/guidance.md, after the
+// cut-off).
 #pragma once
 
 #include "dynamics/rocket_model.h"

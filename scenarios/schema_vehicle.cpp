@@ -312,7 +312,13 @@ void DeclareVehicle(Schema* s) {
   tvc.Key("roll_time_constant_s")
       .Num(input::Range::OpenClosed(0.0, 100.0))
       .Def(0.05)
-      .Doc("roll actuator time constant");
+      .Doc("roll actuator time constant (also of the pitch and yaw reaction control)");
+  tvc.Key("max_rcs_torque_Nm")
+      .Num(input::Range::Closed(0.0, 1e8))
+      .Def(0.0)
+      .Doc(
+          "pitch and yaw reaction-control torque limit, per axis (0: none); the autopilot uses "
+          "it when no gimballed engine thrusts");
 }
 
 }  // namespace rocketsim::scenarios

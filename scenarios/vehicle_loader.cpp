@@ -343,6 +343,7 @@ dynamics::VehicleParams ReadVehicle(const input::Node& n) {
     v.tvc.time_constant_s = t->Number("time_constant_s");
     v.tvc.max_roll_torque_Nm = t->Number("max_roll_torque_Nm");
     v.tvc.roll_time_constant_s = t->Number("roll_time_constant_s");
+    v.tvc.max_rcs_torque_Nm = t->Number("max_rcs_torque_Nm");
     t->Finish();
   }
   n.Finish();

@@ -88,6 +88,7 @@ struct Flown {
   nlohmann::json orbit;
   double trim_at_thrust_end_rad = -1.0, trim_at_end_rad = -1.0;
   double max_rate_after_rad_s = 0.0, max_roll_rate_after_rad_s = 0.0;
+  double max_turn_after_rad = 0.0;  // of the body from its attitude at rates_after_s
 };
 
 // Flies orbit_insertion with `sets`; from `rates_after_s` after the guided thrust ended on,
@@ -98,6 +99,7 @@ Flown Fly(const std::vector<std::string>& sets, double rates_after_s = 1e9) {
   OrbitReport report(s);
   Flown f;
   std::vector<dynamics::SimEvent> events;
+  dynamics::Quat q0(0.0, 0.0, 0.0, 0.0);
   while (!loop.finished()) {
     loop.Step(&events);
     report.AfterTick(loop, events);
@@ -107,7 +109,10 @@ Flown Fly(const std::vector<std::string>& sets, double rates_after_s = 1e9) {
       f.trim_at_thrust_end_rad = st.thrust_trim_rad;
     if (report.insertion().reached && loop.tick() % 10 == 0 &&
         loop.truth().t() > report.insertion().t_s + rates_after_s) {
-      const Vec3 w = loop.outputs(dynamics::OutputDetail::Flight).omega_IB_B;
+      const dynamics::ModelOutputs& o = loop.outputs(dynamics::OutputDetail::Flight);
+      const Vec3 w = o.omega_IB_B;
+      if (q0.w() == 0.0 && q0.vec().isZero()) q0 = o.q_IB;
+      f.max_turn_after_rad = std::max(f.max_turn_after_rad, q0.angularDistance(o.q_IB));
       f.max_rate_after_rad_s = std::max(f.max_rate_after_rad_s, w.norm());
       f.max_roll_rate_after_rad_s = std::max(f.max_roll_rate_after_rad_s, std::fabs(w.x()));
     }
@@ -200,6 +205,21 @@ TEST(OrbitStatus, AttitudeHeldThroughAOneOrbitCoast) {
   EXPECT_GT(f.max_rate_after_rad_s, 0.0);
   EXPECT_LT(f.max_rate_after_rad_s, 0.01);
   EXPECT_LT(f.max_roll_rate_after_rad_s, 1e-3);
+  // Pitch drifts: without reaction control nothing stops the cut-off's pitch rate.
+  EXPECT_GT(f.max_turn_after_rad, 1.0);
+}
+
+// With a pitch and yaw reaction control of 500 N m (vehicle.tvc.max_rcs_torque_Nm) the whole
+// attitude of the cut-off is held: from 20 s after it (the cut-off's rates nulled: 7e-4 rad/s
+// x 70900 kg m^2 / 500 N m = 0.1 s of full torque) the body turns by less than 0.05 deg over
+// the orbit (on truth the command is exact; the autopilot's standing error with a PD law and
+// no disturbance torque is nil). The insertion is the same as without it.
+TEST(OrbitStatus, AttitudeHeldWithReactionControl) {
+  const Flown f = Fly(
+      {"duration_s=5700", "navigation.feedback=truth", "vehicle.tvc.max_rcs_torque_Nm=500"}, 20.0);
+  ASSERT_TRUE(f.ins.reached);
+  EXPECT_LT(f.max_turn_after_rad * kRadToDeg, 0.05);
+  EXPECT_LT(f.max_rate_after_rad_s, 1e-4);
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
 // After the guided stage's thrust: the orbit guidance holds the attitude last commanded in
 // inertial axes and its thrust-trim estimate stops learning; the autopilot's coast roll error
-// is the twist about the body x axis. And the target plane rule on its two sides (within
-// and beyond the inclination's reach). All against hand-built states and rotations.
+// is the twist about the body x axis and its pitch and yaw moments go to the reaction
+// control, whose torque the vehicle model clamps, lags and applies. And the target plane
+// rule on its two sides (within and beyond the inclination's reach). All against hand-built
+// states and rotations.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "dynamics/earth.h"
+#include "dynamics/rocket_model.h"
+#include "dynamics/truth_simulation.h"
 #include "gnc/autopilot.h"
 #include "gnc/orbit_guidance.h"
 
@@ -68,6 +72,50 @@ TEST(CoastAttitude, CoastingRollIgnoresPitchAndYawErrors) {
                    Mat3(Eigen::AngleAxisd(40.0 * kDeg, Vec3::UnitX()));
   const dynamics::Command c3 = ap3.Update(spinning, k, far, 0.01);
   EXPECT_NEAR(c3.roll_torque_Nm, 8000.0 * 2.0 * p.roll.damping_ratio * wn * (-0.1), 1e-6);
+}
+
+// A free dry body (no gravitation, air or Earth rotation) with a reaction control of 200 N m:
+// the autopilot's pitch and yaw moments are clamped to it, lag with the roll actuator's time
+// constant (tau = 0.05 s: after 1 s at exp(-20) of the command) and turn the body as
+// omega_dot = J^-1 M; without thrust no gimbal is commanded.
+TEST(CoastAttitude, ReactionControlTorqueActsWithoutThrust) {
+  dynamics::TruthParams p;
+  p.environment.earth.rotation_rate_rad_s = 0.0;
+  p.environment.gravity.model = dynamics::GravityParams::Model::None;
+  p.environment.atmosphere = false;
+  p.initial.alt_m = 500e3;
+  dynamics::StageParams st;
+  st.name = "s";
+  st.dry.mass_kg = 5000.0;
+  st.dry.inertia_kg_m2 = Vec3(8000.0, 70000.0, 70000.0).asDiagonal();
+  p.vehicle.stages = {st};
+  p.vehicle.tvc.max_rcs_torque_Nm = 200.0;
+  Autopilot ap(AutopilotParams{});
+  FlightState s;
+  VehicleKnowledge k;
+  k.inertia_kg_m2 = st.dry.inertia_kg_m2;
+  const dynamics::Command c = ap.Update(s, k, Mat3(Eigen::AngleAxisd(0.1, Vec3::UnitY())), 0.01);
+  EXPECT_GT(c.rcs_pitch_Nm, 200.0);  // 70000 x 1.5^2 x 0.1 = 15750 N m asked
+  EXPECT_NEAR(c.rcs_yaw_Nm, 0.0, 1e-9);
+  EXPECT_EQ(c.gimbal_pitch_rad, 0.0);
+  const dynamics::RocketModel model(p.environment, p.vehicle);
+  const dynamics::ActuatorSegment a = model.NextSegment(dynamics::ActuatorSegment{}, 0.0, c);
+  EXPECT_EQ(a.rcs_cmd_Nm[0], 200.0);
+  double g[2], roll, rcs[2];
+  model.Actuators(a, 1.0, g, &roll, rcs);
+  EXPECT_NEAR(rcs[0], 200.0 * (1.0 - std::exp(-20.0)), 1e-9);
+  dynamics::TruthSimulation sim(p);
+  std::vector<dynamics::SimEvent> events;
+  for (int i = 1; i <= 100; ++i) sim.Advance(0.01 * i, c, &events);
+  dynamics::ModelOutputs o;
+  sim.Outputs(&o);
+  EXPECT_NEAR(o.omega_dot_B.y(), rcs[0] / 70000.0, 1e-9);
+  // The rate gained: the lagged torque's integral over 1 s, (1 - tau (1 - e^-20)) 200 / Iyy.
+  EXPECT_NEAR(o.omega_IB_B.y(), (1.0 - 0.05 * (1.0 - std::exp(-20.0))) * 200.0 / 70000.0, 1e-8);
+  // A vehicle without reaction control (limit 0) gets none of the command.
+  p.vehicle.tvc.max_rcs_torque_Nm = 0.0;
+  const dynamics::RocketModel none(p.environment, p.vehicle);
+  EXPECT_EQ(none.NextSegment(dynamics::ActuatorSegment{}, 0.0, c).rcs_cmd_Nm[0], 0.0);
 }
 
 // A circular orbit of inclination i at argument of latitude u (non-rotating Earth).
