@@ -22,6 +22,7 @@ void PairTotals::Add(const Campaign& c, const RowCell& cell) {
   o.detected = cell("detected") == "1";
   o.correct = cell("isolation_correct") == "1";
   o.mission_fa = cell("mission_false_alarm") == "1";
+  o.channel = o.fault ? cell("fault_channel") : std::string();
   if (c.mission.enabled && cell("flown") == "1" && o.ok && !cell("mission_success").empty())
     o.mission = cell("mission_success") == "1" ? 1 : 0;
 }
@@ -30,11 +31,11 @@ std::vector<PairFigures> PairTotals::Figures(const Campaign& c) const {
   using Pick = std::function<bool(const Outcome&)>;   // the outcome's yes
   using Trial = std::function<bool(const Outcome&)>;  // the row is a trial of it
   struct Kind {
-    const char* name;
+    std::string name;
     Trial trial;
     Pick yes;
   };
-  const std::vector<Kind> kinds = {
+  std::vector<Kind> kinds = {
       {"detected", [](const Outcome& o) { return o.ok && o.scored; },
        [](const Outcome& o) { return o.detected; }},
       {"correct_isolation", [](const Outcome& o) { return o.ok && o.scored; },
@@ -44,12 +45,23 @@ std::vector<PairFigures> PairTotals::Figures(const Campaign& c) const {
       {"mission_success", [](const Outcome& o) { return o.mission >= 0; },
        [](const Outcome& o) { return o.mission == 1; }},
   };
+  const Pick success = [](const Outcome& o) { return o.mission == 1; };
+  if (c.mission.enabled && c.faults.probability > 0.0) {
+    kinds.push_back({"mission_success_fault_free",
+                     [](const Outcome& o) { return o.mission >= 0 && !o.fault; }, success});
+    for (const sensors::SensorKind ch : c.faults.channels) {
+      const std::string name = sensors::ToString(ch);
+      kinds.push_back({"mission_success_" + name + "_faults",
+                       [name](const Outcome& o) { return o.mission >= 0 && o.channel == name; },
+                       success});
+    }
+  }
   std::vector<PairFigures> out;
   for (std::size_t i = 0; i < c.configs.size(); ++i) {
     for (std::size_t j = i + 1; j < c.configs.size(); ++j) {
       PairFigures p{c.configs[i].name, c.configs[j].name, {}};
       for (const Kind& kind : kinds) {
-        const bool mission = std::string(kind.name) == "mission_success";
+        const bool mission = kind.name.rfind("mission_success", 0) == 0;
         if (mission && !(c.mission.enabled && c.Flies(i) && c.Flies(j))) continue;
         PairedOutcome po;
         po.outcome = kind.name;

@@ -6,10 +6,14 @@
 //                                 sensor neither had excluded at the onset;
 //   mission_false_alarm           over the fault-free runs that completed in both;
 //   mission_success               (campaigns with `mission`, both configurations flying)
-//                                 over the runs with an outcome in both.
+//                                 over the runs with an outcome in both; and the same
+//                                 over the fault-free runs (mission_success_fault_free) and
+//                                 over each channel's faulty runs
+//                                 (mission_success_<channel>_faults).
 #pragma once
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include "montecarlo/campaign.h"
@@ -30,7 +34,8 @@ class PairTotals {
   struct Outcome {
     bool seen = false, ok = false, fault = false, scored = false, detected = false, correct = false,
          mission_fa = false;
-    int mission = -1;  // mission_success 0 / 1, -1: none
+    int mission = -1;     // mission_success 0 / 1, -1: none
+    std::string channel;  // the faulty channel (empty: no fault)
   };
   std::map<long, std::vector<Outcome>> runs_;
 };

@@ -116,7 +116,8 @@ struct PodFigures {
 // A configuration's step or ramp faults by size: the bins, the POD fit and the scored runs
 // outside the bins (below the first edge, above the last).
 struct FaultSizeFigures {
-  std::string fault_type;  // step | ramp
+  std::string channel = "all";  // all | gyro | accel: the faulty channel's runs
+  std::string fault_type;       // step | ramp
   std::vector<SizeBinFigures> bins;
   PodFigures pod;
   long below = 0, above = 0;

@@ -88,7 +88,8 @@ json FaultSizesJson(const std::vector<FaultSizeFigures>& sizes) {
            {"detection_delay_median_s",
             b.detection_delay_median_s ? json(*b.detection_delay_median_s) : json(nullptr)}});
     }
-    out.push_back({{"fault_type", f.fault_type},
+    out.push_back({{"channel", f.channel},
+                   {"fault_type", f.fault_type},
                    {"bins", bins},
                    {"below_bins", f.below},
                    {"above_bins", f.above},
@@ -102,6 +103,7 @@ std::vector<FaultSizeFigures> ReadFaultSizes(const json& j) {
   for (const json& f : j) {
     FaultSizeFigures s;
     s.fault_type = f.at("fault_type").get<std::string>();
+    s.channel = f.value("channel", std::string("all"));
     s.below = f.at("below_bins").get<long>();
     s.above = f.at("above_bins").get<long>();
     s.pod = ReadPod(f.at("pod"));
@@ -187,6 +189,7 @@ std::string SizeBinLines(const CampaignReport& r) {
                  "ci95", "P_iso", "P_succ", "delay_med");
   for (const ConfigFigures& c : r.configurations) {
     for (const FaultSizeFigures& f : c.by_fault_size) {
+      if (f.channel != "all") continue;  // per channel: summary.json
       for (const SizeBinFigures& b : f.bins) {
         if (b.detected.n == 0 && (!b.mission_success || b.mission_success->n == 0)) continue;
         fmt::format_to(
@@ -210,7 +213,8 @@ std::string SizeBinLines(const CampaignReport& r) {
     }
   }
   o += "(bins [lo, hi) of fault_size_min_step; POD: logistic fit of detected on ln size, a50 / "
-       "a90 with\n95 % likelihood-ratio intervals; stuck outputs have no size)\n";
+       "a90 with\n95 % likelihood-ratio intervals; stuck outputs have no size; over both channels' "
+       "faults, per\nchannel in summary.json)\n";
   return o;
 }
 

@@ -63,6 +63,7 @@ void FaultSizeTotals::Add(const Campaign& c, const RowCell& cell) {
   if (c.mission.enabled && cell("flown") == "1" && !cell("mission_success").empty())
     t.mission = cell("mission_success") == "1" ? 1 : 0;
   by_type_[type].push_back(t);
+  by_type_[cell("fault_channel") + " " + type].push_back(t);
 }
 
 SizeBinFigures FaultSizeTotals::Bin(const std::vector<Trial>& trials, double lo, double hi,
@@ -88,30 +89,42 @@ SizeBinFigures FaultSizeTotals::Bin(const std::vector<Trial>& trials, double lo,
   return b;
 }
 
-std::vector<FaultSizeFigures> FaultSizeTotals::Figures(const Campaign& c, bool flies) const {
-  std::vector<FaultSizeFigures> out;
+FaultSizeFigures FaultSizeTotals::TypeFigures(const Campaign& c, bool flies,
+                                              const std::string& channel,
+                                              const std::string& type) const {
   const std::vector<double>& e = c.faults.size_bins_min_step;
   static const std::vector<Trial> kNone;
-  for (const sensors::FaultType type : {sensors::FaultType::Step, sensors::FaultType::Ramp}) {
-    if (std::find(c.faults.types.begin(), c.faults.types.end(), type) == c.faults.types.end())
-      continue;
-    FaultSizeFigures f;
-    f.fault_type = sensors::ToString(type);
-    const auto it = by_type_.find(f.fault_type);
-    const std::vector<Trial>& trials = it == by_type_.end() ? kNone : it->second;
-    for (std::size_t i = 0; i + 1 < e.size(); ++i)
-      f.bins.push_back(Bin(trials, e[i], e[i + 1], i + 2 == e.size(), c.mission.enabled && flies));
-    std::vector<double> sizes;
-    std::vector<char> hits;
-    for (const Trial& t : trials) {
-      if (!t.scored) continue;
-      f.below += t.size_min_step < e.front();
-      f.above += t.size_min_step > e.back();
-      if (t.size_min_step > 0.0) sizes.push_back(t.size_min_step), hits.push_back(t.detected);
-    }
-    f.pod = PodOf(sizes, hits);
-    out.push_back(std::move(f));
+  FaultSizeFigures f;
+  f.channel = channel;
+  f.fault_type = type;
+  const auto it = by_type_.find(channel == "all" ? type : channel + " " + type);
+  const std::vector<Trial>& trials = it == by_type_.end() ? kNone : it->second;
+  for (std::size_t i = 0; i + 1 < e.size(); ++i)
+    f.bins.push_back(Bin(trials, e[i], e[i + 1], i + 2 == e.size(), c.mission.enabled && flies));
+  std::vector<double> sizes;
+  std::vector<char> hits;
+  for (const Trial& t : trials) {
+    if (!t.scored) continue;
+    f.below += t.size_min_step < e.front();
+    f.above += t.size_min_step > e.back();
+    if (t.size_min_step > 0.0) sizes.push_back(t.size_min_step), hits.push_back(t.detected);
   }
+  f.pod = PodOf(sizes, hits);
+  return f;
+}
+
+std::vector<FaultSizeFigures> FaultSizeTotals::Figures(const Campaign& c, bool flies) const {
+  std::vector<std::string> types;
+  for (const sensors::FaultType type : {sensors::FaultType::Step, sensors::FaultType::Ramp}) {
+    if (std::find(c.faults.types.begin(), c.faults.types.end(), type) != c.faults.types.end())
+      types.push_back(sensors::ToString(type));
+  }
+  std::vector<FaultSizeFigures> out;
+  for (const std::string& type : types) out.push_back(TypeFigures(c, flies, "all", type));
+  if (c.faults.channels.size() < 2) return out;
+  for (const sensors::SensorKind ch : c.faults.channels)
+    for (const std::string& type : types)
+      out.push_back(TypeFigures(c, flies, sensors::ToString(ch), type));
   return out;
 }
 

@@ -13,7 +13,8 @@ writes into OUT (default DIR/plots/):
         detection probability against fault size (bins of fault_size), one line per
         configuration, with 95 % Wilson score intervals; one figure per fault channel and
         type present among the faulty runs
-    mc_outcomes_vs_size_min_step_<type>.png
+    mc_outcomes_vs_size_min_step_<type>.png (both channels' faults) and, when both channels
+        are drawn, mc_outcomes_vs_size_min_step_<channel>_<type>.png
         from summary.json's by_fault_size (campaigns with faults): per configuration and
         size bin in min_step units (log axis), P(detect) with the hit/miss POD fit curve and
         its a50, P(correct isolation), and P(mission success) when the campaign has a
@@ -436,14 +437,18 @@ def plot_detection_vs_size(out_dir, summary, configs, rows, channel, ftype, np, 
 
 
 def size_figures(summary):
-    """{fault type: [(configuration, its by_fault_size entry)]} of summary.json."""
+    """{figure key: [(configuration, its by_fault_size entry)]} of summary.json: the key is
+    the fault type for both channels' faults ("step"), <channel>_<type> for one channel's
+    ("gyro_step")."""
     out = {}
     for c in summary.get("configurations") or []:
         if not isinstance(c, dict):
             continue
         for f in c.get("by_fault_size") or []:
             if isinstance(f, dict) and f.get("fault_type"):
-                out.setdefault(f["fault_type"], []).append((str(c.get("name")), f))
+                channel = f.get("channel") or "all"
+                key = f["fault_type"] if channel == "all" else "%s_%s" % (channel, f["fault_type"])
+                out.setdefault(key, []).append((str(c.get("name")), f))
     return out
 
 
@@ -506,7 +511,7 @@ def plot_outcomes_vs_size(out_dir, summary, ftype, entries, np, plt, written):
         ax.legend(fontsize=7, loc="best")
     axes[0].set_ylabel("probability (95 % Wilson interval)")
     fig.suptitle("%s%s faults by size in min_step (lines: hit/miss POD fit)"
-                 % (title_prefix(summary), ftype))
+                 % (title_prefix(summary), ftype.replace("_", " ")))
     fig.tight_layout()
     save(fig, os.path.join(out_dir, "mc_outcomes_vs_size_min_step_%s.png" % safe_name(ftype)),
          plt, written)

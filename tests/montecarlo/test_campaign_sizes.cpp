@@ -368,7 +368,19 @@ TEST(CampaignSizes, SummaryBinsPodAndPairsOfKnownRows) {
   const auto report = rocketsim::montecarlo::SummarizeCampaign(c, path);
   ASSERT_EQ(report.configurations.size(), 3u);
   const auto& raw = report.configurations[0].by_fault_size;
-  ASSERT_EQ(raw.size(), 2u);  // small.yaml draws steps and ramps
+  // small.yaml draws steps and ramps on both channels: both channels' faults, then gyro's
+  // and accel's apart.
+  ASSERT_EQ(raw.size(), 6u);
+  EXPECT_EQ(raw[0].channel, "all");
+  EXPECT_EQ(raw[2].channel, "gyro");
+  EXPECT_EQ(raw[2].fault_type, "step");
+  EXPECT_EQ(raw[3].fault_type, "ramp");
+  EXPECT_EQ(raw[4].channel, "accel");
+  EXPECT_EQ(raw[2].bins[1].detected.n, 2);  // gyro steps 0, 1 (run 8 excluded)
+  EXPECT_EQ(raw[2].bins[3].detected.n, 0);  // run 3 is an accelerometer step
+  EXPECT_EQ(raw[4].bins[3].detected.n, 1);
+  EXPECT_EQ(raw[4].bins[3].detected.k, 1);
+  EXPECT_EQ(raw[5].bins[1].detected.n, 0);  // no accelerometer ramp
   EXPECT_EQ(raw[0].fault_type, "step");
   ASSERT_EQ(raw[0].bins.size(), 6u);
   // [0.3, 1): runs 0, 1 (run 8 excluded); [1, 3): run 2; [3, 10): run 3; run 9 above.
@@ -506,10 +518,24 @@ mission: {perigee_alt_km: 5, apogee_alt_km: 5, inclination_deg: 0.05}
   EXPECT_EQ(off.bins[2].mission_success->n, 1);
   ASSERT_EQ(report.pairs.size(), 1u);
   const auto& outcomes = report.pairs[0].outcomes;
-  ASSERT_EQ(outcomes.back().outcome, "mission_success");
-  EXPECT_EQ(outcomes.back().n, 6);
-  EXPECT_EQ(outcomes.back().a_only, 3);
-  EXPECT_EQ(outcomes.back().b_only, 0);
-  EXPECT_DOUBLE_EQ(outcomes.back().p_value, 0.25);
+  auto outcome = [&](const std::string& name) {
+    for (const auto& o : outcomes)
+      if (o.outcome == name) return o;
+    ADD_FAILURE() << name;
+    return rocketsim::montecarlo::PairedOutcome{};
+  };
+  const auto all = outcome("mission_success");
+  EXPECT_EQ(all.n, 6);
+  EXPECT_EQ(all.a_only, 3);
+  EXPECT_EQ(all.b_only, 0);
+  EXPECT_DOUBLE_EQ(all.p_value, 0.25);
+  // The same over each channel drawn (here accelerometer faults only) and fault-free.
+  const auto accel = outcome("mission_success_accel_faults");
+  EXPECT_EQ(accel.n, 4);
+  EXPECT_EQ(accel.a_only, 3);
+  EXPECT_DOUBLE_EQ(accel.p_value, 0.25);
+  const auto free = outcome("mission_success_fault_free");
+  EXPECT_EQ(free.n, 2);
+  EXPECT_EQ(free.a_only + free.b_only, 0);
   std::remove(path.c_str());
 }
