@@ -29,7 +29,7 @@ foreach(name ${ROCKETSIM_SHIPPED_SCENARIOS})
   string(APPEND _entries "    {\"${name}\", R\"rocketsim_yaml(${_text})rocketsim_yaml\"},\n")
 endforeach()
 # Shipped Monte Carlo campaigns (scenarios/campaigns/*.yaml), as "campaigns/<name>".
-set(ROCKETSIM_SHIPPED_CAMPAIGNS fdi_rates mission_outcome noise_ratio_sweep)
+set(ROCKETSIM_SHIPPED_CAMPAIGNS fdi_rates mission_noise_ratio mission_outcome noise_ratio_sweep)
 foreach(name ${ROCKETSIM_SHIPPED_CAMPAIGNS})
   set(_file ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${name}.yaml)
   list(APPEND _deps ${_file})

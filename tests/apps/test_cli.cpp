@@ -165,6 +165,7 @@ TEST_F(Cli, ListNamesTheShippedScenarios) {
   EXPECT_EQ(r.status, 0) << Describe(r);
   auto names = rocketsim::scenarios::EmbeddedScenarioNames();
   names.push_back("campaigns/fdi_rates");
+  names.push_back("campaigns/mission_noise_ratio");
   names.push_back("campaigns/mission_outcome");
   names.push_back("campaigns/noise_ratio_sweep");
   EXPECT_EQ(Lines(r.out), names) << Describe(r);

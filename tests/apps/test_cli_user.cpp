@@ -60,6 +60,8 @@ TEST_F(Cli, CheckWarnsOnLikelyMistakesAndStillSucceeds) {
 TEST_F(Cli, ShippedScenariosAndCampaignsGiveNoWarnings) {
   std::vector<std::string> names = rocketsim::scenarios::EmbeddedScenarioNames();
   names.push_back("campaigns/fdi_rates");
+  names.push_back("campaigns/mission_noise_ratio");
+  names.push_back("campaigns/mission_outcome");
   names.push_back("campaigns/noise_ratio_sweep");
   for (const auto& n : names) {
     SCOPED_TRACE(n);

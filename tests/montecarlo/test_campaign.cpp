@@ -80,7 +80,8 @@ std::string WriteFile(const std::string& name, const std::string& text) {
 }
 
 TEST(CampaignLoad, ShippedAndSmallCampaignsLoad) {
-  for (const char* name : {"fdi_rates", "noise_ratio_sweep", "mission_outcome"}) {
+  for (const char* name :
+       {"fdi_rates", "noise_ratio_sweep", "mission_outcome", "mission_noise_ratio"}) {
     SCOPED_TRACE(name);
     const Campaign c = LoadCampaign(name);
     EXPECT_GE(c.configs.size(), 2u);
