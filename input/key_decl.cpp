@@ -202,6 +202,11 @@ void SchemaTable::AtMostOne(std::vector<std::vector<std::string>> alternatives) 
 std::string UnitOfKey(const std::string& key) {
   // Longest suffix first.
   static const std::vector<std::pair<std::string, std::string>> kUnits = {
+      {"_ppm_per_deg_s", "ppm/(deg/s)"},
+      {"_deg_h_per_g", "deg/h/g"},
+      {"_deg_h_per_K", "deg/h/K"},
+      {"_ppm_per_g", "ppm/g"},
+      {"_g_per_K", "g/K"},
       {"_m_s2_per_s", "m/s^2/s"},
       {"_deg_h_per_s", "deg/h/s"},
       {"_m_s_sqrt_h", "m/s/sqrt(h)"},
@@ -230,6 +235,7 @@ std::string UnitOfKey(const std::string& key) {
       {"_mg", "mg"},
       {"_ug", "ug"},
       {"_N", "N"},
+      {"_K", "K"},
       {"_Nm", "N m"},
       {"_m", "m"},
       {"_s", "s"},

@@ -140,6 +140,29 @@ dynamics::InitialConditions ReadInitial(const input::Node& n, double* ground_alt
   return ic;
 }
 
+// The errors beyond Eq. 1 (sensors/imu.h steps 1' and 2'), converted to SI.
+void ReadSensorExtras(const input::Node& n, bool gyro, sensors::SensorErrorParams* p) {
+  using sensors::kDegPerHourToRadPerS;
+  using sensors::kG0;
+  const double unit = gyro ? kDegPerHourToRadPerS : kG0;  // deg/h or g -> SI
+  if (gyro) p->g_sensitivity_sigma = n.Number("g_sensitivity_1sigma_deg_h_per_g") * unit / kG0;
+  // ppm per deg/s or per g -> 1 / (rad/s) or 1 / (m/s^2).
+  p->scale_factor_nonlinearity = n.Number(gyro ? "scale_factor_nonlinearity_ppm_per_deg_s"
+                                               : "scale_factor_nonlinearity_ppm_per_g") *
+                                 1e-6 / (gyro ? kDegToRad : kG0);
+  p->scale_factor_asymmetry = n.Number("scale_factor_asymmetry_ppm") * 1e-6;
+  p->bias_temperature_coeff_sigma = n.Number(gyro ? "bias_temperature_coeff_1sigma_deg_h_per_K"
+                                                  : "bias_temperature_coeff_1sigma_g_per_K") *
+                                    unit;
+  p->temperature_rise_K = n.Number("temperature_rise_K");
+  p->warmup_time_constant_s = n.Number("warmup_time_constant_s");
+  if (p->temperature_rise_K != 0.0 && !(p->warmup_time_constant_s > 0.0)) {
+    (n.Has("warmup_time_constant_s") ? n.Child("warmup_time_constant_s")
+                                     : n.Child("temperature_rise_K"))
+        .Fail("warmup_time_constant_s must be > 0 when temperature_rise_K is not 0");
+  }
+}
+
 // One sensor type's error model. Keys carry their units: gyro values in deg/h (rates),
 // accelerometer values in g (mg for faults) or m/s^2; scale factor and misalignment are
 // given as the paper gives them, 3-sigma.
@@ -208,6 +231,7 @@ sensors::SensorErrorParams ReadSensorErrors(const input::Node& n, bool gyro, dou
   // Output quantum: at most 0.1 rad or 0.1 m/s per count (real sensors: 1e-7 to 1e-4).
   p.quantum = n.Number(gyro ? "quantum_rad" : "quantum_m_s");
   p.saturation = gyro ? n.Number("saturation_deg_s") * kDegToRad : n.Number("saturation_g") * kG0;
+  ReadSensorExtras(n, gyro, &p);
   (void)rate_hz;
   n.Finish();
   return p;

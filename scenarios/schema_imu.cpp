@@ -97,6 +97,44 @@ void DeclareSensorErrors(const input::SchemaTable& t, bool gyro) {
   }
 }
 
+// The errors beyond the paper's Eq. 1 (sensors/imu.h steps 1' and 2'), all off by default.
+void DeclareSensorExtras(const input::SchemaTable& t, bool gyro) {
+  if (gyro) {
+    t.Key("g_sensitivity_1sigma_deg_h_per_g")
+        .Num(input::Range::Closed(0.0, 1e3))
+        .Def(0.0, "0 (none)")
+        .Doc(
+            "g-sensitive bias: each component of each gyro's 3-vector k (bias += k . f, f "
+            "the specific force in case axes), 1 sigma, drawn per sensor");
+  }
+  t.Key(gyro ? "scale_factor_nonlinearity_ppm_per_deg_s" : "scale_factor_nonlinearity_ppm_per_g")
+      .Num(input::Range::Closed(-1e5, 1e5))
+      .Def(0.0, "0 (none)")
+      .Doc(
+          "quadratic scale-factor term k2: output += k2 |u| u, u the sensed input (the same "
+          "for every sensor)");
+  t.Key("scale_factor_asymmetry_ppm")
+      .Num(input::Range::Closed(-1e5, 1e5))
+      .Def(0.0, "0 (none)")
+      .Doc(
+          "scale factor for positive input minus that for negative input (the same for "
+          "every sensor)");
+  t.Key(gyro ? "bias_temperature_coeff_1sigma_deg_h_per_K"
+             : "bias_temperature_coeff_1sigma_g_per_K")
+      .Num(input::Range::Closed(0.0, gyro ? 1e3 : 1e-2))
+      .Def(0.0, "0 (none)")
+      .Doc("bias change per kelvin of warm-up, 1 sigma, drawn per sensor");
+  t.Key("temperature_rise_K")
+      .Num(input::Range::Closed(-200.0, 200.0))
+      .Def(0.0, "0 (none)")
+      .Doc("warm-up: T(t) - T(0) = rise (1 - exp(-t / tau)), t from the flight's start");
+  t.Key("warmup_time_constant_s")
+      .Num(input::Range::Closed(0.0, 1e6))
+      .Def(0.0, "0 (none)")
+      .Rule("must be > 0 when temperature_rise_K is not 0")
+      .Doc("time constant tau of the warm-up");
+}
+
 void DeclareFaults(const input::SchemaTable& imu) {
   imu.Key("faults").Maps().Optional().Doc("sensor faults injected during the flight");
   const input::SchemaTable f = imu.In("faults[]");
@@ -265,6 +303,7 @@ void DeclareImu(Schema* s) {
     imu.Key(k).Map().Optional().Doc(gyro ? "the gyros' error model"
                                          : "the accelerometers' error model");
     DeclareSensorErrors(imu.In(k), gyro);
+    DeclareSensorExtras(imu.In(k), gyro);
   }
   DeclareFaults(imu);
   imu.Key("csv").Bool().DefStr("false").Doc("write imu.csv");

@@ -15,6 +15,8 @@ constexpr uint64_t kStreamScaleFactor = 2;
 constexpr uint64_t kStreamMisalignment = 3;
 constexpr uint64_t kStreamNoise = 4;
 constexpr uint64_t kStreamGaussMarkov = 5;
+constexpr uint64_t kStreamGSensitivity = 6;
+constexpr uint64_t kStreamTemperatureCoeff = 7;
 
 uint64_t StreamSeed(uint64_t seed, SensorKind kind, uint64_t stream) {
   return DeriveSeed(seed, 1 + static_cast<uint64_t>(kind), stream);
@@ -28,6 +30,45 @@ const SensorErrorParams& ParamsOf(const ImuConfig& c, SensorKind kind) {
 }
 
 bool NonNegFinite(double x) { return std::isfinite(x) && x >= 0.0; }
+
+// The errors beyond Eq. 1 (imu.h steps 1' and 2').
+std::string ValidateExtras(const std::string& f, const SensorErrorParams& p, int n) {
+  const auto bad = [&](const std::string& field, const std::string& rule) {
+    return f + "." + field + ": " + rule;
+  };
+  const bool gyro = f == "gyro";
+  if (!NonNegFinite(p.g_sensitivity_sigma))
+    return bad("g_sensitivity_sigma", "must be finite and >= 0");
+  if (p.fixed_g_sensitivity) {
+    if (p.fixed_g_sensitivity->rows() != n)
+      return bad("fixed_g_sensitivity", "has " + std::to_string(p.fixed_g_sensitivity->rows()) +
+                                            " rows, must have one per sensor (" +
+                                            std::to_string(n) + ")");
+    if (!p.fixed_g_sensitivity->allFinite()) return bad("fixed_g_sensitivity", "must be finite");
+  }
+  if (!gyro && (p.g_sensitivity_sigma > 0.0 || p.fixed_g_sensitivity))
+    return bad("g_sensitivity_sigma", "only gyros have a g-sensitivity");
+  if (!std::isfinite(p.scale_factor_nonlinearity))
+    return bad("scale_factor_nonlinearity", "must be finite");
+  if (!(std::isfinite(p.scale_factor_asymmetry) && std::abs(p.scale_factor_asymmetry) < 1.0))
+    return bad("scale_factor_asymmetry", "must be in (-1, 1)");
+  if (!NonNegFinite(p.bias_temperature_coeff_sigma))
+    return bad("bias_temperature_coeff_sigma", "must be finite and >= 0");
+  if (p.fixed_bias_temperature_coeff) {
+    if (p.fixed_bias_temperature_coeff->size() != n)
+      return bad("fixed_bias_temperature_coeff",
+                 "has " + std::to_string(p.fixed_bias_temperature_coeff->size()) +
+                     " values, must have one per sensor (" + std::to_string(n) + ")");
+    if (!p.fixed_bias_temperature_coeff->allFinite())
+      return bad("fixed_bias_temperature_coeff", "must be finite");
+  }
+  if (!std::isfinite(p.temperature_rise_K)) return bad("temperature_rise_K", "must be finite");
+  if (!NonNegFinite(p.warmup_time_constant_s))
+    return bad("warmup_time_constant_s", "must be finite and >= 0");
+  if (p.temperature_rise_K != 0.0 && !(p.warmup_time_constant_s > 0.0))
+    return bad("warmup_time_constant_s", "must be > 0 when temperature_rise_K is not 0");
+  return "";
+}
 
 std::string ValidateParams(const std::string& f, const SensorErrorParams& p, int n) {
   std::ostringstream m;
@@ -77,10 +118,15 @@ std::string ValidateParams(const std::string& f, const SensorErrorParams& p, int
   if (!NonNegFinite(p.quantum)) return bad("quantum", "must be finite and >= 0 (0 = off)");
   if (std::isnan(p.saturation) || !(p.saturation > 0.0))
     return bad("saturation", "must be > 0 (+inf = off)");
-  return "";
+  return ValidateExtras(f, p, n);
 }
 
 }  // namespace
+
+double WarmupTemperatureRiseK(const SensorErrorParams& p, double t_s) {
+  if (p.temperature_rise_K == 0.0) return 0.0;
+  return p.temperature_rise_K * -std::expm1(-t_s / p.warmup_time_constant_s);
+}
 
 double NoiseSigmaFromDensity(double density_per_sqrt_s, double rate_hz) {
   return density_per_sqrt_s * std::sqrt(rate_hz);
@@ -252,6 +298,8 @@ SensorChannel::SensorChannel(SensorKind kind, const ImuConfig& config, uint64_t 
     }
   }
 
+  DrawExtras(seed);
+
   const MatN3 H_eff_B = (H_case_ + errors_.H_ma) * R_BC_.transpose();
   for (int i = 0; i < n_; ++i) {
     h_eff_B_[i] = H_eff_B.row(i).transpose();
@@ -268,6 +316,50 @@ SensorChannel::SensorChannel(SensorKind kind, const ImuConfig& config, uint64_t 
   }
 }
 
+void SensorChannel::DrawExtras(uint64_t seed) {
+  const SensorErrorParams& p = params_;
+  errors_.g_sensitivity = MatN3::Zero(n_, 3);
+  if (p.fixed_g_sensitivity) {
+    errors_.g_sensitivity = *p.fixed_g_sensitivity;
+  } else if (p.g_sensitivity_sigma > 0.0) {
+    Rng rng(StreamSeed(seed, kind_, kStreamGSensitivity));
+    for (int i = 0; i < n_; ++i) {
+      for (int j = 0; j < 3; ++j)
+        errors_.g_sensitivity(i, j) = p.g_sensitivity_sigma * rng.Normal();
+    }
+  }
+  errors_.bias_temperature_coeff = VecN::Zero(n_);
+  if (p.fixed_bias_temperature_coeff) {
+    errors_.bias_temperature_coeff = *p.fixed_bias_temperature_coeff;
+  } else if (p.bias_temperature_coeff_sigma > 0.0) {
+    Rng rng(StreamSeed(seed, kind_, kStreamTemperatureCoeff));
+    for (int i = 0; i < n_; ++i)
+      errors_.bias_temperature_coeff(i) = p.bias_temperature_coeff_sigma * rng.Normal();
+  }
+  g_sens_on_ = !errors_.g_sensitivity.isZero(0.0);
+  temp_on_ = p.temperature_rise_K != 0.0 && !errors_.bias_temperature_coeff.isZero(0.0);
+  sf_nl_on_ = p.scale_factor_nonlinearity != 0.0 || p.scale_factor_asymmetry != 0.0;
+  extras_on_ = g_sens_on_ || temp_on_ || sf_nl_on_;
+  const MatN3 k_B = errors_.g_sensitivity * R_BC_.transpose();
+  for (int i = 0; i < n_; ++i) g_sens_B_[i] = k_B.row(i).transpose();
+}
+
+double SensorChannel::ExtraBias(int i, const Eigen::Vector3d& f_B, double dT_K) const {
+  double b = 0.0;
+  if (g_sens_on_) b += g_sens_B_[i].dot(f_B);
+  if (temp_on_) b += errors_.bias_temperature_coeff(i) * dT_K;
+  return b;
+}
+
+double SensorChannel::ScaleNonlinearity(int i, const Eigen::Vector3d& x_B) const {
+  if (!sf_nl_on_) return 0.0;
+  const double u = h_eff_B_[i].dot(x_B);
+  const double sgn = u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : 0.0);
+  return (params_.scale_factor_nonlinearity * std::abs(u) +
+          0.5 * params_.scale_factor_asymmetry * sgn) *
+         u;
+}
+
 void SensorChannel::AddFault(int index, const FaultSpec& f) {
   faults_.push_back(Fault{index, f, FirstTickAtOrAfter(f.onset_s, rate_hz_),
                           FirstTickAtOrAfter(f.end_s, rate_hz_)});
@@ -282,8 +374,8 @@ MatN3 SensorChannel::error_matrix_body() const {
   return (errors_.H_ma + errors_.scale_factor.asDiagonal() * H_case_) * R_BC_.transpose();
 }
 
-void SensorChannel::Sample(int64_t tick, const Eigen::Vector3d& x_B, VecN& z, uint32_t& fault_mask,
-                           ImuSample& out) {
+void SensorChannel::Sample(int64_t tick, const Eigen::Vector3d& x_B, const Eigen::Vector3d& f_B,
+                           VecN& z, uint32_t& fault_mask, ImuSample& out) {
   const int n = n_;
   z.resize(n);
   fault_mask = 0;
@@ -363,7 +455,15 @@ void SensorChannel::Sample(int64_t tick, const Eigen::Vector3d& x_B, VecN& z, ui
     }
     z(i) = std::clamp(zi, -sat, sat);
   };
-  if (!any_active) {
+  if (extras_on_) {
+    const double dT =
+        temp_on_ ? WarmupTemperatureRiseK(params_, static_cast<double>(tick) / rate_hz_) : 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double y =
+          h_eff_B_[i].dot(x_B) + bias_[i] + ExtraBias(i, f_B, dT) + gm_[i] + noise_k[i] * eps[i];
+      finish(i, (one_plus_sf_[i] + dsf[i]) * y + ScaleNonlinearity(i, x_B) + add[i]);
+    }
+  } else if (!any_active) {
     for (int i = 0; i < n; ++i) {
       finish(i, one_plus_sf_[i] * (h_eff_B_[i].dot(x_B) + bias_[i] + gm_[i] + eps[i]));
     }
@@ -447,8 +547,8 @@ void Imu::Sample(int64_t tick, const Eigen::Vector3d& omega_IB_B_rad_s,
   out.tick = tick;
   out.t_s = static_cast<double>(tick) / config_.rate_hz;
   out.num_transitions = 0;
-  gyro_.Sample(tick, omega_IB_B_rad_s, out.z_gyro, out.gyro_fault_mask, out);
-  accel_.Sample(tick, f_B_m_s2, out.z_accel, out.accel_fault_mask, out);
+  gyro_.Sample(tick, omega_IB_B_rad_s, f_B_m_s2, out.z_gyro, out.gyro_fault_mask, out);
+  accel_.Sample(tick, f_B_m_s2, f_B_m_s2, out.z_accel, out.accel_fault_mask, out);
 }
 
 }  // namespace rocketsim::sensors

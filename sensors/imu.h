@@ -23,6 +23,22 @@
 //        s_i / r_i the sums of active Step magnitudes / Ramp rates.
 //      With no fault and no extras this is exactly Eq. 1:
 //        Z = (I + H_sf)[(H + H_ma) w + b + eps].
+//   Errors beyond Eq. 1 (each off by default; with all off the arithmetic is the
+//   expression above, bit for bit). With u_i = (h_i + h_ma,i) . x_C the sensed input
+//   and f_C the specific force at the IMU (case frame):
+//   1'. y_i += k_g,i . f_C                                 (gyro g-sensitivity)
+//            + c_i (T(t_k) - T_0)                          (temperature bias drift)
+//        k_g,i a per-sensor 3-vector [rad/s per m/s^2] (gyros only);
+//        T(t) - T_0 = dT (1 - exp(-t / tau)): first-order warm-up from power-on at
+//        t = 0 to T_0 + dT, dT = temperature_rise_K, tau = warmup_time_constant_s;
+//        c_i the bias temperature coefficient [U/K].
+//   2'. z_i += (k2 |u_i| + (a / 2) sgn(u_i)) u_i          (scale-factor nonlinearity,
+//                                                          asymmetry; sgn(0) = 0)
+//        k2 [1/U] the quadratic coefficient, a [-] the asymmetry: the scale factor
+//        for positive input minus that for negative input (positive input sees
+//        1 + sf + a/2, negative 1 + sf - a/2). Both the same for every sensor of
+//        a type (not drawn). The term acts on the sensed input u_i, not on the
+//        bias or the noise.
 //   3. Quantisation (quantum q > 0): the increment z_i dt is added to an
 //      accumulator a_i; the output is the whole number of pulses
 //      c = floor(a_i / q + 1/2), a_i -= c q, z_i = c q / dt (residual carry as in a
@@ -35,7 +51,8 @@
 //
 // Random streams (all from the constructor seed; kind = 0 gyro, 1 accel):
 //   DeriveSeed(seed, 1 + kind, stream) with stream 1 bias, 2 scale factor,
-//   3 misalignment, 4 white noise, 5 Gauss-Markov. Each error draw and each noise
+//   3 misalignment, 4 white noise, 5 Gauss-Markov, 6 g-sensitivity (k_g,i: x, y, z
+//   per sensor), 7 bias temperature coefficient. Each error draw and each noise
 //   sequence is therefore unaffected by fixing other parameters, by faults, or by
 //   the other sensor type. Draws use sensor order 0..n-1 (misalignment: d1_i then
 //   d2_i per sensor); noise draws n deviates per Sample() call when sigma > 0.
@@ -97,7 +114,26 @@ struct SensorErrorParams {
   double quantum = 0.0;
   /// Output range [U]; +inf = off.
   double saturation = std::numeric_limits<double>::infinity();
+
+  // ---- Errors beyond Eq. 1 (imu.h steps 1' and 2'), all off by default ----
+  /// Gyro g-sensitivity: each case-frame component of k_g,i drawn N(0, sigma^2)
+  /// [rad/s per m/s^2], or fixed rows (n x 3, case frame). Gyros only.
+  double g_sensitivity_sigma = 0.0;
+  std::optional<MatN3> fixed_g_sensitivity;
+  /// Scale-factor nonlinearity k2 [1/U] and asymmetry a [-] (step 2').
+  double scale_factor_nonlinearity = 0.0;
+  double scale_factor_asymmetry = 0.0;
+  /// Bias temperature coefficient c_i drawn N(0, sigma^2) [U/K], or fixed (size n).
+  double bias_temperature_coeff_sigma = 0.0;
+  std::optional<VecN> fixed_bias_temperature_coeff;
+  /// Warm-up profile T(t) - T_0 = temperature_rise_K (1 - exp(-t / tau)) [K];
+  /// tau = warmup_time_constant_s > 0 when the rise is not 0.
+  double temperature_rise_K = 0.0;
+  double warmup_time_constant_s = 0.0;
 };
+
+/// T(t) - T_0 [K] of the warm-up profile at t_s [s] since power-on (imu.h step 1').
+double WarmupTemperatureRiseK(const SensorErrorParams& p, double t_s);
 
 /// Table 1 of the paper in SI: bias 0.05 deg/h and 5e-5 g (1-sigma); scale factor
 /// 5e-5 and misalignment 15 arcsec (3-sigma, so sigma = value / 3); noise
@@ -159,12 +195,14 @@ struct ImuConfig {
 /// The per-run error values of one sensor type (for summary.json and for FDI
 /// tests needing the true H_e = H_ma + H_sf H).
 struct DrawnErrors {
-  VecN bias;               ///< b [U]
-  VecN scale_factor;       ///< diagonal of H_sf [-]
-  MatN2 misalignment_rad;  ///< (d1_i, d2_i) [rad]
-  MatN3 H_ma;              ///< misalignment matrix, case frame
-  VecN gm_initial;         ///< Gauss-Markov drift at the first sample [U] (0 if off)
-  double noise_sigma = 0;  ///< effective per-sample white-noise sigma [U]
+  VecN bias;                    ///< b [U]
+  VecN scale_factor;            ///< diagonal of H_sf [-]
+  MatN2 misalignment_rad;       ///< (d1_i, d2_i) [rad]
+  MatN3 H_ma;                   ///< misalignment matrix, case frame
+  VecN gm_initial;              ///< Gauss-Markov drift at the first sample [U] (0 if off)
+  double noise_sigma = 0;       ///< effective per-sample white-noise sigma [U]
+  MatN3 g_sensitivity;          ///< k_g,i [U per m/s^2], case frame (0 if off)
+  VecN bias_temperature_coeff;  ///< c_i [U/K] (0 if off)
 };
 
 struct FaultTransition {
@@ -197,9 +235,10 @@ class SensorChannel {
   SensorChannel(SensorKind kind, const ImuConfig& config, uint64_t seed);
 
   /// Outputs for tick (strictly increasing between calls) given the truth x_B
-  /// (rate or specific force in B). Appends transitions to out.
-  void Sample(int64_t tick, const Eigen::Vector3d& x_B, VecN& z, uint32_t& fault_mask,
-              ImuSample& out);
+  /// (rate or specific force in B) and the specific force f_B at the IMU (for the
+  /// g-sensitivity; the accelerometers' x_B). Appends transitions to out.
+  void Sample(int64_t tick, const Eigen::Vector3d& x_B, const Eigen::Vector3d& f_B, VecN& z,
+              uint32_t& fault_mask, ImuSample& out);
 
   const DrawnErrors& errors() const { return errors_; }
   /// A fault added during the run (Imu::AddFault checked it); index as in ImuConfig::faults.
@@ -233,6 +272,15 @@ class SensorChannel {
   std::array<double, kMaxSensors> gm_{};
   std::array<double, kMaxSensors> quant_acc_{};
   std::array<double, kMaxSensors> last_z_{};
+  // Errors beyond Eq. 1 (extras_on_ false: the Eq. 1 arithmetic, bit for bit).
+  void DrawExtras(uint64_t seed);
+  double ExtraBias(int i, const Eigen::Vector3d& f_B, double dT_K) const;
+  double ScaleNonlinearity(int i, const Eigen::Vector3d& x_B) const;
+  bool extras_on_ = false;
+  bool g_sens_on_ = false;
+  bool temp_on_ = false;
+  bool sf_nl_on_ = false;
+  std::array<Eigen::Vector3d, kMaxSensors> g_sens_B_{};  // rows of k_g R_BC^T
   bool gm_on_ = false;
   double gm_phi_ = 0.0;
   double gm_drive_ = 0.0;  // gm_sigma sqrt(1 - phi^2)
