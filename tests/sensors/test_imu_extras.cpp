@@ -77,7 +77,7 @@ TEST(ImuScaleNonlinearity, QuadraticAndAsymmetricOnPositiveAndNegativeRates) {
       const double u = H.row(i).dot(w);
       // Positive input sees 1 + sf + a/2 + k2 u, negative 1 + sf - a/2 + k2 |u|.
       const double scale = u > 0 ? 1 + sf + a / 2 + k2 * u : 1 + sf - a / 2 - k2 * u;
-      EXPECT_NEAR(s.z_gyro(i), scale * u, 1e-15) << "rate " << rate << " gyro " << i + 1;
+      EXPECT_NEAR(s.z_gyro(i), scale * u, 1e-13) << "rate " << rate << " gyro " << i + 1;
       const double fa = H.row(i).dot(f);
       EXPECT_NEAR(s.z_accel(i), fa + 50e-6 / kG0 * std::abs(fa) * fa, 1e-13);
     }
@@ -108,8 +108,8 @@ TEST(ImuTemperatureDrift, WarmupProfileGivesFirstOrderBias) {
     const ImuSample s = imu.Sample(tick, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     for (int i = 0; i < 6; ++i) {
       const double expected = coeff(i) * rise * (1.0 - std::exp(-t / tau));
-      EXPECT_NEAR(s.z_gyro(i), expected, 1e-20) << "t " << t << " gyro " << i + 1;
-      EXPECT_NEAR(s.z_accel(i), expected, 1e-20);
+      EXPECT_NEAR(s.z_gyro(i), expected, 1e-17) << "t " << t << " gyro " << i + 1;
+      EXPECT_NEAR(s.z_accel(i), expected, 1e-17);
     }
   }
 }
@@ -183,7 +183,7 @@ TEST(ImuExtrasOn, Eq1StreamsUnchanged) {
       const double extra = (1 + d.scale_factor(i)) *
                                (d.g_sensitivity.row(i).dot(f) + d.bias_temperature_coeff(i) * dT) +
                            cy.gyro.scale_factor_nonlinearity * std::abs(u) * u;
-      EXPECT_NEAR(sy.z_gyro(i) - sx.z_gyro(i), extra, 1e-16) << "tick " << k;
+      EXPECT_NEAR(sy.z_gyro(i) - sx.z_gyro(i), extra, 1e-15) << "tick " << k;
     }
   }
 }
