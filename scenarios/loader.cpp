@@ -163,6 +163,34 @@ void ReadSensorExtras(const input::Node& n, bool gyro, sensors::SensorErrorParam
   }
 }
 
+// Fixed values of the errors beyond Eq. 1, from the `fixed` map (case axes, SI inside).
+void ReadFixedExtras(const input::Node& f, bool gyro, sensors::SensorErrorParams* p) {
+  using sensors::kDegPerHourToRadPerS;
+  using sensors::kG0;
+  const double unit = gyro ? kDegPerHourToRadPerS : kG0;
+  if (gyro) {
+    if (auto m = f.OptionalChild("g_sensitivity_deg_h_per_g")) {
+      if (!m->IsSequence() || m->size() < 1)
+        m->Fail("must be a list of [x, y, z] rows, one per sensor");
+      sensors::MatN3 k(static_cast<Eigen::Index>(m->size()), 3);
+      for (std::size_t i = 0; i < m->size(); ++i) {
+        const input::Node row = m->Element(i);
+        if (!row.IsSequence() || row.size() != 3) row.Fail("must be a row [x, y, z] in deg/h/g");
+        const auto v = row.AsNumbers(3, false, input::Range::Closed(-1e3, 1e3));
+        for (int j = 0; j < 3; ++j) k(static_cast<Eigen::Index>(i), j) = v[j] * unit / kG0;
+      }
+      p->fixed_g_sensitivity = k;
+    }
+  }
+  const char* tk = gyro ? "bias_temperature_coeff_deg_h_per_K" : "bias_temperature_coeff_g_per_K";
+  if (f.Has(tk)) {
+    const auto v = f.Numbers(tk);
+    p->fixed_bias_temperature_coeff = sensors::VecN(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      (*p->fixed_bias_temperature_coeff)[static_cast<Eigen::Index>(i)] = v[i] * unit;
+  }
+}
+
 // One sensor type's error model. Keys carry their units: gyro values in deg/h (rates),
 // accelerometer values in g (mg for faults) or m/s^2; scale factor and misalignment are
 // given as the paper gives them, 3-sigma.
@@ -221,6 +249,7 @@ sensors::SensorErrorParams ReadSensorErrors(const input::Node& n, bool gyro, dou
       }
       p.fixed_misalignment_rad = a;
     }
+    ReadFixedExtras(*f, gyro, &p);
     f->Finish();
   }
   if (auto gm = n.OptionalChild("gauss_markov")) {

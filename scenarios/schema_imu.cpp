@@ -99,6 +99,22 @@ void DeclareSensorErrors(const input::SchemaTable& t, bool gyro) {
 
 // The errors beyond the paper's Eq. 1 (sensors/imu.h steps 1' and 2'), all off by default.
 void DeclareSensorExtras(const input::SchemaTable& t, bool gyro) {
+  const input::SchemaTable f = t.In("fixed");
+  if (gyro) {
+    f.Key("g_sensitivity_deg_h_per_g")
+        .Shape("list of [x, y, z] rows",
+               R"({"type": "array", "minItems": 1, "items": {"type": "array", "minItems": 3, )"
+               R"("maxItems": 3, "items": {"type": "number", "minimum": -1000, )"
+               R"("maximum": 1000}}})")
+        .Optional()
+        .Rule("one row per sensor, each within [-1000, 1000]")
+        .Doc("g-sensitivity 3-vector k of each gyro (case axes), instead of the draw");
+  }
+  f.Key(gyro ? "bias_temperature_coeff_deg_h_per_K" : "bias_temperature_coeff_g_per_K")
+      .List(input::Range::Closed(gyro ? -1e3 : -1e-2, gyro ? 1e3 : 1e-2))
+      .Optional()
+      .Rule("one entry per sensor")
+      .Doc("bias temperature coefficient of each sensor, instead of the draw");
   if (gyro) {
     t.Key("g_sensitivity_1sigma_deg_h_per_g")
         .Num(input::Range::Closed(0.0, 1e3))

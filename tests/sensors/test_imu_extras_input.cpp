@@ -58,6 +58,32 @@ TEST(ImuExtrasInput, ValuesReachTheModelInSi) {
   EXPECT_EQ(a.g_sensitivity_sigma, 0.0);
 }
 
+TEST(ImuExtrasInput, FixedValuesInsteadOfDraws) {
+  const auto s = LoadScenarioFile(
+      "paper_gyro_step",
+      {"imu.gyro.fixed={g_sensitivity_deg_h_per_g: [[1, 0, 0], [0, 2, 0], [0, 0, 3], [1, 1, 1], "
+       "[0, 0, 0], [-1, 0, 0.5]], bias_temperature_coeff_deg_h_per_K: [0.1, 0, 0, 0, 0, -0.2]}",
+       "imu.accel.fixed={bias_temperature_coeff_g_per_K: [1e-5, 0, 0, 0, 0, 0]}"});
+  ASSERT_TRUE(s.imu.has_value());
+  const sensors::SensorErrorParams& g = s.imu->gyro;
+  ASSERT_TRUE(g.fixed_g_sensitivity.has_value());
+  const double per_g = 4.84813681109536e-6 / 9.80665;  // 1 deg/h/g in rad/s per m/s^2
+  EXPECT_NEAR((*g.fixed_g_sensitivity)(1, 1), 2 * per_g, 1e-18);
+  EXPECT_NEAR((*g.fixed_g_sensitivity)(5, 2), 0.5 * per_g, 1e-18);
+  ASSERT_TRUE(g.fixed_bias_temperature_coeff.has_value());
+  EXPECT_NEAR((*g.fixed_bias_temperature_coeff)(5), -0.2 * 4.84813681109536e-6, 1e-18);
+  ASSERT_TRUE(s.imu->accel.fixed_bias_temperature_coeff.has_value());
+  EXPECT_NEAR((*s.imu->accel.fixed_bias_temperature_coeff)(0), 1e-5 * 9.80665, 1e-18);
+}
+
+TEST(ImuExtrasInput, FixedGSensitivityRowOfTwo) {
+  const auto e =
+      RejectText("  gyro:\n    fixed:\n      g_sensitivity_deg_h_per_g:\n        - [1, 2]\n");
+  EXPECT_EQ(e.line(), 11);
+  EXPECT_EQ(e.key(), "imu.gyro.fixed.g_sensitivity_deg_h_per_g[0]");
+  EXPECT_NE(e.rule().find("[x, y, z]"), std::string::npos) << e.rule();
+}
+
 TEST(ImuExtrasInput, OffByDefault) {
   const auto s = LoadScenarioFile("paper_gyro_step", {});
   ASSERT_TRUE(s.imu.has_value());
