@@ -6,6 +6,7 @@ add_library(rocketsim_fdi STATIC
   compensator.cpp
   channel.cpp
   design.cpp
+  model_residuals.cpp
 )
 target_include_directories(rocketsim_fdi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocketsim_fdi PUBLIC Eigen3::Eigen Boost::headers)

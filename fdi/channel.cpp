@@ -90,6 +90,7 @@ std::string ChannelConfig::Validate() const {
   if (guard_threshold && !(std::isfinite(*guard_threshold) && *guard_threshold > 0.0))
     return Broken("guard_threshold", "must be finite and > 0", *guard_threshold);
   if (settle_ticks < 0) return Broken("settle_ticks", "must be >= 0", settle_ticks);
+  if (std::string a = analytic.Validate(); !a.empty()) return "ChannelConfig.analytic: " + a;
   if (!compensate && decide != Decide::Raw) {
     return "ChannelConfig.compensate: false needs decide: raw (got decide: compensated)";
   }
@@ -193,6 +194,20 @@ void Channel::Drop(int j) {
 void Channel::ExcludeSensor(int j) {
   if (j < 0 || j >= n_) throw std::invalid_argument("Channel::ExcludeSensor: no such sensor");
   Drop(j);
+  out_.n_trusted = nt_;
+  out_.trusted_mask = trusted_mask();
+  out_.state = state();
+}
+
+void Channel::IsolateExternal(int j, const VecN& z) {
+  if (j < 0 || j >= n_ || !((trusted_mask() >> j) & 1u))
+    throw std::invalid_argument("Channel::IsolateExternal: sensor not trusted");
+  if (nt_ < 3) throw std::invalid_argument("Channel::IsolateExternal: fewer than 3 trusted");
+  Drop(j);
+  out_.isolated_sensor = j;
+  out_.reconfigured = true;
+  out_.w_ls = EstimateLs(z);
+  out_.e_hat_norm = nt_ >= 4 && cfg_.compensate ? comp_.e_hat().norm() : kNaN;
   out_.n_trusted = nt_;
   out_.trusted_mask = trusted_mask();
   out_.state = state();

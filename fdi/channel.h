@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fdi/compensator.h"
+#include "fdi/model_residuals.h"
 #include "fdi/types.h"
 
 namespace rocketsim::fdi {
@@ -72,6 +73,11 @@ struct ChannelConfig {
   // Sensors (0-based) excluded from the start, as ExcludeSensor would: known bad before the
   // flight. At least 3 must remain.
   std::vector<int> excluded_at_start;
+
+  // Analytic redundancy (fdi/model_residuals.h): decisions of the onboard model's residuals
+  // where parity runs out. The channel itself only offers IsolateExternal(); the caller
+  // (flight/fdi_loop.h) runs the residual test. Off by default.
+  ModelResidualConfig analytic;
 
   // Empty if valid, else "ChannelConfig.<field>: <rule broken> (got <value>)" for the first
   // broken rule.
@@ -132,6 +138,12 @@ class Channel {
   // External exclusion (e.g. a built-in-test failure): drops sensor j as an isolation
   // would, and may go below 4 sensors (NoRedundancy). No-op if j is already excluded.
   void ExcludeSensor(int j);
+  // Isolation decided outside the parity test (e.g. by the model residuals) on the tick just
+  // updated, z its sensor outputs: drops sensor j as Update's isolation would (down to 2
+  // trusted sensors; the LS estimate is then NaN) and rewrites output()'s isolated_sensor,
+  // reconfigured, w_ls, trusted set and state. Throws std::invalid_argument if j is not
+  // trusted or fewer than 3 are.
+  void IsolateExternal(int j, const VecN& z);
 
   const ChannelConfig& config() const { return cfg_; }
   const ChannelOutput& output() const { return out_; }

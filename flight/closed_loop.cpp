@@ -266,12 +266,12 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     f_hat_ = f_all;
     if (fdi_gyro_) {
       fdi_gyro_->Update(sample_.t_s, sample_.z_gyro, Regressor(*fdi_gyro_, w_avg_, w_model_),
-                        events, sample_.gyro_fault_mask);
+                        events, sample_.gyro_fault_mask, &w_model_);
       w_hat_ = fdi_gyro_->channel().output().w_ls;
     }
     if (fdi_accel_) {
       fdi_accel_->Update(sample_.t_s, sample_.z_accel, Regressor(*fdi_accel_, f_avg_, f_model_),
-                         events, sample_.accel_fault_mask);
+                         events, sample_.accel_fault_mask, &f_model_);
       f_hat_ = fdi_accel_->channel().output().w_ls;
     }
     for (auto& m : extra_gyro_) {
@@ -295,7 +295,10 @@ void ClosedLoop::Step(std::vector<dynamics::SimEvent>* events) {
     nav_->Update(w_hat_ * dt_, f_hat_ * dt_, dt_, lever);
     if (nav_nofdi_) nav_nofdi_->Update(w_all * dt_, f_all * dt_, dt_, lever);
     const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
-    model_->Correct(w_sub ? nan : w_hat_, f_sub ? nan : f_hat_, dt_);
+    // Analytic redundancy: a pending model decision holds the anchor (fdi/model_residuals.h).
+    const bool w_hold = fdi_gyro_ && fdi_gyro_->loop().anchor_hold();
+    const bool f_hold = fdi_accel_ && fdi_accel_->loop().anchor_hold();
+    model_->Correct(w_sub || w_hold ? nan : w_hat_, f_sub || f_hold ? nan : f_hat_, dt_);
   }
   out_detail_ = 0;
 }

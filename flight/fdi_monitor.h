@@ -28,7 +28,8 @@ class FdiMonitor {
   const fdi::ChannelOutput& Update(double t_s, const sensors::VecN& z,
                                    const Eigen::Vector3d* regressor,
                                    std::vector<dynamics::SimEvent>* events,
-                                   std::uint32_t fault_mask = 0);
+                                   std::uint32_t fault_mask = 0,
+                                   const Eigen::Vector3d* model_prediction = nullptr);
 
   const FdiLoop& loop() const { return loop_; }
   const fdi::Channel& channel() const { return loop_.channel(); }

@@ -17,7 +17,7 @@ int ArgMaxFinite(const sensors::VecN& v, int n) {
   return best + 1;
 }
 
-std::vector<std::string> Columns(int n) {
+std::vector<std::string> Columns(int n, bool analytic) {
   std::vector<std::string> cols = {"t_s"};
   for (int i = 1; i <= n - 3; ++i) cols.push_back("p_" + std::to_string(i));
   for (int i = 1; i <= n - 3; ++i) cols.push_back("p_star_" + std::to_string(i));
@@ -30,12 +30,17 @@ std::vector<std::string> Columns(int n) {
         "fault_active", "trusted_mask_start", "argmax_fi", "argmax_fi_star"}) {
     cols.emplace_back(c);
   }
+  if (!analytic) return cols;
+  for (int i = 1; i <= n; ++i) cols.push_back("model_nu_" + std::to_string(i));
+  for (const char* c : {"model_t_max", "model_threshold", "model_alarm", "decided_by"})
+    cols.emplace_back(c);
   return cols;
 }
 }  // namespace
 
-FdiTable::FdiTable(int n_sensors, const std::string& csv_path, const std::string& csv_comment)
-    : n_(n_sensors), columns_(Columns(n_sensors)) {
+FdiTable::FdiTable(int n_sensors, const std::string& csv_path, const std::string& csv_comment,
+                   bool analytic)
+    : n_(n_sensors), analytic_(analytic), columns_(Columns(n_sensors, analytic)) {
   row_.reserve(columns_.size());
   if (!csv_path.empty()) {
     csv_ = std::make_unique<output::CsvWriter>(csv_path, columns_, 512, csv_comment);
@@ -74,6 +79,14 @@ void FdiTable::Row(const FdiTick& tick, std::uint32_t fault_mask) {
   // Whether or not the channel isolates: per-sample isolation studies.
   row_.push_back(ArgMaxFinite(o.fi, n));
   row_.push_back(ArgMaxFinite(o.fi_star, n));
+  if (analytic_) {
+    const fdi::ModelResiduals* m = tick.model;
+    for (int i = 0; i < n; ++i) row_.push_back(m ? m->normalised()[i] : kNaN);
+    row_.push_back(m ? m->MaxStatistic(tick.trusted_before) : kNaN);
+    row_.push_back(m ? m->threshold() : kNaN);
+    row_.push_back(tick.model_alarm);
+    row_.push_back(static_cast<double>(tick.decided_by));
+  }
   for (output::TableSink* t : sinks_) t->Row(row_);
 }
 

@@ -18,7 +18,9 @@ class FdiTable {
  public:
   // n_sensors: the channel's; csv_path empty: no file; csv_comment: the file's first line,
   // after "# " (empty: none).
-  FdiTable(int n_sensors, const std::string& csv_path, const std::string& csv_comment = "");
+  // analytic: the channel runs the analytic redundancy (adds its columns at the end).
+  FdiTable(int n_sensors, const std::string& csv_path, const std::string& csv_comment = "",
+           bool analytic = false);
   const std::vector<std::string>& columns() const { return columns_; }
   // Sends every row to `t` as well (it must have columns().size() columns and outlive the
   // rows written).
@@ -29,6 +31,7 @@ class FdiTable {
 
  private:
   int n_;
+  bool analytic_ = false;
   std::unique_ptr<output::CsvWriter> csv_;
   std::vector<output::TableSink*> sinks_;  // csv_ (when written) and AddSink()'s
   std::vector<std::string> columns_;

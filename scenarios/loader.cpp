@@ -401,6 +401,24 @@ double EffectiveNoiseSigma(const sensors::SensorErrorParams& p, double rate_hz) 
   return p.noise_sigma;
 }
 
+// fdi.<channel>.analytic and its parameters (fdi/model_residuals.h).
+void ReadAnalytic(const input::Node& n, bool gyro, double tick_rate_hz,
+                  fdi::ModelResidualConfig* a) {
+  using Mode = fdi::ModelResidualConfig::Mode;
+  const std::string mode = n.Choice("analytic");
+  a->mode = mode == "off" ? Mode::Off : mode == "isolate" ? Mode::Isolate : Mode::DetectAndIsolate;
+  a->pfa = n.Number("analytic_pfa");
+  const long ticks = std::lround(n.Number("analytic_window_s") * tick_rate_hz);
+  if (ticks < 1) {
+    (n.Has("analytic_window_s") ? n.Child("analytic_window_s") : n)
+        .Fail("analytic_window_s must be at least one tick (1 / tick_rate_hz)");
+  }
+  a->window_ticks = static_cast<int>(ticks);
+  a->hold_ticks = static_cast<int>(std::lround(n.Number("analytic_hold_s") * tick_rate_hz));
+  a->model_sigma = gyro ? n.Number("analytic_model_sigma_deg_s") * sensors::kDegToRad
+                        : n.Number("analytic_model_sigma_m_s2");
+}
+
 }  // namespace
 
 flight::Scenario::FdiChannelSpec ReadFdiChannel(const input::Node& n, const sensors::ImuConfig& imu,
@@ -456,6 +474,7 @@ flight::Scenario::FdiChannelSpec ReadFdiChannel(const input::Node& n, const sens
     }
   }
   c.settle_ticks = static_cast<int>(std::lround(n.Number("settle_s") * tick_rate_hz));
+  ReadAnalytic(n, gyro, tick_rate_hz, &c.analytic);
   const sensors::SensorErrorParams& e = gyro ? imu.gyro : imu.accel;
   const double sigma = EffectiveNoiseSigma(e, imu.rate_hz);
   if (spec.enabled && !(sigma > 0.0)) {

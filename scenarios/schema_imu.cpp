@@ -216,6 +216,13 @@ void DeclareFaults(const input::SchemaTable& imu) {
   f.ExactlyOne({{"delta"}, {"delta_ppm"}}, {{"type", {"scale_factor"}}});
 }
 
+// Defaults of the model errors of the analytic redundancy, calibrated on dispersed
+// fault-free flights (analysis_base, seeds 1-3, all ticks): the 1 - 1e-3 quantile of
+// |windowed residual mean| (0.1 s) divided by Phi^-1(1 - 1e-3 / 2) = 3.29, so that the
+// default pfa 1e-3 holds on them (docs/verification/analytic_redundancy.md).
+constexpr double kModelSigmaGyroDegS = 0.27;
+constexpr double kModelSigmaAccelMS2 = 0.054;
+
 void DeclareFdiChannel(const input::SchemaTable& c, bool gyro) {
   c.Key("enabled").Bool().DefStr("true").Doc("whether the channel runs");
   c.Key("pfa")
@@ -281,6 +288,30 @@ void DeclareFdiChannel(const input::SchemaTable& c, bool gyro) {
       .Num(input::Range::Closed(0.0, 1e4))
       .Def(0.0)
       .Doc("time after the start during which the tests do not decide");
+  c.Key("analytic")
+      .OneOfValues({"off", "isolate", "detect_and_isolate"})
+      .DefStr("off")
+      .Doc(
+          "analytic redundancy: the onboard model's residuals isolate at 4 trusted sensors "
+          "(isolate), and also detect and isolate at 3 (detect_and_isolate)");
+  c.Key("analytic_pfa")
+      .Num(input::Range::Open(0.0, 1.0))
+      .Def(1e-3)
+      .Doc("false-alarm probability per sample and sensor of the model-residual test");
+  c.Key("analytic_window_s")
+      .Num(input::Range::OpenClosed(0.0, 10.0))
+      .Def(0.1)
+      .Rule("at least one tick")
+      .Doc("window of the model-residual mean (well below onboard_model.time_constant_s)");
+  c.Key("analytic_hold_s")
+      .Num(input::Range::Closed(0.0, 1e3))
+      .Def(2.0)
+      .Doc("longest the onboard model's anchor is held while a model decision is pending");
+  c.Key(gyro ? "analytic_model_sigma_deg_s" : "analytic_model_sigma_m_s2")
+      .Num(input::Range::OpenClosed(0.0, 1e3))
+      .Def(gyro ? kModelSigmaGyroDegS : kModelSigmaAccelMS2)
+      .Doc(gyro ? "1-sigma model error of the predicted gyro outputs (dispersed flights)"
+                : "1-sigma model error of the predicted accelerometer outputs (dispersed flights)");
 }
 
 }  // namespace

@@ -17,3 +17,6 @@ rocketsim_test(test_alarm_level
 rocketsim_test(test_orbit_status
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_orbit_status.cpp
   LIBS rocketsim_scenarios rocketsim_flight)
+rocketsim_test(test_analytic_redundancy
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_analytic_redundancy.cpp ${PROJECT_SOURCE_DIR}/tests/dynamics/nesc_csv.cpp
+  LIBS rocketsim_scenarios rocketsim_flight)
