@@ -30,7 +30,10 @@ void FillYardstick(const sensors::ImuConfig& imu, MinStepYardstick* y) {
     in.pd = y->pd;
     in.max_isolations = 0;  // the full set only
     in.mc_samples = 1;      // its isolation probabilities are not used
-    for (const fdi::SensorDesign& r : fdi::DesignTable(in).front().rows) out.push_back(r.min_step);
+    // The table kept alive: a range-for over a member of a temporary's element would read
+    // freed memory.
+    const std::vector<fdi::SetDesign> table = fdi::DesignTable(in);
+    for (const fdi::SensorDesign& r : table.front().rows) out.push_back(r.min_step);
     return out;
   };
   y->gyro = one(imu.gyro_axes, imu.gyro);
