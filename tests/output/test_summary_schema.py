@@ -54,6 +54,8 @@ RUNS = {
     "campaign": (["run", "--campaign", "fdi_rates", "--index", "0", "--set", "duration_s=260"], 0),
     "selected": (["run", "paper_accel_step", "--set", "duration_s=2", "--outputs", "trajectory,fdi"], 0),
     "orbit": (["run", "orbit_insertion", "--set", "duration_s=400", "--outputs", "events"], 0),
+    "analytic": (["run", "paper_accel_step", "--set", "duration_s=20", "--set", "fdi.gyro.analytic=isolate",
+                  "--set", "fdi.accel.analytic=isolate"], 0),
 }
 
 
@@ -356,6 +358,26 @@ class SummarySchemaTest(unittest.TestCase):
                 if not any(p.fullmatch(h) for h in header):
                     problems.append("%s: documented column %s is not in the file" % (name, c))
         self.assertEqual([], problems)
+
+    def test_analytic_columns_documented(self):
+        """With analytic redundancy on, the FDI files add exactly the columns of outputs.md's
+        'With analytic redundancy' table, after the others."""
+        self.need_binary()
+        section = self.doc.split("### With analytic redundancy", 1)[1].split("\n#", 1)[0]
+        extra = [m.group(1) for m in re.finditer(r"^\| `([^`]+)` \|", section, re.M)]
+        self.assertTrue(extra, "no analytic column table in outputs.md")
+        base = documented_columns(self.doc)["fdi_gyro.csv"]
+        for name in ("fdi_gyro.csv", "fdi_accel.csv"):
+            _, plain = csv_comment_and_header(os.path.join(self.dirs["fdi_fault"], name))
+            _, header = csv_comment_and_header(os.path.join(self.dirs["analytic"], name))
+            self.assertEqual(header[:len(plain)], plain, name)
+            added = header[len(plain):]
+            pats = {c: pattern(c) for c in extra}
+            for h in added:
+                self.assertTrue(any(p.fullmatch(h) for p in pats.values()), "%s: %s undocumented" % (name, h))
+            for c, p in pats.items():
+                self.assertTrue(any(p.fullmatch(h) for h in added), "%s: documented %s missing" % (name, c))
+            self.assertTrue(all(not any(pattern(b).fullmatch(h) for b in base) for h in added), name)
 
     # -- fdi replay -----------------------------------------------------------------------
 
