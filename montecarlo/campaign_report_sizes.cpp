@@ -58,16 +58,6 @@ PodFigures ReadPod(const json& j) {
   return p;
 }
 
-Rate ReadRateJson(const json& j) {
-  Rate r;
-  r.k = j.at("k").get<long>();
-  r.n = j.at("n").get<long>();
-  r.rate = j.at("rate").is_null() ? std::nan("") : j.at("rate").get<double>();
-  r.lo = j.at("ci95").at(0).get<double>();
-  r.hi = j.at("ci95").at(1).get<double>();
-  return r;
-}
-
 std::string Fraction(const Rate& r) { return r.Defined() ? fmt::format("{:.3f}", r.rate) : "-"; }
 std::string Ci(const Rate& r) {
   return r.Defined() ? fmt::format("[{:.2f},{:.2f}]", r.lo, r.hi) : "-";
@@ -111,10 +101,10 @@ std::vector<FaultSizeFigures> ReadFaultSizes(const json& j) {
       SizeBinFigures x;
       x.lo_min_step = b.at("size_min_step").at(0).get<double>();
       x.hi_min_step = b.at("size_min_step").at(1).get<double>();
-      x.detected = ReadRateJson(b.at("detected"));
-      x.correct_isolation = ReadRateJson(b.at("correct_isolation"));
+      x.detected = RateFromJson(b.at("detected"));
+      x.correct_isolation = RateFromJson(b.at("correct_isolation"));
       if (!b.at("mission_success").is_null())
-        x.mission_success = ReadRateJson(b.at("mission_success"));
+        x.mission_success = RateFromJson(b.at("mission_success"));
       if (!b.at("detection_delay_median_s").is_null())
         x.detection_delay_median_s = b.at("detection_delay_median_s").get<double>();
       s.bins.push_back(std::move(x));
